@@ -1,0 +1,189 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ *
+ * pcl_sgc_benchmark: measures the engine (Release, one thread) on a point file
+ * or on a set of registered range scans (a Stanford .conf file), printing wall
+ * time, peak memory, the time per training step split by phase, the winner
+ * lookup's agreement with brute force, and the quality figures of the mesh.
+ */
+#include <pcl_sgc/engine.h>
+#include <pcl_sgc/mesh_metrics.h>
+#include <pcl_sgc/point_io.h>
+
+#include <pcl/console/parse.h>
+#include <pcl/console/print.h>
+
+#include <Eigen/Geometry>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+void
+printUsage(const char* program)
+{
+  pcl::console::print_info(
+      "Usage: %s (-points FILE | -conf FILE.conf) [options]\n"
+      "  -points FILE     samples from a .pcd/.ply/.xyz file\n"
+      "  -conf FILE       Stanford range scans: 'bmesh FILE tx ty tz qi qj qk qr' lines,\n"
+      "                   each scan mapped by p' = R(q)^T p + t\n"
+      "  -vertices N      target vertex count (default 30000)\n"
+      "  -check N         compare the winner with brute force every N steps (default 997)\n"
+      "  -seed N          random seed (default 1)\n"
+      "  -label TEXT      name of the input in the report\n"
+      "  -report FILE     append a Markdown table row to FILE\n",
+      program);
+}
+
+long
+peakRssMegabytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;
+}
+
+bool
+loadRegisteredScans(const std::string& conf, pcl::sgc::Points& points, std::string& error)
+{
+  std::ifstream in(conf);
+  if (!in) {
+    error = "cannot open " + conf;
+    return false;
+  }
+  const std::string dir = conf.substr(0, conf.find_last_of('/') + 1);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string kind, file;
+    double tx, ty, tz, qi, qj, qk, qr;
+    if (!(words >> kind >> file >> tx >> ty >> tz >> qi >> qj >> qk >> qr) || kind != "bmesh")
+      continue;
+    pcl::sgc::Points scan;
+    if (!pcl::sgc::loadPoints(dir + file, scan, error))
+      return false;
+    const Eigen::Matrix3d r = Eigen::Quaterniond(qr, qi, qj, qk).normalized().toRotationMatrix();
+    const Eigen::Vector3d t(tx, ty, tz);
+    for (const auto& p : scan)
+      points.push_back(r.transpose() * p + t);
+  }
+  if (points.empty()) {
+    error = "no scans listed in " + conf;
+    return false;
+  }
+  return true;
+}
+
+} // namespace
+
+int
+main(int argc, char** argv)
+{
+  if (pcl::console::find_switch(argc, argv, "-h") || argc < 2) {
+    printUsage(argv[0]);
+    return argc < 2 ? 1 : 0;
+  }
+  std::string points_file, conf_file, label, report;
+  int vertices = 30000, check = 997, seed = 1;
+  pcl::console::parse_argument(argc, argv, "-points", points_file);
+  pcl::console::parse_argument(argc, argv, "-conf", conf_file);
+  pcl::console::parse_argument(argc, argv, "-vertices", vertices);
+  pcl::console::parse_argument(argc, argv, "-check", check);
+  pcl::console::parse_argument(argc, argv, "-seed", seed);
+  pcl::console::parse_argument(argc, argv, "-label", label);
+  pcl::console::parse_argument(argc, argv, "-report", report);
+
+  pcl::sgc::Points samples;
+  std::string error;
+  const bool loaded = conf_file.empty() ? pcl::sgc::loadPoints(points_file, samples, error)
+                                        : loadRegisteredScans(conf_file, samples, error);
+  if (!loaded || vertices < 4 || check < 0) {
+    pcl::console::print_error("%s\n", loaded ? "invalid -vertices or -check" : error.c_str());
+    return 1;
+  }
+  if (label.empty())
+    label = conf_file.empty() ? points_file : conf_file;
+
+  // Run 1: timing and memory, nothing else in the loop.
+  pcl::sgc::Parameters parameters;
+  parameters.target_vertices = static_cast<std::uint32_t>(vertices);
+  parameters.seed = static_cast<std::uint64_t>(seed);
+  pcl::sgc::TriangleMesh mesh;
+  pcl::sgc::Statistics stats;
+  {
+    pcl::sgc::Engine engine;
+    engine.setParameters(parameters);
+    engine.setSamples(samples);
+    if (!engine.run(mesh, error)) {
+      pcl::console::print_error("%s\n", error.c_str());
+      return 1;
+    }
+    stats = engine.getStatistics();
+  }
+  const long peak_mb = peakRssMegabytes();
+
+  // Run 2: same seed, with the winner lookup checked against brute force.
+  pcl::sgc::Statistics checked;
+  if (check > 0) {
+    pcl::sgc::Engine engine;
+    engine.setParameters(parameters);
+    engine.setSamples(samples);
+    engine.setWinnerCheckInterval(static_cast<std::uint64_t>(check));
+    pcl::sgc::TriangleMesh unused;
+    engine.run(unused, error);
+    checked = engine.getStatistics();
+  }
+  const pcl::sgc::MeshEvaluation eval = pcl::sgc::evaluateMesh(samples, mesh);
+  const double exact = checked.winner_checks > 0 ? static_cast<double>(checked.winner_exact) /
+                                                       static_cast<double>(checked.winner_checks)
+                                                 : 0.0;
+  const double us = 1e6 / static_cast<double>(std::max<std::uint64_t>(stats.steps, 1));
+  const double rel_rms = eval.distance.rms_samples_to_mesh / eval.distance.bbox_longest_edge;
+
+  std::printf("input            %s (%zu samples)\n", label.c_str(), stats.samples);
+  std::printf("vertices/faces   %zu / %zu\n", stats.vertices, stats.faces);
+  std::printf("wall time        %.3f s (train+output), peak RSS %ld MB\n", stats.seconds_total,
+              peak_mb);
+  std::printf("steps            %llu (%llu settling), %llu splits, %llu collapses, %llu flips, "
+              "%llu kd rebuilds\n",
+              static_cast<unsigned long long>(stats.steps),
+              static_cast<unsigned long long>(stats.settle_steps),
+              static_cast<unsigned long long>(stats.splits),
+              static_cast<unsigned long long>(stats.collapses),
+              static_cast<unsigned long long>(stats.flips),
+              static_cast<unsigned long long>(stats.index_rebuilds));
+  std::printf("per step (us)    lookup %.3f, adaption %.3f, counters %.3f, flips %.3f, split %.3f, "
+              "collapse %.3f; final fit %.3f s\n",
+              stats.seconds_lookup * us, stats.seconds_adaption * us, stats.seconds_counters * us,
+              stats.seconds_flips * us, stats.seconds_split * us, stats.seconds_collapse * us,
+              stats.seconds_fit);
+  std::printf("winner exact     %.4f (%llu of %llu checked steps)\n", exact,
+              static_cast<unsigned long long>(checked.winner_exact),
+              static_cast<unsigned long long>(checked.winner_checks));
+  std::printf("%s\n", pcl::sgc::toText(eval).c_str());
+  std::printf("RMS/size         %.3g\n", rel_rms);
+
+  if (!report.empty()) {
+    std::ofstream out(report, std::ios::app);
+    char row[1024];
+    std::snprintf(row, sizeof(row),
+                  "| %s | %zu | %zu | %.2f | %ld | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.2e | "
+                  "%.1f %% | %.2f %% | %zu | %ld |\n",
+                  label.c_str(), stats.samples, stats.vertices, stats.seconds_total, peak_mb,
+                  100.0 * eval.quality.delaunay_fraction,
+                  100.0 * eval.quality.min_angle_30_fraction,
+                  100.0 * eval.quality.valence6_fraction,
+                  100.0 * eval.quality.valence_outside_5_7_fraction, rel_rms,
+                  100.0 * eval.distance.samples_within_tenth_spacing_fraction, 100.0 * exact,
+                  eval.topology.components, eval.topology.euler_characteristic);
+    out << row;
+  }
+  return 0;
+}

@@ -1,0 +1,18 @@
+# Installs headers, the library and an exported pcl_sgc:: package configuration.
+include(CMakePackageConfigHelpers)
+
+install(TARGETS pcl_sgc EXPORT pcl_sgcTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/pcl_sgc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+set(PCL_SGC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_sgc)
+install(EXPORT pcl_sgcTargets NAMESPACE pcl_sgc:: DESTINATION ${PCL_SGC_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/pcl_sgcConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/pcl_sgcConfig.cmake INSTALL_DESTINATION ${PCL_SGC_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/pcl_sgcConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/pcl_sgcConfig.cmake ${PROJECT_BINARY_DIR}/pcl_sgcConfigVersion.cmake
+  DESTINATION ${PCL_SGC_CMAKE_DIR})

@@ -1,0 +1,124 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_sgc/parameters.h>
+#include <pcl_sgc/types.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace pcl {
+namespace sgc {
+
+/** \brief What a reconstruction did and what it cost. Times are wall-clock
+ * seconds; the per-phase times are measured on one step in 32 and scaled. */
+struct Statistics {
+  std::uint64_t steps = 0;        ///< training steps (one sample each), growth and settling
+  std::uint64_t settle_steps = 0; ///< of which in the settling phase
+  std::uint64_t splits = 0;       ///< vertex splits
+  std::uint64_t collapses = 0;    ///< edge collapses
+  std::uint64_t flips = 0;        ///< Delaunay edge flips
+  std::uint64_t index_rebuilds = 0; ///< kd-tree snapshot rebuilds
+  std::size_t samples = 0;        ///< valid samples trained on
+  std::size_t vertices = 0;       ///< vertices of the output mesh
+  std::size_t faces = 0;          ///< triangles of the output mesh
+  double seconds_total = 0.0;     ///< whole run, including set-up and output
+  double seconds_lookup = 0.0;    ///< winner lookup
+  double seconds_adaption = 0.0;  ///< moving the winner and smoothing its neighbours
+  double seconds_counters = 0.0;  ///< signal counter updates
+  double seconds_flips = 0.0;     ///< local Delaunay flips
+  double seconds_split = 0.0;     ///< vertex splits
+  double seconds_collapse = 0.0;  ///< edge collapses
+  double seconds_fit = 0.0;       ///< final fit of the vertices to the samples
+  double winner_error_rms = 0.0;  ///< running RMS winner-to-sample distance at the end, input units
+  std::uint64_t winner_checks = 0; ///< steps whose winner was checked against brute force
+  std::uint64_t winner_exact = 0;  ///< of which the winner was the exact nearest vertex
+  bool cancelled = false;          ///< the progress callback stopped the run
+};
+
+/** \brief Passed to the progress callback. */
+struct Progress {
+  std::uint64_t step = 0;        ///< steps done so far
+  std::size_t vertices = 0;      ///< current number of neural vertices
+  std::size_t target_vertices = 0; ///< vertices to grow to
+  bool settling = false;         ///< growth is over, vertices are converging
+  double fraction = 0.0;         ///< estimated fraction of the whole run done, [0, 1]
+};
+
+/** \brief Return false to stop the run; the mesh is then output as it is,
+ * which is always a valid mesh. */
+using ProgressCallback = std::function<bool(const Progress&)>;
+
+class Trainer;
+struct Frame;
+
+/** \brief The Smart Growing Cells engine on plain points (no PCL types): the
+ * non-template core behind pcl::SmartGrowingCells.
+ *
+ * The network persists between runs: setSamples() with new or more samples
+ * and run() again continues training from the current mesh (the paper's
+ * incremental adaption) unless reset() is called. */
+class Engine {
+public:
+  Engine();
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine&
+  operator=(const Engine&) = delete;
+
+  void
+  setParameters(const Parameters& parameters)
+  {
+    parameters_ = parameters;
+  }
+  const Parameters&
+  getParameters() const
+  {
+    return parameters_;
+  }
+  /** \brief Calls callback every interval steps (interval >= 1). */
+  void
+  setProgressCallback(ProgressCallback callback, std::uint64_t interval = 100000);
+  /** \brief Sets the training samples; non-finite points are skipped. */
+  void
+  setSamples(const Points& samples);
+  /** \brief Forgets the network: the next run starts from scratch. */
+  void
+  reset();
+  /** \brief Trains (or continues training) and writes the mesh.
+   * \return false with a one-sentence reason in error when the parameters are
+   * invalid or there are fewer than 4 distinct valid samples; out is then empty. */
+  bool
+  run(TriangleMesh& out, std::string& error);
+  /** \brief Statistics of the last run. */
+  const Statistics&
+  getStatistics() const
+  {
+    return statistics_;
+  }
+  /** \brief Check the winner lookup against brute force on one step in
+   * `every` (0 = never). Costs O(vertices) per checked step. */
+  void
+  setWinnerCheckInterval(std::uint64_t every)
+  {
+    winner_check_interval_ = every;
+  }
+
+private:
+  Parameters parameters_;
+  Points samples_;
+  std::unique_ptr<Trainer> trainer_;
+  std::unique_ptr<Frame> frame_;
+  ProgressCallback callback_;
+  std::uint64_t callback_interval_ = 100000;
+  std::uint64_t winner_check_interval_ = 0;
+  Statistics statistics_;
+};
+
+} // namespace sgc
+} // namespace pcl

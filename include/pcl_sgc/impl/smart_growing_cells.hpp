@@ -1,0 +1,245 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_sgc/smart_growing_cells.h>
+#include <pcl/common/io.h>
+#include <pcl/console/print.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/PCLPointField.h>
+#include <pcl/type_traits.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <set>
+
+namespace pcl {
+namespace sgc {
+namespace detail {
+
+/** \brief A field of PointInT copied verbatim from the nearest sample to the output. */
+struct CopiedField {
+  std::uint32_t input_offset;  ///< byte offset in PointInT
+  std::uint32_t output_offset; ///< byte offset in the output point
+  std::uint32_t size;          ///< bytes
+};
+
+inline void
+addFloatField(pcl::PCLPointCloud2& cloud, const char* name)
+{
+  pcl::PCLPointField field;
+  field.name = name;
+  field.offset = static_cast<std::uint32_t>(cloud.point_step);
+  field.datatype = pcl::PCLPointField::FLOAT32;
+  field.count = 1;
+  cloud.fields.push_back(field);
+  cloud.point_step += 4;
+}
+
+} // namespace detail
+} // namespace sgc
+
+template <typename PointInT>
+bool
+SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_indices)
+{
+  mesh_ = sgc::TriangleMesh();
+  samples.clear();
+  sample_indices.clear();
+  if (!input_ || !indices_) {
+    PCL_ERROR("[pcl::%s::performReconstruction] No input cloud.\n", getClassName().c_str());
+    return false;
+  }
+  samples.reserve(indices_->size());
+  sample_indices.reserve(indices_->size());
+  const auto n = static_cast<pcl::index_t>(input_->size());
+  for (const pcl::index_t i : *indices_) {
+    if (i < 0 || i >= n)
+      continue;
+    const PointInT& p = (*input_)[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      continue;
+    samples.emplace_back(p.x, p.y, p.z);
+    sample_indices.push_back(i);
+  }
+  engine_.setParameters(parameters_);
+  engine_.setSamples(samples);
+  std::string error;
+  if (!engine_.run(mesh_, error)) {
+    PCL_ERROR("[pcl::%s::performReconstruction] %s.\n", getClassName().c_str(), error.c_str());
+    mesh_ = sgc::TriangleMesh();
+    return false;
+  }
+  if (mesh_.triangles.empty()) {
+    PCL_ERROR("[pcl::%s::performReconstruction] The reconstruction produced no triangle.\n",
+              getClassName().c_str());
+    return false;
+  }
+  return true;
+}
+
+template <typename PointInT>
+std::vector<std::size_t>
+SmartGrowingCells<PointInT>::nearestSamples(const sgc::Points& samples) const
+{
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->reserve(samples.size());
+  for (const auto& p : samples)
+    cloud->push_back(pcl::PointXYZ(
+        static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree(false);
+  tree.setInputCloud(cloud);
+  std::vector<std::size_t> nearest(mesh_.vertices.size(), 0);
+  pcl::Indices k_index(1);
+  std::vector<float> k_distance(1);
+  for (std::size_t v = 0; v < mesh_.vertices.size(); ++v) {
+    const Eigen::Vector3d& q = mesh_.vertices[v];
+    const pcl::PointXYZ query(
+        static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()));
+    if (tree.nearestKSearch(query, 1, k_index, k_distance) == 1)
+      nearest[v] = static_cast<std::size_t>(k_index[0]);
+  }
+  return nearest;
+}
+
+template <typename PointInT>
+void
+SmartGrowingCells<PointInT>::performReconstruction(pcl::PolygonMesh& output)
+{
+  // The base class copied the input into output.cloud: replace it.
+  pcl::PCLPointCloud2 cloud;
+  if (input_)
+    cloud.header = input_->header;
+  cloud.height = 1;
+  cloud.width = 0;
+  cloud.is_bigendian = false;
+  cloud.is_dense = true;
+  cloud.point_step = 0;
+  for (const char* name : {"x", "y", "z", "normal_x", "normal_y", "normal_z"})
+    sgc::detail::addFloatField(cloud, name);
+
+  // Fields taken verbatim from the nearest input sample.
+  std::vector<sgc::detail::CopiedField> copied;
+  for (const pcl::PCLPointField& field : pcl::getFields<PointInT>()) {
+    if (field.name != "rgb" && field.name != "rgba" && field.name != "intensity")
+      continue;
+    const auto size =
+        static_cast<std::uint32_t>(pcl::getFieldSize(field.datatype) * std::max(field.count, 1u));
+    pcl::PCLPointField out = field;
+    out.offset = cloud.point_step;
+    cloud.fields.push_back(out);
+    copied.push_back({field.offset, out.offset, size});
+    cloud.point_step += size;
+  }
+  // Keep the points 4-byte aligned like PCL's own clouds.
+  cloud.point_step = (cloud.point_step + 3u) & ~3u;
+
+  output.polygons.clear();
+  output.cloud = cloud;
+  try {
+    sgc::Points samples;
+    pcl::Indices sample_indices;
+    if (!grow(samples, sample_indices))
+      return;
+
+    std::vector<std::size_t> nearest;
+    if (!copied.empty())
+      nearest = nearestSamples(samples);
+
+    const std::size_t nv = mesh_.vertices.size();
+    const bool have_normals = mesh_.normals.size() == nv;
+    cloud.width = static_cast<std::uint32_t>(nv);
+    cloud.row_step = cloud.point_step * cloud.width;
+    cloud.data.assign(static_cast<std::size_t>(cloud.row_step), 0);
+    for (std::size_t v = 0; v < nv; ++v) {
+      std::uint8_t* out = cloud.data.data() + v * cloud.point_step;
+      const Eigen::Vector3d& p = mesh_.vertices[v];
+      const Eigen::Vector3d n = have_normals ? mesh_.normals[v] : Eigen::Vector3d::Zero();
+      const std::array<float, 6> values{static_cast<float>(p.x()),
+                                        static_cast<float>(p.y()),
+                                        static_cast<float>(p.z()),
+                                        static_cast<float>(n.x()),
+                                        static_cast<float>(n.y()),
+                                        static_cast<float>(n.z())};
+      std::memcpy(out, values.data(), sizeof(values));
+      if (!copied.empty()) {
+        const auto* in =
+            reinterpret_cast<const std::uint8_t*>(&(*input_)[sample_indices[nearest[v]]]);
+        for (const auto& f : copied)
+          std::memcpy(out + f.output_offset, in + f.input_offset, f.size);
+      }
+    }
+
+    output.polygons.resize(mesh_.triangles.size());
+    for (std::size_t f = 0; f < mesh_.triangles.size(); ++f) {
+      const sgc::Triangle& t = mesh_.triangles[f];
+      output.polygons[f].vertices.assign(t.begin(), t.end());
+    }
+    output.cloud = std::move(cloud);
+  }
+  catch (const std::exception& e) {
+    PCL_ERROR("[pcl::%s::performReconstruction] %s\n", getClassName().c_str(), e.what());
+    mesh_ = sgc::TriangleMesh();
+    output.polygons.clear();
+    output.cloud.data.clear();
+    output.cloud.width = 0;
+    output.cloud.row_step = 0;
+  }
+  catch (...) {
+    PCL_ERROR("[pcl::%s::performReconstruction] Unknown error.\n", getClassName().c_str());
+    mesh_ = sgc::TriangleMesh();
+    output.polygons.clear();
+    output.cloud.data.clear();
+    output.cloud.width = 0;
+    output.cloud.row_step = 0;
+  }
+}
+
+template <typename PointInT>
+void
+SmartGrowingCells<PointInT>::performReconstruction(std::vector<pcl::Vertices>& polygons)
+{
+  polygons.clear();
+  try {
+    sgc::Points samples;
+    pcl::Indices sample_indices;
+    if (!grow(samples, sample_indices))
+      return;
+    const std::vector<std::size_t> nearest = nearestSamples(samples);
+    std::set<std::array<pcl::index_t, 3>> seen;
+    polygons.reserve(mesh_.triangles.size());
+    for (const sgc::Triangle& t : mesh_.triangles) {
+      const std::array<pcl::index_t, 3> snapped{sample_indices[nearest[t[0]]],
+                                                sample_indices[nearest[t[1]]],
+                                                sample_indices[nearest[t[2]]]};
+      if (snapped[0] == snapped[1] || snapped[1] == snapped[2] || snapped[0] == snapped[2])
+        continue;
+      std::array<pcl::index_t, 3> key = snapped;
+      std::sort(key.begin(), key.end());
+      if (!seen.insert(key).second)
+        continue;
+      pcl::Vertices face;
+      face.vertices.assign(snapped.begin(), snapped.end());
+      polygons.push_back(std::move(face));
+    }
+  }
+  catch (const std::exception& e) {
+    PCL_ERROR("[pcl::%s::performReconstruction] %s\n", getClassName().c_str(), e.what());
+    mesh_ = sgc::TriangleMesh();
+    polygons.clear();
+  }
+  catch (...) {
+    PCL_ERROR("[pcl::%s::performReconstruction] Unknown error.\n", getClassName().c_str());
+    mesh_ = sgc::TriangleMesh();
+    polygons.clear();
+  }
+}
+
+} // namespace pcl
+
+#define PCL_INSTANTIATE_SmartGrowingCells(T) template class pcl::SmartGrowingCells<T>;

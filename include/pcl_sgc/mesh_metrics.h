@@ -1,0 +1,152 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_sgc/types.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+/** \file mesh_metrics.h
+ * Evaluation of a reconstructed triangle mesh: topology (components, boundary
+ * loops, manifoldness, orientation, genus), triangle quality (Delaunay
+ * criterion, angles, valences) and geometric fidelity to the input samples
+ * (exact point-to-triangle distances in both directions).
+ *
+ * Conventions shared by all functions:
+ *  - A face whose index is out of range (>= vertices.size()) is ignored and
+ *    reported once with PCL_WARN.
+ *  - An "edge" is an unordered pair of distinct vertex indices used by a face;
+ *    a face with a repeated index contributes only its non-loop edges.
+ *  - An edge with exactly one face is a boundary edge, with exactly two faces an
+ *    interior edge, with more than two faces a non-manifold edge.
+ *  - Undefined values (e.g. a mean over an empty set) are quiet NaN; toJson()
+ *    writes them as null. */
+
+namespace pcl {
+namespace sgc {
+
+/** \brief Topology of one connected component (faces connected through shared vertices). */
+struct ComponentTopology {
+  std::size_t faces = 0;          ///< number of faces in the component
+  std::size_t vertices = 0;       ///< number of distinct vertices referenced by those faces
+  std::size_t boundary_loops = 0; ///< independent cycles of the component's boundary-edge graph
+  long euler = 0;                 ///< Euler characteristic V - E + F of the component
+  /** \brief (2 - euler - boundary_loops) / 2; the genus when the component is an
+   * orientable manifold, otherwise only indicative. */
+  long genus = 0;
+};
+
+/** \brief Whole-mesh topology summary. */
+struct TopologyReport {
+  /** \brief Connected components, two faces being connected when they share a vertex. */
+  std::size_t components = 0;
+  /** \brief Independent cycles of the boundary-edge graph (E_b - V_b + C_b): the number of
+   * boundary loops for a manifold boundary; two loops touching at a vertex count as two. */
+  std::size_t boundary_loops = 0;
+  std::size_t non_manifold_edges = 0; ///< edges shared by more than two faces
+  /** \brief Vertices whose incident faces form more than one fan, a fan being a group of
+   * incident faces connected through edges that contain the vertex. */
+  std::size_t non_manifold_vertices = 0;
+  std::size_t unreferenced_vertices = 0; ///< vertices used by no (valid) face
+  /** \brief V - E + F over the whole mesh, V counting referenced vertices only. */
+  long euler_characteristic = 0;
+  /** \brief One entry per component, sorted by decreasing face count. */
+  std::vector<ComponentTopology> per_component;
+  /** \brief True when every interior edge is traversed in opposite directions by its two
+   * faces (boundary and non-manifold edges are not considered). */
+  bool oriented = true;
+};
+
+/** \brief Triangle-quality summary. */
+struct QualityReport {
+  /** \brief Fraction of faces (0..1) whose interior edges all have opposite angles summing
+   * to at most 180 degrees (+1e-9 rad); boundary and non-manifold edges count as satisfied,
+   * degenerate faces as not satisfied. */
+  double delaunay_fraction = 0.0;
+  /** \brief Fraction of faces (0..1) whose three angles are all >= 30 degrees (-1e-9 rad). */
+  double min_angle_30_fraction = 0.0;
+  /** \brief valence_histogram[k] = number of referenced vertices (boundary ones included)
+   * with k distinct edge neighbours. */
+  std::vector<std::size_t> valence_histogram;
+  /** \brief Fraction (0..1) of interior vertices (on no boundary edge) with valence 6. */
+  double valence6_fraction = 0.0;
+  /** \brief Fraction (0..1) of interior vertices (on no boundary edge) with valence < 5 or > 7. */
+  double valence_outside_5_7_fraction = 0.0;
+  double mean_edge_length = 0.0; ///< mean length of the distinct edges, input units
+  /** \brief Faces with a repeated index or (numerically) collinear corners:
+   * |cross| <= 1e-12 * longest_edge^2. */
+  std::size_t degenerate_faces = 0;
+  /** \brief Faces using the same three vertices as an earlier face (any order or orientation). */
+  std::size_t duplicate_faces = 0;
+};
+
+/** \brief Geometric fidelity between the input samples and the mesh. */
+struct DistanceReport {
+  /** \brief Root mean square of the exact distance from each sample to the closest point of
+   * the mesh surface, input units. */
+  double rms_samples_to_mesh = 0.0;
+  double max_samples_to_mesh = 0.0; ///< largest sample-to-surface distance, input units
+  /** \brief Root mean square of the distance from each mesh vertex to its nearest sample,
+   * input units. */
+  double rms_mesh_to_samples = 0.0;
+  double max_mesh_to_samples = 0.0; ///< largest vertex-to-nearest-sample distance, input units
+  double bbox_longest_edge = 0.0;   ///< longest edge of the samples' axis-aligned bounding box
+  /** \brief Mean distance from each sample to its nearest other sample, input units. */
+  double mean_sample_spacing = 0.0;
+  /** \brief Fraction (0..1) of samples whose distance to the mesh is <= 0.1 * mean_sample_spacing.
+   */
+  double samples_within_tenth_spacing_fraction = 0.0;
+};
+
+/** \brief Everything evaluateMesh() measures. */
+struct MeshEvaluation {
+  TopologyReport topology; ///< combinatorial topology
+  QualityReport quality;   ///< triangle and valence quality
+  DistanceReport distance; ///< two-sided distances to the samples
+};
+
+/** \brief Closest point of the (solid) triangle abc to p. A degenerate triangle is handled
+ * as the union of its three edges. */
+Eigen::Vector3d
+closestPointOnTriangle(const Eigen::Vector3d& p,
+                       const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b,
+                       const Eigen::Vector3d& c);
+
+/** \brief Exact distance from each query point to the surface of mesh (an AABB tree over the
+ * triangles is built once). All distances are NaN when the mesh has no valid face. */
+std::vector<double>
+distancesToMesh(const Points& queries, const TriangleMesh& mesh);
+
+/** \brief Components, boundary loops, manifoldness, orientation and Euler characteristic. */
+TopologyReport
+computeTopology(const TriangleMesh& mesh);
+
+/** \brief Delaunay and angle criteria, valences, edge length, degenerate and duplicate faces. */
+QualityReport
+computeQuality(const TriangleMesh& mesh);
+
+/** \brief Two-sided distances between samples and mesh, and sample-spacing statistics. */
+DistanceReport
+computeDistances(const Points& samples, const TriangleMesh& mesh);
+
+/** \brief computeTopology(), computeQuality() and computeDistances() together. */
+MeshEvaluation
+evaluateMesh(const Points& samples, const TriangleMesh& mesh);
+
+/** \brief The evaluation as one JSON object (non-finite numbers written as null). */
+std::string
+toJson(const MeshEvaluation& evaluation);
+
+/** \brief The evaluation as a compact human-readable block (several lines). */
+std::string
+toText(const MeshEvaluation& evaluation);
+
+} // namespace sgc
+} // namespace pcl

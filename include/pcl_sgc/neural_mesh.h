@@ -1,0 +1,355 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_sgc/assert.h>
+#include <pcl_sgc/types.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pcl {
+namespace sgc {
+
+/** \brief A strongly typed index: vertex, half-edge, edge and face ids cannot
+ * be mixed up. The default-constructed id is invalid. */
+template <class Tag>
+struct Id {
+  static constexpr std::uint32_t kInvalid = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t idx = kInvalid;
+
+  constexpr Id() = default;
+  constexpr explicit Id(std::uint32_t i) : idx(i) {}
+  constexpr bool
+  valid() const
+  {
+    return idx != kInvalid;
+  }
+  constexpr bool
+  operator==(Id o) const
+  {
+    return idx == o.idx;
+  }
+  constexpr bool
+  operator!=(Id o) const
+  {
+    return idx != o.idx;
+  }
+};
+
+struct VertexTag;
+struct HalfedgeTag;
+struct EdgeTag;
+struct FaceTag;
+using VertexId = Id<VertexTag>;
+using HalfedgeId = Id<HalfedgeTag>;
+using EdgeId = Id<EdgeTag>;
+using FaceId = Id<FaceTag>;
+
+/** \brief The dynamic triangle mesh of the Smart Growing Cells network: its
+ * vertices are the neural vertices, its edges the links between them.
+ *
+ * A half-edge structure (each edge is a pair of opposite half-edges 2e and
+ * 2e+1; boundary half-edges have no face and are linked into boundary loops).
+ * Every operator that changes connectivity comes with a predicate
+ * (isCollapseOk()/collapse(), isFlipOk()/flip(), addTriangle() refusing by
+ * returning an invalid id) and keeps the mesh edge- and vertex-manifold and
+ * consistently oriented. Deleted elements are only marked, and their slots
+ * are recycled; ids of live elements never change until the mesh is exported.
+ * validate() checks every invariant. */
+class NeuralMesh {
+public:
+  using Position = Eigen::Vector3f;
+
+  /// \name Size and liveness
+  ///@{
+  void
+  clear();
+  std::size_t
+  vertexCapacity() const
+  {
+    return v_halfedge_.size();
+  }
+  std::size_t
+  halfedgeCapacity() const
+  {
+    return he_to_.size();
+  }
+  std::size_t
+  faceCapacity() const
+  {
+    return f_halfedge_.size();
+  }
+  std::size_t
+  numVertices() const
+  {
+    return num_vertices_;
+  }
+  std::size_t
+  numEdges() const
+  {
+    return num_edges_;
+  }
+  std::size_t
+  numFaces() const
+  {
+    return num_faces_;
+  }
+  bool
+  isDeleted(VertexId v) const
+  {
+    return v_deleted_[v.idx] != 0;
+  }
+  bool
+  isDeleted(EdgeId e) const
+  {
+    return e_deleted_[e.idx] != 0;
+  }
+  bool
+  isDeleted(FaceId f) const
+  {
+    return f_deleted_[f.idx] != 0;
+  }
+  ///@}
+
+  /// \name Connectivity queries
+  ///@{
+  HalfedgeId
+  halfedge(VertexId v) const
+  {
+    return v_halfedge_[v.idx];
+  }
+  HalfedgeId
+  halfedge(FaceId f) const
+  {
+    return f_halfedge_[f.idx];
+  }
+  static HalfedgeId
+  halfedge(EdgeId e, int i)
+  {
+    return HalfedgeId(2 * e.idx + static_cast<std::uint32_t>(i));
+  }
+  static HalfedgeId
+  opposite(HalfedgeId h)
+  {
+    return HalfedgeId(h.idx ^ 1u);
+  }
+  static EdgeId
+  edge(HalfedgeId h)
+  {
+    return EdgeId(h.idx >> 1);
+  }
+  VertexId
+  toVertex(HalfedgeId h) const
+  {
+    return he_to_[h.idx];
+  }
+  VertexId
+  fromVertex(HalfedgeId h) const
+  {
+    return he_to_[opposite(h).idx];
+  }
+  HalfedgeId
+  next(HalfedgeId h) const
+  {
+    return he_next_[h.idx];
+  }
+  HalfedgeId
+  prev(HalfedgeId h) const
+  {
+    return he_prev_[h.idx];
+  }
+  FaceId
+  face(HalfedgeId h) const
+  {
+    return he_face_[h.idx];
+  }
+  bool
+  isBoundary(HalfedgeId h) const
+  {
+    return !he_face_[h.idx].valid();
+  }
+  bool
+  isBoundary(EdgeId e) const
+  {
+    return isBoundary(halfedge(e, 0)) || isBoundary(halfedge(e, 1));
+  }
+  /** \brief True for a vertex on a boundary (and for an isolated vertex). */
+  bool
+  isBoundary(VertexId v) const
+  {
+    const HalfedgeId h = v_halfedge_[v.idx];
+    return !h.valid() || isBoundary(h);
+  }
+  bool
+  isIsolated(VertexId v) const
+  {
+    return !v_halfedge_[v.idx].valid();
+  }
+  /** \brief Next outgoing half-edge around the origin of \a h. */
+  HalfedgeId
+  nextOutgoing(HalfedgeId h) const
+  {
+    return he_next_[opposite(h).idx];
+  }
+  /** \brief Calls f(h) for every outgoing half-edge h of v. */
+  template <class F>
+  void
+  forEachOutgoing(VertexId v, F&& f) const
+  {
+    const HalfedgeId start = v_halfedge_[v.idx];
+    if (!start.valid())
+      return;
+    HalfedgeId h = start;
+    do {
+      f(h);
+      h = nextOutgoing(h);
+    } while (h != start);
+  }
+  /** \brief Number of edges at v. */
+  unsigned
+  valence(VertexId v) const;
+  /** \brief The half-edge from a to b, or an invalid id. */
+  HalfedgeId
+  findHalfedge(VertexId a, VertexId b) const;
+  /** \brief The three vertices of face f in orientation order. */
+  std::array<VertexId, 3>
+  faceVertices(FaceId f) const;
+  ///@}
+
+  /// \name Geometry
+  ///@{
+  Position&
+  position(VertexId v)
+  {
+    return v_position_[v.idx];
+  }
+  const Position&
+  position(VertexId v) const
+  {
+    return v_position_[v.idx];
+  }
+  /** \brief Unnormalised face normal (twice the area, times the unit normal). */
+  Eigen::Vector3f
+  faceNormal(FaceId f) const;
+  float
+  edgeLengthSquared(HalfedgeId h) const
+  {
+    return (position(toVertex(h)) - position(fromVertex(h))).squaredNorm();
+  }
+  ///@}
+
+  /// \name Construction and topological operators
+  ///@{
+  /** \brief Adds an isolated vertex at p. */
+  VertexId
+  addVertex(const Position& p);
+  /** \brief Adds triangle (a, b, c), oriented a→b→c. Refuses (returns an
+   * invalid id, mesh unchanged) when the result would not be manifold: an
+   * interior vertex, an edge already carrying a face on that side, or a
+   * second fan at a vertex (a face meeting the mesh only at a corner).
+   * With allow_new_fan, a second fan is accepted, as needed while a mesh is
+   * built from a triangle list in arbitrary order; validate() reports such a
+   * vertex until later faces join its fans. */
+  FaceId
+  addTriangle(VertexId a, VertexId b, VertexId c, bool allow_new_fan = false);
+  /** \brief Splits edge e at p: one new vertex, three new edges and two new
+   * faces (one edge and one face on a boundary edge). \return the new vertex. */
+  VertexId
+  splitEdge(EdgeId e, const Position& p);
+  /** \brief True when collapsing h (removing fromVertex(h), merging it into
+   * toVertex(h)) keeps the mesh manifold: the link condition, no boundary
+   * vertices joined through the interior, no ear faces, no tetrahedron. */
+  bool
+  isCollapseOk(HalfedgeId h) const;
+  /** \brief Collapses h: fromVertex(h) is removed with its edge to
+   * toVertex(h), the (up to) two faces at that edge, and one more edge per
+   * face. Requires isCollapseOk(h). */
+  void
+  collapse(HalfedgeId h);
+  /** \brief True when the interior edge e can be flipped to connect the two
+   * opposite vertices without creating a duplicate edge or a valence below 3. */
+  bool
+  isFlipOk(EdgeId e) const;
+  /** \brief Flips edge e. Requires isFlipOk(e). */
+  void
+  flip(EdgeId e);
+  /** \brief Deletes face f; edges left without faces and vertices left
+   * without edges are deleted with it. */
+  void
+  deleteFace(FaceId f);
+  /** \brief Deletes vertex v with all its faces. */
+  void
+  deleteVertex(VertexId v);
+  ///@}
+
+  /// \name Checks and export
+  ///@{
+  /** \brief Checks every invariant of the structure. \return an empty string
+   * when valid, else a description of the first violation found. */
+  std::string
+  validate() const;
+  /** \brief Index of every live vertex in a compacted vertex array (deleted
+   * and isolated vertices map to Id::kInvalid), in increasing id order. */
+  std::vector<std::uint32_t>
+  compactVertexIndex() const;
+  ///@}
+
+private:
+  HalfedgeId
+  newEdge(VertexId from, VertexId to);
+  FaceId
+  newFace();
+  void
+  link(HalfedgeId a, HalfedgeId b)
+  {
+    he_next_[a.idx] = b;
+    he_prev_[b.idx] = a;
+  }
+  void
+  adjustOutgoingHalfedge(VertexId v);
+  void
+  removeEdge(EdgeId e);
+  void
+  removeFace(FaceId f);
+  void
+  removeVertex(VertexId v);
+  void
+  takeOverHalfedge(HalfedgeId keep, HalfedgeId gone);
+  bool
+  relinkFans(const std::array<HalfedgeId, 3>& h,
+             std::vector<std::pair<HalfedgeId, HalfedgeId>>& links) const;
+  std::string
+  validateHalfedge(HalfedgeId h) const;
+  std::string
+  validateVertex(VertexId v) const;
+  std::string
+  validateFace(FaceId f) const;
+
+  std::vector<HalfedgeId> v_halfedge_;
+  std::vector<Position> v_position_;
+  std::vector<std::uint8_t> v_deleted_;
+  std::vector<VertexId> he_to_;
+  std::vector<HalfedgeId> he_next_;
+  std::vector<HalfedgeId> he_prev_;
+  std::vector<FaceId> he_face_;
+  std::vector<std::uint8_t> e_deleted_;
+  std::vector<HalfedgeId> f_halfedge_;
+  std::vector<std::uint8_t> f_deleted_;
+  std::vector<VertexId> free_vertices_;
+  std::vector<EdgeId> free_edges_;
+  std::vector<FaceId> free_faces_;
+  std::size_t num_vertices_ = 0;
+  std::size_t num_edges_ = 0;
+  std::size_t num_faces_ = 0;
+};
+
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,96 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace pcl {
+namespace sgc {
+
+/** \brief Every knob of the Smart Growing Cells engine, with working defaults.
+ *
+ * All lengths are relative to the size of the input (the longest edge of its
+ * bounding box), so the defaults work for a 1 mm part and a 1 km terrain
+ * alike. The defaults of the learning rates and counters are the paper's (§3).
+ * Call validate() before use; the engine refuses invalid parameters. */
+struct Parameters {
+  /** \brief Number of neural vertices to grow to; 0 = derived from the input
+   * size: min(0.8 n, max(30000, 0.1 n)) for n valid samples.
+   * Range: 0 or >= 4. Trade-off: more vertices = finer mesh, longer run
+   * (the training costs about k_ins steps per vertex). */
+  std::uint32_t target_vertices = 0;
+
+  /** \brief Stop growing once the running RMS distance of winners to their
+   * samples, relative to the input size, falls below this. 0 = off.
+   * Range [0, 1). */
+  double target_error = 0.0;
+
+  /** \brief ε_bm: fraction of the way the winner moves towards the sample.
+   * Range (0, 1], default 0.1 (paper). Larger = faster, noisier fit. */
+  double epsilon_winner = 0.1;
+
+  /** \brief ε_nb: strength of the Laplacian smoothing applied to the winner's
+   * neighbours. Range [0, 1], default 0.08 (paper). Larger = smoother, more
+   * regular triangles, more shrinkage in curved regions. */
+  double epsilon_neighbour = 0.08;
+
+  /** \brief k_ins: training steps per vertex split. Range >= 1, default 100
+   * (paper). Larger = better converged, proportionally slower. */
+  std::uint32_t steps_per_split = 100;
+
+  /** \brief k_del: vertex splits per edge-collapse pass. Range >= 1, default
+   * 5 (paper). */
+  std::uint32_t splits_per_collapse = 5;
+
+  /** \brief r_min: a vertex whose signal counter falls below r_min times the
+   * mean counter is removed by an edge collapse. Range [0, 1), default 0.3
+   * (paper). Larger = more aggressive removal of vertices in empty regions. */
+  double min_resource = 0.3;
+
+  /** \brief Memory of the signal counters, in mean wins per vertex: the
+   * counters decay with a time constant of counter_memory × (vertex count)
+   * steps. Range >= 1, default 20. Larger = steadier counters, slower
+   * reaction when the mesh must move. */
+  double counter_memory = 20.0;
+
+  /** \brief Settling phase length, in training steps per vertex, run after
+   * growth with decaying learning rates and no splits or collapses.
+   * Range >= 0, default 20. Larger = vertices closer to the samples. */
+  double settle_steps_per_vertex = 20.0;
+
+  /** \brief Strength of the tangential smoothing of the winner's neighbours
+   * at the start of the settling phase (it decays like the learning rate).
+   * Range [0, 1], default 0.2. Larger = more regular triangles and valences,
+   * slightly less faithful to fine detail. */
+  double settle_smoothing = 0.2;
+
+  /** \brief Factor by which both learning rates decay over the settling
+   * phase. Range (0, 1], default 0.3. */
+  double settle_decay = 0.3;
+
+  /** \brief Sweeps of the final fit, which moves every vertex along its
+   * normal to minimise the squared distances from the samples to the mesh.
+   * Range [0, 100], default 6; 0 = off. Each sweep costs about one pass over
+   * the samples. */
+  std::uint32_t fit_iterations = 6;
+
+  /** \brief Steps between two checks of the local Delaunay condition at the
+   * winner's edges (edge flips keep triangles well shaped). 0 = no flips.
+   * Range >= 0, default 1 (every step). */
+  std::uint32_t flip_interval = 1;
+
+  /** \brief Seed of the random sample order. The same seed and input give
+   * the same mesh on every platform. */
+  std::uint64_t seed = 1;
+
+  /** \brief Checks every field. \return an empty string when valid, else one
+   * sentence naming the first offending parameter and its valid range. */
+  std::string
+  validate() const;
+};
+
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,68 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_sgc/types.h>
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/PolygonMesh.h>
+
+#include <string>
+
+/** \file point_io.h
+ * Loading point clouds and meshes, saving meshes atomically. Every function reports failure
+ * by returning false and setting a one-line, human-readable error (starting with the path);
+ * it never throws and never prints. File formats are chosen by the extension, compared
+ * case-insensitively. */
+
+namespace pcl {
+namespace sgc {
+
+/** \brief Load a point cloud.
+ *  - .pcd: ascii, binary or binary_compressed;
+ *  - .ply: the vertex element only (faces of a mesh PLY are ignored);
+ *  - .xyz / .txt: the first three whitespace- or comma-separated numbers of each line, blank
+ *    lines and lines starting with '#' skipped; a line with fewer than three numbers is an
+ *    error naming its (1-based) line number. Loaded as FLOAT32 fields x, y, z.
+ * Fails on a missing or empty file, an unknown extension, a reader failure, a header
+ * promising more data than the file holds, or zero points.
+ * \param[in] path file to read
+ * \param[out] cloud the loaded cloud (unspecified on failure)
+ * \param[out] error the reason on failure
+ * \return true on success */
+bool
+loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error);
+
+/** \brief Load the x, y, z coordinates of a point cloud as doubles (see loadPointCloud()),
+ * skipping points with a NaN or infinite coordinate. Fails also when the cloud has no x, y
+ * or z field or no finite point. Text files are parsed directly in double precision. */
+bool
+loadPoints(const std::string& path, Points& points, std::string& error);
+
+/** \brief Load a polygon mesh from .ply (PCL's PLY reader), .vtk, .obj or .stl.
+ * Fails on a missing or empty file, an unknown extension, a reader failure or no vertex. */
+bool
+loadPolygonMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error);
+
+/** \brief Convert a polygon mesh to a TriangleMesh: x, y, z (and normal_x/y/z when all three
+ * are present) from the cloud, polygons with more than three vertices fan-triangulated
+ * around their first vertex, polygons with fewer than three vertices skipped.
+ * Fails when x, y or z is missing or a polygon index is out of range. */
+bool
+toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::string& error);
+
+/** \brief Save a polygon mesh as .ply (binary), .vtk, .obj or .stl. The mesh is written to a
+ * temporary file in the destination directory and renamed into place, so a failure leaves
+ * neither a partial file nor a changed destination. Fails on an unknown extension, a missing
+ * or unwritable directory, a mesh without vertices or a writer failure. */
+bool
+savePolygonMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error);
+
+/** \brief Convert a TriangleMesh to a polygon mesh with FLOAT32 fields x, y, z, plus
+ * normal_x, normal_y, normal_z when mesh.normals has one normal per vertex. */
+pcl::PolygonMesh
+toPolygonMesh(const TriangleMesh& mesh);
+
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,383 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+/** \file smart_growing_cells.h
+ * \brief pcl::SmartGrowingCells: surface reconstruction by a growing neural
+ * mesh (Smart Growing Cells), as a pcl::MeshConstruction.
+ *
+ * The algorithm, as run by pcl::sgc::Engine (all lengths in a frame where the
+ * bounding box of the samples has a longest edge of 1):
+ *
+ * \code
+ * initialize:  a tetrahedron of 4 vertices around the samples
+ * step:        (one training step, repeated)
+ *   x      <- draw a random sample
+ *   w      <- findWinner(x)          // nearest vertex: KdTreeFLANN snapshot of the
+ *                                    // vertices, refined by a greedy walk on the
+ *                                    // mesh, seeded from this sample's last winner
+ *                                    // (per-sample memory)
+ *   adapt:    w += epsilon_winner * (x - w)
+ *             each neighbour n of w is smoothed tangentially (Laplacian step of
+ *             strength epsilon_neighbour, projected onto the tangent plane)
+ *   signal counters: counter[w] += 1, all counters decay (O(1) global decay,
+ *             time constant counter_memory x vertex count steps)
+ *   flipAround(w): flip the edges at w that violate the local Delaunay
+ *             condition (every flip_interval steps)
+ * growth:      while vertices < target_vertices (and the RMS winner error is
+ *              above target_error):
+ *   steps_per_split steps, then splitBest      (split the vertex with the highest
+ *                                               counter, on its longest edge)
+ *   every splits_per_collapse splits:           collapseWorst (collapse vertices
+ *                                               whose counter is below
+ *                                               min_resource x mean)
+ *   whenever the mesh has grown by a fixed factor: equalizeValences sweep
+ *                                               (flips towards valence 6)
+ * settle:      settle_steps_per_vertex x vertices more steps, learning rates
+ *              decaying by settle_decay, neighbours smoothed tangentially with
+ *              settle_smoothing, periodic equalizeValences, no splits or collapses
+ * fit:         fit_iterations sweeps moving each vertex along its normal to
+ *              minimise the squared sample-to-mesh distances
+ * export:      the neural mesh mapped back to input units, outward-oriented, with
+ *              area-weighted vertex normals
+ * \endcode
+ *
+ * Usage, like any PCL surface method:
+ * \code
+ * pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+ * sgc.setInputCloud(cloud);
+ * sgc.setTargetVertices(20000);
+ * pcl::PolygonMesh mesh;
+ * sgc.reconstruct(mesh);   // empty mesh on failure, with PCL_ERROR explaining why
+ * \endcode
+ *
+ * Precompiled point types: pcl::PointXYZ, PointXYZI, PointXYZRGB, PointXYZRGBA,
+ * PointNormal, PointXYZRGBNormal and PointXYZINormal. For any other point type
+ * (it needs x, y, z) define PCL_NO_PRECOMPILE before including this header, or
+ * include pcl_sgc/impl/smart_growing_cells.hpp yourself. */
+
+#include <pcl_sgc/engine.h>
+#include <pcl_sgc/parameters.h>
+#include <pcl_sgc/types.h>
+#include <pcl/surface/reconstruction.h>
+#include <pcl/point_types.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pcl {
+
+/** \brief Surface reconstruction with Smart Growing Cells: a neural triangle
+ * mesh grown from a tetrahedron by competitive learning on the input points.
+ *
+ * The result is a closed or open, oriented, manifold triangle mesh whose
+ * vertices are new points (not input points), with a number of vertices
+ * chosen by setTargetVertices(); see the file documentation for the algorithm.
+ *
+ * - reconstruct(pcl::PolygonMesh&): output.cloud is replaced by the neural
+ *   vertices with fields x, y, z, normal_x, normal_y, normal_z, plus rgb, rgba
+ *   and/or intensity when PointInT has them, taken from the nearest input
+ *   sample (same name and data type as in PointInT).
+ * - reconstruct(std::vector<pcl::Vertices>&): triangles over indices of the
+ *   INPUT cloud: each neural vertex is snapped to its nearest input point
+ *   (among those selected by setIndices()); triangles whose snapped corners
+ *   repeat an index, and repeats of an earlier triangle, are dropped, so the
+ *   result is coarser than the neural mesh and need not be manifold.
+ *
+ * Points with a non-finite coordinate are skipped whatever is_dense says.
+ * Failures (invalid parameters, fewer than 4 distinct valid points) are
+ * reported with PCL_ERROR and give an empty result; nothing throws.
+ *
+ * The network persists between calls: a second reconstruct() continues
+ * training the current mesh on the (possibly new) input, the paper's
+ * incremental adaption, in the coordinate frame of the first input. Call
+ * reset() to start from scratch.
+ *
+ * The engine keeps its own kd-tree over the neural vertices: a search method
+ * given with setSearchMethod() is accepted and ignored.
+ *
+ * \ingroup surface */
+template <typename PointInT>
+class SmartGrowingCells : public MeshConstruction<PointInT> {
+public:
+  using Ptr = shared_ptr<SmartGrowingCells<PointInT>>;
+  using ConstPtr = shared_ptr<const SmartGrowingCells<PointInT>>;
+
+  using PointCloudIn = pcl::PointCloud<PointInT>;
+  using PointCloudInPtr = typename PointCloudIn::Ptr;
+
+  using MeshConstruction<PointInT>::reconstruct;
+
+  SmartGrowingCells() { this->check_tree_ = false; }
+  ~SmartGrowingCells() override = default;
+
+  SmartGrowingCells(const SmartGrowingCells&) = delete;
+  SmartGrowingCells&
+  operator=(const SmartGrowingCells&) = delete;
+
+  /** \brief All parameters at once (checked when reconstruct() runs). */
+  void
+  setParameters(const sgc::Parameters& parameters)
+  {
+    parameters_ = parameters;
+  }
+  /** \brief All parameters. */
+  const sgc::Parameters&
+  getParameters() const
+  {
+    return parameters_;
+  }
+
+  /** \brief Vertices to grow to; 0 = derived from the input size (see sgc::Parameters). */
+  void
+  setTargetVertices(std::uint32_t n)
+  {
+    parameters_.target_vertices = n;
+  }
+  std::uint32_t
+  getTargetVertices() const
+  {
+    return parameters_.target_vertices;
+  }
+
+  /** \brief Stop growing below this relative RMS winner error; 0 = off. */
+  void
+  setTargetError(double e)
+  {
+    parameters_.target_error = e;
+  }
+  double
+  getTargetError() const
+  {
+    return parameters_.target_error;
+  }
+
+  /** \brief Learning rate of the winner, (0, 1]. */
+  void
+  setEpsilonWinner(double e)
+  {
+    parameters_.epsilon_winner = e;
+  }
+  double
+  getEpsilonWinner() const
+  {
+    return parameters_.epsilon_winner;
+  }
+
+  /** \brief Smoothing strength of the winner's neighbours, [0, 1]. */
+  void
+  setEpsilonNeighbour(double e)
+  {
+    parameters_.epsilon_neighbour = e;
+  }
+  double
+  getEpsilonNeighbour() const
+  {
+    return parameters_.epsilon_neighbour;
+  }
+
+  /** \brief Training steps per vertex split, >= 1. */
+  void
+  setStepsPerSplit(std::uint32_t n)
+  {
+    parameters_.steps_per_split = n;
+  }
+  std::uint32_t
+  getStepsPerSplit() const
+  {
+    return parameters_.steps_per_split;
+  }
+
+  /** \brief Vertex splits per edge-collapse pass, >= 1. */
+  void
+  setSplitsPerCollapse(std::uint32_t n)
+  {
+    parameters_.splits_per_collapse = n;
+  }
+  std::uint32_t
+  getSplitsPerCollapse() const
+  {
+    return parameters_.splits_per_collapse;
+  }
+
+  /** \brief Relative signal counter below which a vertex is removed, [0, 1). */
+  void
+  setMinResource(double r)
+  {
+    parameters_.min_resource = r;
+  }
+  double
+  getMinResource() const
+  {
+    return parameters_.min_resource;
+  }
+
+  /** \brief Memory of the signal counters in mean wins per vertex, >= 1. */
+  void
+  setCounterMemory(double m)
+  {
+    parameters_.counter_memory = m;
+  }
+  double
+  getCounterMemory() const
+  {
+    return parameters_.counter_memory;
+  }
+
+  /** \brief Settling steps per vertex after growth, >= 0. */
+  void
+  setSettleStepsPerVertex(double s)
+  {
+    parameters_.settle_steps_per_vertex = s;
+  }
+  double
+  getSettleStepsPerVertex() const
+  {
+    return parameters_.settle_steps_per_vertex;
+  }
+
+  /** \brief Initial tangential smoothing strength of the settling phase, [0, 1]. */
+  void
+  setSettleSmoothing(double s)
+  {
+    parameters_.settle_smoothing = s;
+  }
+  double
+  getSettleSmoothing() const
+  {
+    return parameters_.settle_smoothing;
+  }
+
+  /** \brief Decay factor of the learning rates over the settling phase, (0, 1]. */
+  void
+  setSettleDecay(double d)
+  {
+    parameters_.settle_decay = d;
+  }
+  double
+  getSettleDecay() const
+  {
+    return parameters_.settle_decay;
+  }
+
+  /** \brief Sweeps of the final fit of the vertices to the samples, [0, 100]; 0 = off. */
+  void
+  setFitIterations(std::uint32_t n)
+  {
+    parameters_.fit_iterations = n;
+  }
+  std::uint32_t
+  getFitIterations() const
+  {
+    return parameters_.fit_iterations;
+  }
+
+  /** \brief Steps between local Delaunay flip checks; 0 = no flips. */
+  void
+  setFlipInterval(std::uint32_t n)
+  {
+    parameters_.flip_interval = n;
+  }
+  std::uint32_t
+  getFlipInterval() const
+  {
+    return parameters_.flip_interval;
+  }
+
+  /** \brief Seed of the random sample order (same seed and input, same mesh). */
+  void
+  setSeed(std::uint64_t seed)
+  {
+    parameters_.seed = seed;
+  }
+  std::uint64_t
+  getSeed() const
+  {
+    return parameters_.seed;
+  }
+
+  /** \brief Calls callback every interval steps (>= 1) during reconstruct();
+   * returning false stops the run, which still outputs a valid mesh. The
+   * callback runs on the calling thread and must not throw. */
+  void
+  setProgressCallback(sgc::ProgressCallback callback, std::uint64_t interval = 100000)
+  {
+    engine_.setProgressCallback(std::move(callback), interval);
+  }
+
+  /** \brief Statistics of the last reconstruct(). */
+  const sgc::Statistics&
+  getStatistics() const
+  {
+    return engine_.getStatistics();
+  }
+
+  /** \brief The last neural mesh in double precision, input units (empty
+   * after a failure). */
+  const sgc::TriangleMesh&
+  getTriangleMesh() const
+  {
+    return mesh_;
+  }
+
+  /** \brief Forgets the network: the next reconstruct() starts from a tetrahedron. */
+  void
+  reset()
+  {
+    engine_.reset();
+    mesh_ = sgc::TriangleMesh();
+  }
+
+  /** \brief "SmartGrowingCells". */
+  std::string
+  getClassName() const override
+  {
+    return "SmartGrowingCells";
+  }
+
+protected:
+  using MeshConstruction<PointInT>::input_;
+  using MeshConstruction<PointInT>::indices_;
+
+  /** \brief Grows the mesh; output.cloud is replaced by the neural vertices. */
+  void
+  performReconstruction(pcl::PolygonMesh& output) override;
+
+  /** \brief Grows the mesh and snaps it to the input points (see the class
+   * documentation). */
+  void
+  performReconstruction(std::vector<pcl::Vertices>& polygons) override;
+
+private:
+  /** \brief Gathers the finite points of input_ selected by indices_ into
+   * samples (input units) and their input indices into sample_indices, runs
+   * the engine into mesh_. \return false (error logged) on failure. */
+  bool
+  grow(sgc::Points& samples, pcl::Indices& sample_indices);
+
+  /** \brief For each vertex of mesh_, the position in samples of its nearest sample. */
+  std::vector<std::size_t>
+  nearestSamples(const sgc::Points& samples) const;
+
+  sgc::Parameters parameters_;
+  sgc::Engine engine_;
+  sgc::TriangleMesh mesh_;
+};
+
+} // namespace pcl
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_sgc/impl/smart_growing_cells.hpp>
+#else
+extern template class pcl::SmartGrowingCells<pcl::PointXYZ>;
+extern template class pcl::SmartGrowingCells<pcl::PointXYZI>;
+extern template class pcl::SmartGrowingCells<pcl::PointXYZRGB>;
+extern template class pcl::SmartGrowingCells<pcl::PointXYZRGBA>;
+extern template class pcl::SmartGrowingCells<pcl::PointNormal>;
+extern template class pcl::SmartGrowingCells<pcl::PointXYZRGBNormal>;
+extern template class pcl::SmartGrowingCells<pcl::PointXYZINormal>;
+#endif

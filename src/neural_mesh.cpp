@@ -1,0 +1,690 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_sgc/neural_mesh.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+namespace pcl {
+namespace sgc {
+
+void
+NeuralMesh::clear()
+{
+  *this = NeuralMesh();
+}
+
+unsigned
+NeuralMesh::valence(VertexId v) const
+{
+  unsigned n = 0;
+  forEachOutgoing(v, [&n](HalfedgeId) { ++n; });
+  return n;
+}
+
+HalfedgeId
+NeuralMesh::findHalfedge(VertexId a, VertexId b) const
+{
+  HalfedgeId found;
+  const HalfedgeId start = v_halfedge_[a.idx];
+  if (!start.valid())
+    return found;
+  HalfedgeId h = start;
+  do {
+    if (toVertex(h) == b)
+      return h;
+    h = nextOutgoing(h);
+  } while (h != start);
+  return found;
+}
+
+std::array<VertexId, 3>
+NeuralMesh::faceVertices(FaceId f) const
+{
+  const HalfedgeId h = f_halfedge_[f.idx];
+  const HalfedgeId n = next(h);
+  return {fromVertex(h), toVertex(h), toVertex(n)};
+}
+
+Eigen::Vector3f
+NeuralMesh::faceNormal(FaceId f) const
+{
+  const auto v = faceVertices(f);
+  const Position& a = position(v[0]);
+  return (position(v[1]) - a).cross(position(v[2]) - a);
+}
+
+VertexId
+NeuralMesh::addVertex(const Position& p)
+{
+  VertexId v;
+  if (!free_vertices_.empty()) {
+    v = free_vertices_.back();
+    free_vertices_.pop_back();
+    v_halfedge_[v.idx] = HalfedgeId();
+    v_position_[v.idx] = p;
+    v_deleted_[v.idx] = 0;
+  }
+  else {
+    v = VertexId(static_cast<std::uint32_t>(v_halfedge_.size()));
+    v_halfedge_.emplace_back();
+    v_position_.push_back(p);
+    v_deleted_.push_back(0);
+  }
+  ++num_vertices_;
+  return v;
+}
+
+HalfedgeId
+NeuralMesh::newEdge(VertexId from, VertexId to)
+{
+  EdgeId e;
+  if (!free_edges_.empty()) {
+    e = free_edges_.back();
+    free_edges_.pop_back();
+    e_deleted_[e.idx] = 0;
+  }
+  else {
+    e = EdgeId(static_cast<std::uint32_t>(e_deleted_.size()));
+    e_deleted_.push_back(0);
+    he_to_.resize(he_to_.size() + 2);
+    he_next_.resize(he_next_.size() + 2);
+    he_prev_.resize(he_prev_.size() + 2);
+    he_face_.resize(he_face_.size() + 2);
+  }
+  const HalfedgeId h = halfedge(e, 0);
+  const HalfedgeId o = halfedge(e, 1);
+  he_to_[h.idx] = to;
+  he_to_[o.idx] = from;
+  he_face_[h.idx] = FaceId();
+  he_face_[o.idx] = FaceId();
+  he_next_[h.idx] = he_prev_[h.idx] = HalfedgeId();
+  he_next_[o.idx] = he_prev_[o.idx] = HalfedgeId();
+  ++num_edges_;
+  return h;
+}
+
+FaceId
+NeuralMesh::newFace()
+{
+  FaceId f;
+  if (!free_faces_.empty()) {
+    f = free_faces_.back();
+    free_faces_.pop_back();
+    f_deleted_[f.idx] = 0;
+  }
+  else {
+    f = FaceId(static_cast<std::uint32_t>(f_halfedge_.size()));
+    f_halfedge_.emplace_back();
+    f_deleted_.push_back(0);
+  }
+  ++num_faces_;
+  return f;
+}
+
+void
+NeuralMesh::removeEdge(EdgeId e)
+{
+  PCL_SGC_ASSERT(!e_deleted_[e.idx]);
+  e_deleted_[e.idx] = 1;
+  free_edges_.push_back(e);
+  --num_edges_;
+}
+
+void
+NeuralMesh::removeFace(FaceId f)
+{
+  PCL_SGC_ASSERT(!f_deleted_[f.idx]);
+  f_deleted_[f.idx] = 1;
+  free_faces_.push_back(f);
+  --num_faces_;
+}
+
+void
+NeuralMesh::removeVertex(VertexId v)
+{
+  PCL_SGC_ASSERT(!v_deleted_[v.idx]);
+  v_deleted_[v.idx] = 1;
+  v_halfedge_[v.idx] = HalfedgeId();
+  free_vertices_.push_back(v);
+  --num_vertices_;
+}
+
+void
+NeuralMesh::adjustOutgoingHalfedge(VertexId v)
+{
+  const HalfedgeId start = v_halfedge_[v.idx];
+  if (!start.valid())
+    return;
+  HalfedgeId h = start;
+  do {
+    if (isBoundary(h)) {
+      v_halfedge_[v.idx] = h;
+      return;
+    }
+    h = nextOutgoing(h);
+  } while (h != start);
+}
+
+bool
+NeuralMesh::relinkFans(const std::array<HalfedgeId, 3>& h,
+                       std::vector<std::pair<HalfedgeId, HalfedgeId>>& links) const
+{
+  // Two existing boundary half-edges of the new face around a vertex that are
+  // not consecutive: the fans between them move to another boundary gap of
+  // that vertex (only a vertex with several fans has one).
+  for (int i = 0; i < 3; ++i) {
+    const HalfedgeId inner_prev = h[i];
+    const HalfedgeId inner_next = h[(i + 1) % 3];
+    if (!inner_prev.valid() || !inner_next.valid() || next(inner_prev) == inner_next)
+      continue;
+    HalfedgeId boundary_prev = opposite(inner_next);
+    do {
+      boundary_prev = opposite(next(boundary_prev));
+    } while (!isBoundary(boundary_prev) || boundary_prev == inner_prev);
+    const HalfedgeId boundary_next = next(boundary_prev);
+    if (boundary_next == inner_next)
+      return false;
+    links.emplace_back(boundary_prev, next(inner_prev));
+    links.emplace_back(prev(inner_next), boundary_next);
+    links.emplace_back(inner_prev, inner_next);
+  }
+  return true;
+}
+
+FaceId
+NeuralMesh::addTriangle(VertexId a, VertexId b, VertexId c, bool allow_new_fan)
+{
+  const std::array<VertexId, 3> v{a, b, c};
+  if (a == b || b == c || c == a)
+    return FaceId();
+  std::array<HalfedgeId, 3> h;
+  for (int i = 0; i < 3; ++i) {
+    if (!isBoundary(v[i]))
+      return FaceId();
+    h[i] = findHalfedge(v[i], v[(i + 1) % 3]);
+    if (h[i].valid() && !isBoundary(h[i]))
+      return FaceId();
+  }
+  // A face touching a non-isolated vertex through two new edges gives it a
+  // second fan (a non-manifold vertex).
+  for (int i = 0; i < 3; ++i)
+    if (!allow_new_fan && !h[i].valid() && !h[(i + 2) % 3].valid() && !isIsolated(v[i]))
+      return FaceId();
+  std::vector<std::pair<HalfedgeId, HalfedgeId>> links;
+  if (!relinkFans(h, links))
+    return FaceId();
+
+  std::array<bool, 3> is_new{};
+  for (int i = 0; i < 3; ++i) {
+    is_new[i] = !h[i].valid();
+    if (is_new[i])
+      h[i] = newEdge(v[i], v[(i + 1) % 3]);
+  }
+  const FaceId f = newFace();
+  f_halfedge_[f.idx] = h[2];
+
+  std::array<bool, 3> needs_adjust{};
+  for (int i = 0; i < 3; ++i) {
+    const int ii = (i + 1) % 3;
+    const VertexId vv = v[ii];
+    const HalfedgeId inner_prev = h[i];
+    const HalfedgeId inner_next = h[ii];
+    const HalfedgeId outer_prev = opposite(inner_next);
+    const HalfedgeId outer_next = opposite(inner_prev);
+    if (is_new[i] && !is_new[ii]) {
+      links.emplace_back(prev(inner_next), outer_next);
+      v_halfedge_[vv.idx] = outer_next;
+    }
+    else if (!is_new[i] && is_new[ii]) {
+      const HalfedgeId boundary_next = next(inner_prev);
+      links.emplace_back(outer_prev, boundary_next);
+      v_halfedge_[vv.idx] = boundary_next;
+    }
+    else if (is_new[i] && is_new[ii]) {
+      if (isIsolated(vv)) {
+        v_halfedge_[vv.idx] = outer_next;
+        links.emplace_back(outer_prev, outer_next);
+      }
+      else { // a new fan at vv, inserted before its boundary half-edge
+        const HalfedgeId boundary_next = v_halfedge_[vv.idx];
+        links.emplace_back(prev(boundary_next), outer_next);
+        links.emplace_back(outer_prev, boundary_next);
+      }
+    }
+    else {
+      needs_adjust[ii] = v_halfedge_[vv.idx] == inner_next;
+    }
+    if (is_new[i] || is_new[ii])
+      links.emplace_back(inner_prev, inner_next);
+    he_face_[h[i].idx] = f;
+  }
+  for (const auto& l : links)
+    link(l.first, l.second);
+  for (int i = 0; i < 3; ++i)
+    if (needs_adjust[i])
+      adjustOutgoingHalfedge(v[i]);
+  if (!allow_new_fan)
+    PCL_SGC_EXPENSIVE_VALIDATE(*this);
+  return f;
+}
+
+VertexId
+NeuralMesh::splitEdge(EdgeId e, const Position& p)
+{
+  const HalfedgeId h0 = halfedge(e, 0); // a -> b, becomes a -> m
+  const HalfedgeId o0 = halfedge(e, 1); // b -> a, becomes m -> a
+  const VertexId b = toVertex(h0);
+  const VertexId m = addVertex(p);
+  const HalfedgeId hn = newEdge(m, b); // m -> b
+  const HalfedgeId on = opposite(hn);  // b -> m
+  he_to_[h0.idx] = m;
+
+  if (!isBoundary(h0)) {
+    const FaceId f0 = face(h0);
+    const HalfedgeId n0 = next(h0); // b -> c
+    const HalfedgeId p0 = prev(h0); // c -> a
+    const VertexId c = toVertex(n0);
+    const HalfedgeId x1 = newEdge(m, c); // m -> c
+    const HalfedgeId x2 = opposite(x1);  // c -> m
+    const FaceId f1 = newFace();
+    link(h0, x1);
+    link(x1, p0);
+    link(hn, n0);
+    link(n0, x2);
+    link(x2, hn);
+    he_face_[x1.idx] = f0;
+    he_face_[hn.idx] = he_face_[n0.idx] = he_face_[x2.idx] = f1;
+    f_halfedge_[f0.idx] = h0;
+    f_halfedge_[f1.idx] = hn;
+  }
+  else {
+    const HalfedgeId nb = next(h0);
+    link(hn, nb);
+    link(h0, hn);
+  }
+
+  if (!isBoundary(o0)) {
+    const FaceId g0 = face(o0);
+    const HalfedgeId q0 = next(o0); // a -> d
+    const HalfedgeId r0 = prev(o0); // d -> b
+    const VertexId d = toVertex(q0);
+    const HalfedgeId y1 = newEdge(m, d); // m -> d
+    const HalfedgeId y2 = opposite(y1);  // d -> m
+    const FaceId g1 = newFace();
+    link(q0, y2);
+    link(y2, o0);
+    link(on, y1);
+    link(y1, r0);
+    link(r0, on);
+    he_face_[y2.idx] = g0;
+    he_face_[on.idx] = he_face_[y1.idx] = he_face_[r0.idx] = g1;
+    f_halfedge_[g0.idx] = o0;
+    f_halfedge_[g1.idx] = on;
+  }
+  else {
+    const HalfedgeId pb = prev(o0);
+    link(pb, on);
+    link(on, o0);
+  }
+
+  if (v_halfedge_[b.idx] == o0)
+    v_halfedge_[b.idx] = on;
+  v_halfedge_[m.idx] = isBoundary(o0) ? o0 : hn;
+  PCL_SGC_EXPENSIVE_VALIDATE(*this);
+  return m;
+}
+
+bool
+NeuralMesh::isCollapseOk(HalfedgeId h) const
+{
+  if (isDeleted(edge(h)))
+    return false;
+  const HalfedgeId o = opposite(h);
+  const VertexId v0 = toVertex(o);
+  const VertexId v1 = toVertex(h);
+  VertexId vl, vr;
+  if (!isBoundary(h)) {
+    vl = toVertex(next(h));
+    if (isBoundary(opposite(next(h))) && isBoundary(opposite(prev(h))))
+      return false;
+  }
+  if (!isBoundary(o)) {
+    vr = toVertex(next(o));
+    if (isBoundary(opposite(next(o))) && isBoundary(opposite(prev(o))))
+      return false;
+  }
+  if (vl.valid() && vl == vr)
+    return false;
+  if (isBoundary(v0) && isBoundary(v1) && !isBoundary(h) && !isBoundary(o))
+    return false;
+
+  // Link condition: the only common neighbours of v0 and v1 are vl and vr.
+  bool ok = true;
+  forEachOutgoing(v0, [&](HalfedgeId g) {
+    const VertexId w = toVertex(g);
+    if (!ok || w == v1 || w == vl || w == vr)
+      return;
+    if (findHalfedge(w, v1).valid())
+      ok = false;
+  });
+  if (!ok)
+    return false;
+  // A tetrahedron cannot shrink further.
+  if (vl.valid() && vr.valid() && valence(v0) == 3 && valence(v1) == 3 && valence(vl) == 3 &&
+      valence(vr) == 3)
+    return false;
+  return true;
+}
+
+void
+NeuralMesh::takeOverHalfedge(HalfedgeId keep, HalfedgeId gone)
+{
+  // 'keep' replaces 'gone' in gone's face (or boundary loop).
+  const FaceId f = face(gone);
+  he_face_[keep.idx] = f;
+  link(prev(gone), keep);
+  link(keep, next(gone));
+  if (f.valid() && f_halfedge_[f.idx] == gone)
+    f_halfedge_[f.idx] = keep;
+}
+
+void
+NeuralMesh::collapse(HalfedgeId h)
+{
+  PCL_SGC_ASSERT(isCollapseOk(h));
+  const HalfedgeId o = opposite(h);
+  const VertexId v0 = toVertex(o);
+  const VertexId v1 = toVertex(h);
+  const FaceId fh = face(h);
+  const FaceId fo = face(o);
+
+  forEachOutgoing(v0, [&](HalfedgeId g) { he_to_[opposite(g).idx] = v1; });
+
+  HalfedgeId v1_out;
+  if (fh.valid()) {
+    const HalfedgeId hn = next(h);     // v1 -> vl
+    const HalfedgeId hp = prev(h);     // vl -> v0
+    const HalfedgeId x = opposite(hp); // v0 -> vl, replaced by hn
+    const VertexId vl = toVertex(hn);
+    takeOverHalfedge(hn, x);
+    if (v_halfedge_[vl.idx] == hp)
+      v_halfedge_[vl.idx] = opposite(hn);
+    removeEdge(edge(hp));
+    removeFace(fh);
+    v1_out = hn;
+  }
+  else {
+    link(prev(h), next(h));
+  }
+  if (fo.valid()) {
+    const HalfedgeId on = next(o);     // v0 -> vr
+    const HalfedgeId op = prev(o);     // vr -> v1
+    const HalfedgeId x = opposite(on); // vr -> v0, replaced by op
+    const VertexId vr = toVertex(on);
+    takeOverHalfedge(op, x);
+    if (v_halfedge_[vr.idx] == x)
+      v_halfedge_[vr.idx] = op;
+    removeEdge(edge(on));
+    removeFace(fo);
+    if (!v1_out.valid())
+      v1_out = opposite(op);
+  }
+  else {
+    link(prev(o), next(o));
+  }
+  v_halfedge_[v1.idx] = v1_out;
+  adjustOutgoingHalfedge(v1);
+  removeEdge(edge(h));
+  removeVertex(v0);
+  PCL_SGC_EXPENSIVE_VALIDATE(*this);
+}
+
+bool
+NeuralMesh::isFlipOk(EdgeId e) const
+{
+  if (isDeleted(e) || isBoundary(e))
+    return false;
+  const HalfedgeId h = halfedge(e, 0);
+  const HalfedgeId o = halfedge(e, 1);
+  const VertexId c = toVertex(next(h));
+  const VertexId d = toVertex(next(o));
+  if (c == d || findHalfedge(c, d).valid())
+    return false;
+  return valence(toVertex(h)) > 3 && valence(toVertex(o)) > 3;
+}
+
+void
+NeuralMesh::flip(EdgeId e)
+{
+  PCL_SGC_ASSERT(isFlipOk(e));
+  const HalfedgeId h0 = halfedge(e, 0); // a -> b
+  const HalfedgeId o0 = halfedge(e, 1); // b -> a
+  const HalfedgeId h1 = next(h0);       // b -> c
+  const HalfedgeId h2 = next(h1);       // c -> a
+  const HalfedgeId o1 = next(o0);       // a -> d
+  const HalfedgeId o2 = next(o1);       // d -> b
+  const VertexId a = toVertex(o0);
+  const VertexId b = toVertex(h0);
+  const VertexId c = toVertex(h1);
+  const VertexId d = toVertex(o1);
+  const FaceId fa = face(h0);
+  const FaceId fb = face(o0);
+
+  he_to_[h0.idx] = c; // d -> c
+  he_to_[o0.idx] = d; // c -> d
+  link(h0, h2);
+  link(h2, o1);
+  link(o1, h0);
+  link(o0, o2);
+  link(o2, h1);
+  link(h1, o0);
+  he_face_[o1.idx] = fa;
+  he_face_[h1.idx] = fb;
+  f_halfedge_[fa.idx] = h0;
+  f_halfedge_[fb.idx] = o0;
+  if (v_halfedge_[a.idx] == h0)
+    v_halfedge_[a.idx] = o1;
+  if (v_halfedge_[b.idx] == o0)
+    v_halfedge_[b.idx] = h1;
+  PCL_SGC_EXPENSIVE_VALIDATE(*this);
+}
+
+void
+NeuralMesh::deleteFace(FaceId f)
+{
+  PCL_SGC_ASSERT(!isDeleted(f));
+  std::array<HalfedgeId, 3> hs{};
+  std::array<VertexId, 3> vs{};
+  HalfedgeId h = f_halfedge_[f.idx];
+  for (int i = 0; i < 3; ++i) {
+    hs[i] = h;
+    vs[i] = toVertex(h);
+    he_face_[h.idx] = FaceId();
+    h = next(h);
+  }
+  for (const HalfedgeId g : hs) {
+    const HalfedgeId go = opposite(g);
+    if (!isBoundary(go))
+      continue;
+    // Both sides are boundary now: unlink the edge.
+    const VertexId v0 = toVertex(g);
+    const VertexId v1 = toVertex(go);
+    const HalfedgeId next0 = next(g);
+    const HalfedgeId prev0 = prev(g);
+    const HalfedgeId next1 = next(go);
+    const HalfedgeId prev1 = prev(go);
+    link(prev0, next1);
+    link(prev1, next0);
+    if (v_halfedge_[v0.idx] == go)
+      v_halfedge_[v0.idx] = next0 == go ? HalfedgeId() : next0;
+    if (v_halfedge_[v1.idx] == g)
+      v_halfedge_[v1.idx] = next1 == g ? HalfedgeId() : next1;
+    removeEdge(edge(g));
+  }
+  removeFace(f);
+  for (const VertexId v : vs) {
+    if (isIsolated(v))
+      removeVertex(v);
+    else
+      adjustOutgoingHalfedge(v);
+  }
+  PCL_SGC_EXPENSIVE_VALIDATE(*this);
+}
+
+void
+NeuralMesh::deleteVertex(VertexId v)
+{
+  std::vector<FaceId> faces;
+  forEachOutgoing(v, [&](HalfedgeId h) {
+    if (!isBoundary(h))
+      faces.push_back(face(h));
+  });
+  for (const FaceId f : faces)
+    deleteFace(f);
+  if (!isDeleted(v))
+    removeVertex(v);
+}
+
+std::vector<std::uint32_t>
+NeuralMesh::compactVertexIndex() const
+{
+  std::vector<std::uint32_t> index(vertexCapacity(), VertexId::kInvalid);
+  std::uint32_t next_index = 0;
+  for (std::uint32_t i = 0; i < vertexCapacity(); ++i)
+    if (!v_deleted_[i] && v_halfedge_[i].valid())
+      index[i] = next_index++;
+  return index;
+}
+
+std::string
+NeuralMesh::validateHalfedge(HalfedgeId h) const
+{
+  std::ostringstream s;
+  const std::size_t nh = halfedgeCapacity();
+  const HalfedgeId n = next(h);
+  const HalfedgeId p = prev(h);
+  if (!n.valid() || !p.valid() || n.idx >= nh || p.idx >= nh)
+    s << "half-edge " << h.idx << " has an invalid next or prev";
+  else if (isDeleted(edge(n)) || isDeleted(edge(p)))
+    s << "half-edge " << h.idx << " links to a deleted half-edge";
+  else if (prev(n) != h || next(p) != h)
+    s << "half-edge " << h.idx << ": next and prev are not inverse";
+  else if (fromVertex(n) != toVertex(h))
+    s << "half-edge " << h.idx << ": next does not start where it ends";
+  else if (!toVertex(h).valid() || toVertex(h).idx >= vertexCapacity() || isDeleted(toVertex(h)))
+    s << "half-edge " << h.idx << " points to a missing vertex";
+  else if (toVertex(h) == fromVertex(h))
+    s << "half-edge " << h.idx << " is a loop";
+  else if (face(h).valid() && (face(h).idx >= faceCapacity() || isDeleted(face(h))))
+    s << "half-edge " << h.idx << " belongs to a deleted face";
+  else if (face(n) != face(h))
+    s << "half-edge " << h.idx << " and its next belong to different faces";
+  else if (isBoundary(h) && isBoundary(opposite(h)))
+    s << "edge " << edge(h).idx << " has no face";
+  return s.str();
+}
+
+std::string
+NeuralMesh::validateVertex(VertexId v) const
+{
+  std::ostringstream s;
+  const HalfedgeId start = halfedge(v);
+  if (!start.valid())
+    return {}; // isolated vertices are allowed (e.g. while a mesh is being built)
+  if (start.idx >= halfedgeCapacity() || isDeleted(edge(start)) || fromVertex(start) != v) {
+    s << "vertex " << v.idx << " has a half-edge that does not leave it";
+    return s.str();
+  }
+  unsigned boundary = 0;
+  unsigned count = 0;
+  HalfedgeId h = start;
+  do {
+    if (fromVertex(h) != v) {
+      s << "vertex " << v.idx << ": ring circulation leaves the vertex";
+      return s.str();
+    }
+    boundary += isBoundary(h) ? 1u : 0u;
+    if (++count > halfedgeCapacity()) {
+      s << "vertex " << v.idx << ": ring circulation does not close";
+      return s.str();
+    }
+    h = nextOutgoing(h);
+  } while (h != start);
+  if (boundary > 1)
+    s << "vertex " << v.idx << " is not manifold: " << boundary << " boundary gaps";
+  else if (boundary == 1 && !isBoundary(start))
+    s << "boundary vertex " << v.idx << " does not store its boundary half-edge";
+  return s.str();
+}
+
+std::string
+NeuralMesh::validateFace(FaceId f) const
+{
+  std::ostringstream s;
+  const HalfedgeId h = halfedge(f);
+  if (!h.valid() || h.idx >= halfedgeCapacity() || isDeleted(edge(h)) || face(h) != f) {
+    s << "face " << f.idx << " has a half-edge that is not its own";
+    return s.str();
+  }
+  if (next(next(next(h))) != h)
+    s << "face " << f.idx << " is not a triangle";
+  else {
+    const auto v = faceVertices(f);
+    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
+      s << "face " << f.idx << " repeats a vertex";
+  }
+  return s.str();
+}
+
+std::string
+NeuralMesh::validate() const
+{
+  std::size_t edges = 0, faces = 0, vertices = 0;
+  std::vector<unsigned> outgoing(vertexCapacity(), 0);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> directed;
+  for (std::uint32_t e = 0; e < e_deleted_.size(); ++e) {
+    if (e_deleted_[e])
+      continue;
+    ++edges;
+    for (int i = 0; i < 2; ++i) {
+      const HalfedgeId h = halfedge(EdgeId(e), i);
+      std::string err = validateHalfedge(h);
+      if (!err.empty())
+        return err;
+      ++outgoing[fromVertex(h).idx];
+      if (!directed.emplace(fromVertex(h).idx, toVertex(h).idx).second)
+        return "duplicate edge between vertices " + std::to_string(fromVertex(h).idx) + " and " +
+               std::to_string(toVertex(h).idx);
+    }
+  }
+  for (std::uint32_t f = 0; f < f_deleted_.size(); ++f) {
+    if (f_deleted_[f])
+      continue;
+    ++faces;
+    std::string err = validateFace(FaceId(f));
+    if (!err.empty())
+      return err;
+  }
+  for (std::uint32_t v = 0; v < v_deleted_.size(); ++v) {
+    if (v_deleted_[v])
+      continue;
+    ++vertices;
+    std::string err = validateVertex(VertexId(v));
+    if (!err.empty())
+      return err;
+    if (valence(VertexId(v)) != outgoing[v])
+      return "vertex " + std::to_string(v) + " has edges outside its ring (non-manifold fan)";
+  }
+  if (edges != num_edges_ || faces != num_faces_ || vertices != num_vertices_)
+    return "element counts do not match the live elements";
+  return {};
+}
+
+} // namespace sgc
+} // namespace pcl

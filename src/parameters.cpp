@@ -1,0 +1,65 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_sgc/parameters.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+bool
+inRange(double v, double lo, double hi, bool lo_open, bool hi_open)
+{
+  if (!std::isfinite(v))
+    return false;
+  const bool lo_ok = lo_open ? v > lo : v >= lo;
+  const bool hi_ok = hi_open ? v < hi : v <= hi;
+  return lo_ok && hi_ok;
+}
+
+std::string
+rangeError(const char* name, double value, const char* range)
+{
+  std::ostringstream s;
+  s << "parameter " << name << " = " << value << " is out of range; valid: " << range;
+  return s.str();
+}
+
+} // namespace
+
+std::string
+Parameters::validate() const
+{
+  if (target_vertices != 0 && target_vertices < 4)
+    return rangeError("target_vertices", target_vertices, "0 (automatic) or >= 4");
+  if (!inRange(target_error, 0.0, 1.0, false, true))
+    return rangeError("target_error", target_error, "[0, 1)");
+  if (!inRange(epsilon_winner, 0.0, 1.0, true, false))
+    return rangeError("epsilon_winner", epsilon_winner, "(0, 1]");
+  if (!inRange(epsilon_neighbour, 0.0, 1.0, false, false))
+    return rangeError("epsilon_neighbour", epsilon_neighbour, "[0, 1]");
+  if (steps_per_split < 1)
+    return rangeError("steps_per_split", steps_per_split, ">= 1");
+  if (splits_per_collapse < 1)
+    return rangeError("splits_per_collapse", splits_per_collapse, ">= 1");
+  if (!inRange(min_resource, 0.0, 1.0, false, true))
+    return rangeError("min_resource", min_resource, "[0, 1)");
+  if (!inRange(counter_memory, 1.0, 1e9, false, false))
+    return rangeError("counter_memory", counter_memory, "[1, 1e9]");
+  if (!inRange(settle_steps_per_vertex, 0.0, 1e6, false, false))
+    return rangeError("settle_steps_per_vertex", settle_steps_per_vertex, "[0, 1e6]");
+  if (!inRange(settle_smoothing, 0.0, 1.0, false, false))
+    return rangeError("settle_smoothing", settle_smoothing, "[0, 1]");
+  if (!inRange(settle_decay, 0.0, 1.0, true, false))
+    return rangeError("settle_decay", settle_decay, "(0, 1]");
+  if (fit_iterations > 100)
+    return rangeError("fit_iterations", fit_iterations, "[0, 100]");
+  return {};
+}
+
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,514 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_sgc/point_io.h>
+#include <pcl/console/print.h>
+#include <pcl/io/obj_io.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_lib_io.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string
+lowerExtension(const std::string& path)
+{
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) {
+    return static_cast<char>(std::tolower(c));
+  });
+  return extension;
+}
+
+bool
+fail(std::string& error, const std::string& path, const std::string& reason)
+{
+  error = path + ": " + reason;
+  return false;
+}
+
+/** The file exists, is a regular file and is not empty. */
+bool
+checkReadableFile(const std::string& path, std::string& error)
+{
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    return fail(error, path, "no such file");
+  if (!fs::is_regular_file(path, ec))
+    return fail(error, path, "not a regular file");
+  if (fs::file_size(path, ec) == 0 || ec)
+    return fail(error, path, "empty file");
+  return true;
+}
+
+std::uint64_t
+pointCount(const pcl::PCLPointCloud2& cloud)
+{
+  return std::uint64_t{cloud.width} * cloud.height;
+}
+
+/** The cloud has points and its data buffer holds all of them. */
+bool
+checkCloudSize(const std::string& path, const pcl::PCLPointCloud2& cloud, std::string& error)
+{
+  if (pointCount(cloud) == 0)
+    return fail(error, path, "no points");
+  const std::uint64_t expected = pointCount(cloud) * cloud.point_step;
+  if (cloud.data.size() < expected)
+    return fail(error,
+                path,
+                "header promises " + std::to_string(pointCount(cloud)) + " points (" +
+                    std::to_string(expected) + " bytes) but only " +
+                    std::to_string(cloud.data.size()) + " bytes were read");
+  return true;
+}
+
+/** For binary and binary_compressed PCD files: the file is long enough for what the header
+ * promises (PCL reads these through a memory map and must not run past the end). */
+bool
+checkPcdBodySize(const std::string& path, std::string& error)
+{
+  pcl::PCDReader reader;
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, data_type = 0;
+  unsigned int data_index = 0;
+  if (reader.readHeader(path, header, origin, orientation, version, data_type, data_index) < 0)
+    return fail(error, path, "invalid PCD header");
+  std::error_code ec;
+  const std::uint64_t file_size = fs::file_size(path, ec);
+  const std::uint64_t promised = pointCount(header) * header.point_step;
+  if (data_type == 1 && file_size < data_index + promised)
+    return fail(error,
+                path,
+                "header promises " + std::to_string(pointCount(header)) + " points (" +
+                    std::to_string(promised) + " bytes) but the file holds only " +
+                    std::to_string(file_size - std::min<std::uint64_t>(file_size, data_index)) +
+                    " bytes of data");
+  if (data_type == 2) {
+    std::ifstream in(path, std::ios::binary);
+    std::uint32_t sizes[2] = {0, 0};
+    in.seekg(data_index);
+    in.read(reinterpret_cast<char*>(sizes), sizeof(sizes));
+    if (!in || file_size < data_index + sizeof(sizes) + sizes[0])
+      return fail(error, path, "compressed PCD data is truncated");
+    if (sizes[1] != promised)
+      return fail(error,
+                  path,
+                  "header promises " + std::to_string(pointCount(header)) +
+                      " points but the compressed block holds " + std::to_string(sizes[1]) +
+                      " bytes");
+  }
+  return true;
+}
+
+bool
+loadPcd(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
+{
+  if (!checkPcdBodySize(path, error))
+    return false;
+  if (pcl::io::loadPCDFile(path, cloud) < 0)
+    return fail(error, path, "PCD reader failed");
+  return true;
+}
+
+bool
+loadPly(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
+{
+  pcl::PLYReader reader;
+  if (reader.read(path, cloud) < 0)
+    return fail(error, path, "PLY reader failed");
+  return true;
+}
+
+/** Parses the first three numbers of a text line (commas count as blanks). */
+bool
+parseXyzLine(std::string line, Eigen::Vector3d& p)
+{
+  std::replace(line.begin(), line.end(), ',', ' ');
+  std::istringstream tokens(line);
+  std::string token;
+  for (int i = 0; i < 3; ++i) {
+    if (!(tokens >> token))
+      return false;
+    char* end = nullptr;
+    p[i] = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0')
+      return false;
+  }
+  return true;
+}
+
+bool
+isBlankOrComment(const std::string& line)
+{
+  const auto first = line.find_first_not_of(" \t\r\n");
+  return first == std::string::npos || line[first] == '#';
+}
+
+bool
+readXyz(const std::string& path, Points& points, std::string& error)
+{
+  std::ifstream in(path);
+  if (!in)
+    return fail(error, path, "cannot open");
+  points.clear();
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (isBlankOrComment(line))
+      continue;
+    Eigen::Vector3d p;
+    if (!parseXyzLine(line, p))
+      return fail(error, path, "line " + std::to_string(number) + ": expected three numbers");
+    points.push_back(p);
+  }
+  if (in.bad())
+    return fail(error, path, "read error");
+  if (points.empty())
+    return fail(error, path, "no points");
+  return true;
+}
+
+pcl::PCLPointField
+floatField(const std::string& name, std::uint32_t offset)
+{
+  pcl::PCLPointField field;
+  field.name = name;
+  field.offset = offset;
+  field.datatype = pcl::PCLPointField::FLOAT32;
+  field.count = 1;
+  return field;
+}
+
+/** An unorganized FLOAT32 cloud with x, y, z (and the three normal fields when given). */
+pcl::PCLPointCloud2
+floatCloud(const Points& points, const Points* normals)
+{
+  pcl::PCLPointCloud2 cloud;
+  const char* names[] = {"x", "y", "z", "normal_x", "normal_y", "normal_z"};
+  const std::uint32_t field_count = normals ? 6 : 3;
+  for (std::uint32_t i = 0; i < field_count; ++i)
+    cloud.fields.push_back(floatField(names[i], 4 * i));
+  cloud.height = 1;
+  cloud.width = static_cast<std::uint32_t>(points.size());
+  cloud.point_step = 4 * field_count;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_bigendian = false;
+  cloud.is_dense = true;
+  cloud.data.resize(std::size_t{cloud.row_step});
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    float values[6];
+    for (int k = 0; k < 3; ++k) {
+      values[k] = static_cast<float>(points[i][k]);
+      if (normals)
+        values[3 + k] = static_cast<float>((*normals)[i][k]);
+    }
+    cloud.is_dense = cloud.is_dense && points[i].allFinite();
+    std::memcpy(&cloud.data[i * cloud.point_step], values, cloud.point_step);
+  }
+  return cloud;
+}
+
+/** Reads one scalar of any PCL datatype as double (NaN for an unknown datatype). */
+double
+readScalar(const std::uint8_t* data, std::uint8_t datatype)
+{
+  const auto read = [data](auto value) {
+    std::memcpy(&value, data, sizeof(value));
+    return static_cast<double>(value);
+  };
+  switch (datatype) {
+  case pcl::PCLPointField::INT8:
+    return read(std::int8_t{});
+  case pcl::PCLPointField::UINT8:
+    return read(std::uint8_t{});
+  case pcl::PCLPointField::INT16:
+    return read(std::int16_t{});
+  case pcl::PCLPointField::UINT16:
+    return read(std::uint16_t{});
+  case pcl::PCLPointField::INT32:
+    return read(std::int32_t{});
+  case pcl::PCLPointField::UINT32:
+    return read(std::uint32_t{});
+  case pcl::PCLPointField::FLOAT32:
+    return read(float{});
+  case pcl::PCLPointField::FLOAT64:
+    return read(double{});
+  default:
+    return std::nan("");
+  }
+}
+
+const pcl::PCLPointField*
+findField(const pcl::PCLPointCloud2& cloud, const std::string& name)
+{
+  for (const pcl::PCLPointField& field : cloud.fields)
+    if (field.name == name && field.count >= 1)
+      return &field;
+  return nullptr;
+}
+
+/** Extracts the three named fields of every point; false if one is missing. */
+bool
+extractTriples(const pcl::PCLPointCloud2& cloud, const char* const names[3], Points& triples)
+{
+  const pcl::PCLPointField* fields[3];
+  for (int k = 0; k < 3; ++k)
+    if (!(fields[k] = findField(cloud, names[k])))
+      return false;
+  const std::size_t n = static_cast<std::size_t>(pointCount(cloud));
+  triples.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* point = &cloud.data[i * cloud.point_step];
+    for (int k = 0; k < 3; ++k)
+      triples[i][k] = readScalar(point + fields[k]->offset, fields[k]->datatype);
+  }
+  return true;
+}
+
+bool
+extractXyz(const pcl::PCLPointCloud2& cloud, Points& points)
+{
+  const char* const names[3] = {"x", "y", "z"};
+  return extractTriples(cloud, names, points);
+}
+
+void
+removeNonFinite(Points& points)
+{
+  points.erase(std::remove_if(points.begin(),
+                              points.end(),
+                              [](const Eigen::Vector3d& p) { return !p.allFinite(); }),
+               points.end());
+}
+
+bool
+isMeshExtension(const std::string& extension)
+{
+  return extension == ".ply" || extension == ".vtk" || extension == ".obj" || extension == ".stl";
+}
+
+bool
+readPolygonMesh(const std::string& path, const std::string& extension, pcl::PolygonMesh& mesh)
+{
+  if (extension == ".ply")
+    return pcl::io::loadPLYFile(path, mesh) >= 0;
+  if (extension == ".obj")
+    return pcl::io::loadOBJFile(path, mesh) >= 0;
+  if (extension == ".vtk")
+    return pcl::io::loadPolygonFileVTK(path, mesh) >= 0;
+  return pcl::io::loadPolygonFileSTL(path, mesh) >= 0;
+}
+
+bool
+writePolygonMesh(const std::string& path,
+                 const std::string& extension,
+                 const pcl::PolygonMesh& mesh)
+{
+  constexpr unsigned kObjPrecision = 9; // enough digits to round-trip a float
+  if (extension == ".ply")
+    return pcl::io::savePLYFileBinary(path, mesh) == 0;
+  if (extension == ".obj")
+    return pcl::io::saveOBJFile(path, mesh, kObjPrecision) == 0;
+  if (extension == ".vtk")
+    return pcl::io::savePolygonFileVTK(path, mesh, true);
+  return pcl::io::savePolygonFileSTL(path, mesh, true);
+}
+
+/** A hidden, unique sibling of path with the same extension. */
+fs::path
+temporarySibling(const fs::path& path)
+{
+  static std::atomic<unsigned> counter{0};
+  std::random_device entropy;
+  const std::string tag = std::to_string(entropy()) + "-" + std::to_string(counter.fetch_add(1));
+  return path.parent_path() /
+         ("." + path.stem().string() + ".tmp-" + tag + path.extension().string());
+}
+
+/** Appends the fan triangulation of one polygon; false if an index is out of range. */
+bool
+appendFan(const pcl::Vertices& polygon, std::size_t vertex_count, std::vector<Triangle>& triangles)
+{
+  for (const auto index : polygon.vertices)
+    if (static_cast<std::size_t>(index) >= vertex_count)
+      return false;
+  for (std::size_t k = 1; k + 1 < polygon.vertices.size(); ++k)
+    triangles.push_back({static_cast<std::uint32_t>(polygon.vertices[0]),
+                         static_cast<std::uint32_t>(polygon.vertices[k]),
+                         static_cast<std::uint32_t>(polygon.vertices[k + 1])});
+  return true;
+}
+
+} // namespace
+
+bool
+loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
+{
+  if (!checkReadableFile(path, error))
+    return false;
+  const std::string extension = lowerExtension(path);
+  if (extension == ".pcd") {
+    if (!loadPcd(path, cloud, error))
+      return false;
+  }
+  else if (extension == ".ply") {
+    if (!loadPly(path, cloud, error))
+      return false;
+  }
+  else if (extension == ".xyz" || extension == ".txt") {
+    Points points;
+    if (!readXyz(path, points, error))
+      return false;
+    cloud = floatCloud(points, nullptr);
+  }
+  else {
+    return fail(error,
+                path,
+                "unknown point cloud extension '" + extension +
+                    "' (expected .pcd, .ply, .xyz or .txt)");
+  }
+  return checkCloudSize(path, cloud, error);
+}
+
+bool
+loadPoints(const std::string& path, Points& points, std::string& error)
+{
+  const std::string extension = lowerExtension(path);
+  if (extension == ".xyz" || extension == ".txt") {
+    if (!checkReadableFile(path, error) || !readXyz(path, points, error))
+      return false;
+  }
+  else {
+    pcl::PCLPointCloud2 cloud;
+    if (!loadPointCloud(path, cloud, error))
+      return false;
+    if (!extractXyz(cloud, points))
+      return fail(error, path, "the cloud has no x, y and z fields");
+  }
+  removeNonFinite(points);
+  if (points.empty())
+    return fail(error, path, "no finite points");
+  return true;
+}
+
+bool
+loadPolygonMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error)
+{
+  if (!checkReadableFile(path, error))
+    return false;
+  const std::string extension = lowerExtension(path);
+  if (!isMeshExtension(extension))
+    return fail(error,
+                path,
+                "unknown mesh extension '" + extension + "' (expected .ply, .vtk, .obj or .stl)");
+  mesh = pcl::PolygonMesh();
+  if (!readPolygonMesh(path, extension, mesh))
+    return fail(error, path, "mesh reader failed");
+  if (pointCount(mesh.cloud) == 0)
+    return fail(error, path, "the mesh has no vertices");
+  return checkCloudSize(path, mesh.cloud, error);
+}
+
+bool
+toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::string& error)
+{
+  error.clear();
+  const pcl::PCLPointCloud2& cloud = polygon_mesh.cloud;
+  if (cloud.data.size() < pointCount(cloud) * cloud.point_step) {
+    error = "polygon mesh: the cloud data is shorter than width * height * point_step";
+    return false;
+  }
+  TriangleMesh result;
+  if (!extractXyz(cloud, result.vertices)) {
+    error = "polygon mesh: the cloud has no x, y and z fields";
+    return false;
+  }
+  const char* const normal_names[3] = {"normal_x", "normal_y", "normal_z"};
+  if (!extractTriples(cloud, normal_names, result.normals))
+    result.normals.clear();
+  std::size_t skipped = 0;
+  for (std::size_t i = 0; i < polygon_mesh.polygons.size(); ++i) {
+    const pcl::Vertices& polygon = polygon_mesh.polygons[i];
+    if (polygon.vertices.size() < 3) {
+      ++skipped;
+      continue;
+    }
+    if (!appendFan(polygon, result.vertices.size(), result.triangles)) {
+      error = "polygon mesh: polygon " + std::to_string(i) + " has a vertex index out of range";
+      return false;
+    }
+  }
+  if (skipped > 0)
+    PCL_WARN("[pcl::sgc::toTriangleMesh] skipped %zu polygon(s) with fewer than 3 vertices\n",
+             skipped);
+  mesh = std::move(result);
+  return true;
+}
+
+bool
+savePolygonMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error)
+{
+  const std::string extension = lowerExtension(path);
+  if (!isMeshExtension(extension))
+    return fail(error,
+                path,
+                "unknown mesh extension '" + extension + "' (expected .ply, .vtk, .obj or .stl)");
+  if (pointCount(mesh.cloud) == 0)
+    return fail(error, path, "refusing to write a mesh without vertices");
+  const fs::path destination = fs::absolute(fs::path(path));
+  std::error_code ec;
+  if (!fs::is_directory(destination.parent_path(), ec))
+    return fail(error, path, "the directory does not exist");
+  if (fs::is_directory(destination, ec))
+    return fail(error, path, "the destination is a directory");
+
+  const fs::path temporary = temporarySibling(destination);
+  const bool written = writePolygonMesh(temporary.string(), extension, mesh);
+  if (!written || !fs::is_regular_file(temporary, ec) || fs::file_size(temporary, ec) == 0) {
+    fs::remove(temporary, ec);
+    return fail(error, path, "cannot write the file (writer failed or directory not writable)");
+  }
+  fs::rename(temporary, destination, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    return fail(error, path, "cannot move the temporary file into place: " + ec.message());
+  }
+  return true;
+}
+
+pcl::PolygonMesh
+toPolygonMesh(const TriangleMesh& mesh)
+{
+  pcl::PolygonMesh result;
+  const bool has_normals = mesh.normals.size() == mesh.vertices.size() && !mesh.vertices.empty();
+  result.cloud = floatCloud(mesh.vertices, has_normals ? &mesh.normals : nullptr);
+  result.polygons.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    pcl::Vertices polygon;
+    polygon.vertices.assign(t.begin(), t.end());
+    result.polygons.push_back(polygon);
+  }
+  return result;
+}
+
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,228 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "signal_counters.h"
+
+#include <cmath>
+
+namespace pcl {
+namespace sgc {
+namespace {
+constexpr double kRenormalizeAbove = 1e150;
+}
+
+void
+SignalCounters::reserve(std::size_t capacity)
+{
+  if (stored_.size() >= capacity)
+    return;
+  stored_.resize(capacity, 0.0);
+  recorded_.resize(capacity, 0.0);
+  max_pos_.resize(capacity, kNone);
+  min_pos_.resize(capacity, kNone);
+}
+
+void
+SignalCounters::insert(VertexId v, double value)
+{
+  reserve(v.idx + 1);
+  PCL_SGC_ASSERT(!contains(v));
+  stored_[v.idx] = recorded_[v.idx] = value * scale_;
+  total_stored_ += stored_[v.idx];
+  max_heap_.push_back(v.idx);
+  max_pos_[v.idx] = static_cast<std::uint32_t>(max_heap_.size() - 1);
+  maxSiftUp(max_pos_[v.idx]);
+  min_heap_.push_back(v.idx);
+  min_pos_[v.idx] = static_cast<std::uint32_t>(min_heap_.size() - 1);
+  minSiftUp(min_pos_[v.idx]);
+}
+
+void
+SignalCounters::erase(VertexId v)
+{
+  PCL_SGC_ASSERT(contains(v));
+  total_stored_ -= stored_[v.idx];
+  const std::uint32_t pmax = max_pos_[v.idx];
+  const std::uint32_t last_max = max_heap_.back();
+  max_heap_.pop_back();
+  max_pos_[v.idx] = kNone;
+  if (pmax < max_heap_.size()) {
+    maxPlace(pmax, last_max);
+    maxSiftUp(pmax);
+    maxSiftDown(max_pos_[last_max]);
+  }
+  const std::uint32_t pmin = min_pos_[v.idx];
+  const std::uint32_t last_min = min_heap_.back();
+  min_heap_.pop_back();
+  min_pos_[v.idx] = kNone;
+  if (pmin < min_heap_.size()) {
+    minPlace(pmin, last_min);
+    minSiftUp(pmin);
+    minSiftDown(min_pos_[last_min]);
+  }
+}
+
+void
+SignalCounters::add(VertexId v, double amount)
+{
+  const double delta = amount * scale_;
+  stored_[v.idx] += delta;
+  total_stored_ += delta;
+  maxSiftUp(max_pos_[v.idx]);
+}
+
+void
+SignalCounters::set(VertexId v, double value)
+{
+  const double old = stored_[v.idx];
+  const double now = value * scale_;
+  stored_[v.idx] = now;
+  total_stored_ += now - old;
+  if (now > old) {
+    maxSiftUp(max_pos_[v.idx]);
+  }
+  else {
+    maxSiftDown(max_pos_[v.idx]);
+    // The min-heap key only ever lags below the true value; lower it when
+    // the new value falls below it.
+    if (now < recorded_[v.idx]) {
+      recorded_[v.idx] = now;
+      minSiftUp(min_pos_[v.idx]);
+    }
+  }
+}
+
+void
+SignalCounters::decayAll(double factor)
+{
+  scale_ /= factor;
+  if (scale_ > kRenormalizeAbove)
+    renormalize();
+}
+
+void
+SignalCounters::renormalize()
+{
+  const double inv = 1.0 / scale_;
+  total_stored_ = 0.0;
+  for (const std::uint32_t v : max_heap_) {
+    stored_[v] *= inv;
+    recorded_[v] *= inv;
+    total_stored_ += stored_[v];
+  }
+  scale_ = 1.0;
+}
+
+double
+SignalCounters::mean() const
+{
+  if (max_heap_.empty())
+    return 0.0;
+  return total_stored_ / scale_ / static_cast<double>(max_heap_.size());
+}
+
+VertexId
+SignalCounters::worst()
+{
+  PCL_SGC_ASSERT(!min_heap_.empty());
+  for (;;) {
+    const std::uint32_t top = min_heap_.front();
+    if (recorded_[top] >= stored_[top])
+      return VertexId(top);
+    recorded_[top] = stored_[top];
+    minSiftDown(0);
+  }
+}
+
+void
+SignalCounters::maxSiftUp(std::uint32_t pos)
+{
+  const std::uint32_t v = max_heap_[pos];
+  const double key = stored_[v];
+  while (pos > 0) {
+    const std::uint32_t parent = (pos - 1) / 2;
+    if (stored_[max_heap_[parent]] >= key)
+      break;
+    maxPlace(pos, max_heap_[parent]);
+    pos = parent;
+  }
+  maxPlace(pos, v);
+}
+
+void
+SignalCounters::maxSiftDown(std::uint32_t pos)
+{
+  const std::uint32_t n = static_cast<std::uint32_t>(max_heap_.size());
+  const std::uint32_t v = max_heap_[pos];
+  const double key = stored_[v];
+  for (;;) {
+    std::uint32_t child = 2 * pos + 1;
+    if (child >= n)
+      break;
+    if (child + 1 < n && stored_[max_heap_[child + 1]] > stored_[max_heap_[child]])
+      ++child;
+    if (stored_[max_heap_[child]] <= key)
+      break;
+    maxPlace(pos, max_heap_[child]);
+    pos = child;
+  }
+  maxPlace(pos, v);
+}
+
+void
+SignalCounters::minSiftUp(std::uint32_t pos)
+{
+  const std::uint32_t v = min_heap_[pos];
+  const double key = recorded_[v];
+  while (pos > 0) {
+    const std::uint32_t parent = (pos - 1) / 2;
+    if (recorded_[min_heap_[parent]] <= key)
+      break;
+    minPlace(pos, min_heap_[parent]);
+    pos = parent;
+  }
+  minPlace(pos, v);
+}
+
+void
+SignalCounters::minSiftDown(std::uint32_t pos)
+{
+  const std::uint32_t n = static_cast<std::uint32_t>(min_heap_.size());
+  const std::uint32_t v = min_heap_[pos];
+  const double key = recorded_[v];
+  for (;;) {
+    std::uint32_t child = 2 * pos + 1;
+    if (child >= n)
+      break;
+    if (child + 1 < n && recorded_[min_heap_[child + 1]] < recorded_[min_heap_[child]])
+      ++child;
+    if (recorded_[min_heap_[child]] >= key)
+      break;
+    minPlace(pos, min_heap_[child]);
+    pos = child;
+  }
+  minPlace(pos, v);
+}
+
+bool
+SignalCounters::isConsistent() const
+{
+  double total = 0.0;
+  for (std::uint32_t i = 0; i < max_heap_.size(); ++i) {
+    const std::uint32_t v = max_heap_[i];
+    total += stored_[v];
+    if (max_pos_[v] != i || (i > 0 && stored_[max_heap_[(i - 1) / 2]] < stored_[v]))
+      return false;
+  }
+  for (std::uint32_t i = 0; i < min_heap_.size(); ++i) {
+    const std::uint32_t v = min_heap_[i];
+    if (min_pos_[v] != i || recorded_[v] > stored_[v] ||
+        (i > 0 && recorded_[min_heap_[(i - 1) / 2]] > recorded_[v]))
+      return false;
+  }
+  return std::abs(total - total_stored_) <= 1e-9 * std::abs(total) + 1e-12 * scale_;
+}
+
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,608 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "trainer.h"
+
+#include "closest_point.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
+constexpr unsigned kMaxRing = 64;           // ring scratch size; larger rings are skipped
+constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
+constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
+constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal move taken per sweep
+constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
+constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
+
+double
+seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/** cot of the angle at c in triangle (a, b, c). */
+float
+cotAngle(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c)
+{
+  const Eigen::Vector3f u = a - c;
+  const Eigen::Vector3f v = b - c;
+  const float cross = u.cross(v).norm();
+  return u.dot(v) / std::max(cross, 1e-30f);
+}
+
+/** Angle at c in triangle (a, b, c), radians. */
+float
+angleAt(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c)
+{
+  const Eigen::Vector3f u = a - c;
+  const Eigen::Vector3f v = b - c;
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+int
+valenceDeviation(int valence, bool boundary)
+{
+  const int d = valence - (boundary ? 4 : 6);
+  return d * d;
+}
+
+} // namespace
+
+Trainer::Trainer(const Parameters& parameters, std::uint64_t seed) : params_(parameters), rng_(seed)
+{}
+
+void
+Trainer::setSamples(std::vector<Vec3> samples)
+{
+  samples_ = std::move(samples);
+  memory_.assign(samples_.size(), ~std::uint64_t{0});
+}
+
+void
+Trainer::registerVertex(VertexId v, double counter)
+{
+  if (generation_.size() <= v.idx)
+    generation_.resize(mesh_.vertexCapacity(), 0);
+  ++generation_[v.idx];
+  counters_.insert(v, counter);
+}
+
+void
+Trainer::initialize()
+{
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& s : samples_)
+    centroid += s;
+  centroid /= static_cast<float>(samples_.size());
+  const float r = 0.05f;
+  const std::array<Vec3, 4> corners{Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1),
+                                    Vec3(-1, -1, 1)};
+  std::array<VertexId, 4> v;
+  for (int i = 0; i < 4; ++i) {
+    v[i] = mesh_.addVertex(centroid + r * corners[i]);
+    registerVertex(v[i], 1.0);
+  }
+  const std::array<std::array<int, 3>, 4> faces{{{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}};
+  for (const auto& f : faces) {
+    const Vec3& a = corners[f[0]];
+    const Vec3 n = (corners[f[1]] - a).cross(corners[f[2]] - a);
+    if (n.dot(a) > 0)
+      mesh_.addTriangle(v[f[0]], v[f[1]], v[f[2]]);
+    else
+      mesh_.addTriangle(v[f[0]], v[f[2]], v[f[1]]);
+  }
+  PCL_SGC_ASSERT(mesh_.numFaces() == 4);
+  index_.rebuild(mesh_);
+}
+
+void
+Trainer::train(std::size_t target_vertices,
+               const ProgressCallback& callback,
+               std::uint64_t callback_interval,
+               std::uint64_t winner_check_interval,
+               Statistics& stats)
+{
+  PCL_SGC_ASSERT(!samples_.empty());
+  if (mesh_.numVertices() == 0)
+    initialize();
+  check_interval_ = winner_check_interval;
+  callback_interval_ = std::max<std::uint64_t>(callback_interval, 1);
+  next_callback_ = steps_ + callback_interval_;
+  cancelled_ = false;
+  const std::uint64_t steps_before = steps_;
+  if (grow(target_vertices, callback, callback_interval, stats) &&
+      settle(target_vertices, callback, callback_interval, stats))
+    fitToSamples(stats);
+  stats.steps += steps_ - steps_before;
+  stats.cancelled = cancelled_;
+  stats.index_rebuilds = index_.rebuilds();
+  stats.winner_error_rms = std::sqrt(error_ms_);
+}
+
+bool
+Trainer::report(const ProgressCallback& cb, std::size_t target, bool settling, double fraction)
+{
+  if (steps_ < next_callback_)
+    return true;
+  next_callback_ = steps_ + callback_interval_;
+  if (!cb)
+    return true;
+  Progress p;
+  p.step = steps_;
+  p.vertices = mesh_.numVertices();
+  p.target_vertices = target;
+  p.settling = settling;
+  p.fraction = std::min(1.0, std::max(0.0, fraction));
+  cancelled_ = !cb(p);
+  return !cancelled_;
+}
+
+bool
+Trainer::grow(std::size_t target, const ProgressCallback& cb, std::uint64_t, Statistics& s)
+{
+  const float eps_w = static_cast<float>(params_.epsilon_winner);
+  const float eps_n = static_cast<float>(params_.epsilon_neighbour);
+  const double settle_share = params_.settle_steps_per_vertex /
+                              (params_.settle_steps_per_vertex + params_.steps_per_split);
+  std::uint32_t splits_since_collapse = 0;
+  while (mesh_.numVertices() < target) {
+    for (std::uint32_t i = 0; i < params_.steps_per_split; ++i)
+      step(eps_w, eps_n, s);
+    splitBest(s);
+    if (++splits_since_collapse >= params_.splits_per_collapse) {
+      splits_since_collapse = 0;
+      collapseWorst(s);
+    }
+    if (static_cast<double>(mesh_.numVertices()) >
+        kEqualizeGrowth * static_cast<double>(last_equalize_vertices_))
+      equalizeValences(s);
+    if (params_.target_error > 0.0 && std::sqrt(error_ms_) < params_.target_error &&
+        mesh_.numVertices() > 100)
+      break;
+    const double done = static_cast<double>(mesh_.numVertices()) / static_cast<double>(target);
+    if (!report(cb, target, false, done * (1.0 - settle_share)))
+      return false;
+  }
+  return true;
+}
+
+bool
+Trainer::settle(std::size_t target, const ProgressCallback& cb, std::uint64_t, Statistics& s)
+{
+  const auto total = static_cast<std::uint64_t>(
+      params_.settle_steps_per_vertex * static_cast<double>(mesh_.numVertices()));
+  if (total == 0)
+    return true;
+  const double settle_share = params_.settle_steps_per_vertex /
+                              (params_.settle_steps_per_vertex + params_.steps_per_split);
+  const double log_decay = std::log(params_.settle_decay);
+  constexpr std::uint64_t kChunk = 256;
+  const std::uint64_t equalize_chunks = std::max<std::uint64_t>(1, total / kChunk / 5);
+  for (std::uint64_t done = 0; done < total; done += kChunk) {
+    const double t = static_cast<double>(done) / static_cast<double>(total);
+    const double f = std::exp(log_decay * t);
+    const auto eps_w = static_cast<float>(params_.epsilon_winner * f);
+    const auto eps_n = static_cast<float>(params_.settle_smoothing * f);
+    const std::uint64_t n = std::min(kChunk, total - done);
+    if ((done / kChunk) % equalize_chunks == 0)
+      equalizeValences(s);
+    for (std::uint64_t i = 0; i < n; ++i)
+      step(eps_w, eps_n, s);
+    s.settle_steps += n;
+    if (!report(cb, target, true, 1.0 - settle_share + settle_share * t))
+      return false;
+  }
+  return true;
+}
+
+void
+Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
+{
+  const bool timed = (steps_ % kTimingStride) == 0;
+  Clock::time_point t0, t1, t2, t3, t4;
+  if (timed)
+    t0 = Clock::now();
+  const std::uint32_t si = rng_.index(static_cast<std::uint32_t>(samples_.size()));
+  const Vec3 sample = samples_[si];
+  const VertexId w = findWinner(sample, si);
+  if (timed)
+    t1 = Clock::now();
+  if (check_interval_ != 0 && steps_ % check_interval_ == 0)
+    checkWinner(w, sample, s);
+  const float d2 = (mesh_.position(w) - sample).squaredNorm();
+  error_ms_ += kErrorMemory * (d2 - error_ms_);
+  adapt(w, sample, eps_winner, eps_neighbour);
+  if (timed)
+    t2 = Clock::now();
+  const double n = static_cast<double>(mesh_.numVertices());
+  counters_.decayAll(1.0 - 1.0 / (params_.counter_memory * n));
+  counters_.add(w, 1.0);
+  memory_[si] = memoryKey(w);
+  if (timed)
+    t3 = Clock::now();
+  if (params_.flip_interval != 0 && steps_ % params_.flip_interval == 0)
+    flipAround(w, s);
+  ++steps_;
+  if (timed) {
+    t4 = Clock::now();
+    const double k = static_cast<double>(kTimingStride);
+    s.seconds_lookup += k * seconds(t0, t1);
+    s.seconds_adaption += k * seconds(t1, t2);
+    s.seconds_counters += k * seconds(t2, t3);
+    s.seconds_flips += k * seconds(t3, t4);
+  }
+}
+
+VertexId
+Trainer::findWinner(const Vec3& sample, std::uint32_t sample_index)
+{
+  const std::uint64_t key = memory_[sample_index];
+  const VertexId remembered(static_cast<std::uint32_t>(key & 0xffffffffu));
+  VertexId start;
+  if (remembered.idx < mesh_.vertexCapacity() && !mesh_.isDeleted(remembered) &&
+      memoryKey(remembered) == key)
+    start = remembered;
+  else
+    start = index_.candidate(sample, mesh_);
+  return WinnerIndex::walk(mesh_, start, sample);
+}
+
+void
+Trainer::checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const
+{
+  const VertexId exact = WinnerIndex::bruteForce(mesh_, sample);
+  ++s.winner_checks;
+  if ((mesh_.position(winner) - sample).squaredNorm() <=
+      (mesh_.position(exact) - sample).squaredNorm())
+    ++s.winner_exact;
+}
+
+void
+Trainer::adapt(VertexId winner,
+               const Vec3& sample,
+               float eps_winner,
+               float eps_neighbour)
+{
+  Vec3& p = mesh_.position(winner);
+  p += eps_winner * (sample - p);
+  if (eps_neighbour <= 0.0f)
+    return;
+  std::array<VertexId, kMaxRing> ring;
+  unsigned n = 0;
+  mesh_.forEachOutgoing(winner, [&](HalfedgeId h) {
+    if (n < kMaxRing)
+      ring[n++] = mesh_.toVertex(h);
+  });
+  for (unsigned i = 0; i < n; ++i)
+    smoothVertex(ring[i], eps_neighbour);
+}
+
+Trainer::Vec3
+Trainer::vertexNormal(VertexId v) const
+{
+  const Vec3& p = mesh_.position(v);
+  Vec3 normal = Vec3::Zero();
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    if (!mesh_.isBoundary(h))
+      normal += (mesh_.position(mesh_.toVertex(h)) - p)
+                    .cross(mesh_.position(mesh_.toVertex(mesh_.next(h))) - p);
+  });
+  return normal;
+}
+
+void
+Trainer::smoothVertex(VertexId v, float eps)
+{
+  const Vec3 p = mesh_.position(v);
+  Vec3 sum = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();
+  unsigned n = 0;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    const Vec3& q = mesh_.position(mesh_.toVertex(h));
+    sum += q;
+    ++n;
+    if (!mesh_.isBoundary(h))
+      normal += (q - p).cross(mesh_.position(mesh_.toVertex(mesh_.next(h))) - p);
+  });
+  if (n == 0)
+    return;
+  // Tangential part only: the uniform Laplacian's normal part would shrink
+  // the whole network towards its centre faster than winners pull it out.
+  Vec3 laplacian = sum / static_cast<float>(n) - p;
+  const float len2 = normal.squaredNorm();
+  if (len2 > 0.0f)
+    laplacian -= normal * (normal.dot(laplacian) / len2);
+  mesh_.position(v) = p + eps * laplacian;
+}
+
+void
+Trainer::fitToSamples(Statistics& s)
+{
+  // Gauss-Newton-like sweeps on the sample-to-mesh distances: each sample
+  // finds its closest point on the faces around its winner, and each vertex
+  // moves along its normal by the barycentric-weighted mean of the signed
+  // offsets it is responsible for.
+  const auto t0 = Clock::now();
+  const std::size_t cap = mesh_.vertexCapacity();
+  std::vector<Vec3> normals(cap, Vec3::Zero());
+  std::vector<float> numerator(cap), denominator(cap), reach(cap);
+  for (std::uint32_t it = 0; it < params_.fit_iterations; ++it) {
+    for (std::uint32_t i = 0; i < cap; ++i) {
+      const VertexId v(i);
+      if (mesh_.isDeleted(v) || mesh_.isIsolated(v))
+        continue;
+      normals[i] = vertexNormal(v).normalized();
+      numerator[i] = denominator[i] = 0.0f;
+      float len = 0.0f;
+      unsigned n = 0;
+      mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+        len += std::sqrt(mesh_.edgeLengthSquared(h));
+        ++n;
+      });
+      reach[i] = kFitMaxMove * len / static_cast<float>(std::max(n, 1u));
+    }
+    for (std::uint32_t si = 0; si < samples_.size(); ++si)
+      accumulateFit(si, normals, numerator, denominator);
+    for (std::uint32_t i = 0; i < cap; ++i) {
+      if (mesh_.isDeleted(VertexId(i)) || !(denominator[i] > 0.0f))
+        continue;
+      const float move = std::clamp(numerator[i] / denominator[i], -reach[i], reach[i]);
+      mesh_.position(VertexId(i)) += kFitDamping * move * normals[i];
+    }
+  }
+  s.seconds_fit += seconds(t0, Clock::now());
+}
+
+void
+Trainer::accumulateFit(std::uint32_t sample_index,
+                       const std::vector<Vec3>& normals,
+                       std::vector<float>& numerator,
+                       std::vector<float>& denominator)
+{
+  const Vec3& p = samples_[sample_index];
+  const VertexId w = findWinner(p, sample_index);
+  memory_[sample_index] = memoryKey(w);
+  float best = std::numeric_limits<float>::infinity();
+  std::array<VertexId, 3> corners{};
+  Vec3 weights = Vec3::Zero();
+  Vec3 offset = Vec3::Zero();
+  mesh_.forEachOutgoing(w, [&](HalfedgeId h) {
+    if (mesh_.isBoundary(h))
+      return;
+    const auto f = mesh_.faceVertices(mesh_.face(h));
+    const Vec3& a = mesh_.position(f[0]);
+    const Vec3& b = mesh_.position(f[1]);
+    const Vec3& c = mesh_.position(f[2]);
+    const Vec3 bary = closestPointBarycentric(p, a, b, c);
+    const Vec3 r = p - (bary.x() * a + bary.y() * b + bary.z() * c);
+    if (r.squaredNorm() < best) {
+      best = r.squaredNorm();
+      corners = f;
+      weights = bary;
+      offset = r;
+    }
+  });
+  if (!std::isfinite(best))
+    return;
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t v = corners[k].idx;
+    numerator[v] += weights[k] * offset.dot(normals[v]);
+    denominator[v] += weights[k] * weights[k];
+  }
+}
+
+bool
+Trainer::flipIfNotDelaunay(EdgeId e)
+{
+  if (mesh_.isDeleted(e) || mesh_.isBoundary(e))
+    return false;
+  const HalfedgeId h = NeuralMesh::halfedge(e, 0);
+  const HalfedgeId o = NeuralMesh::halfedge(e, 1);
+  const Vec3& a = mesh_.position(mesh_.fromVertex(h));
+  const Vec3& b = mesh_.position(mesh_.toVertex(h));
+  const Vec3& c = mesh_.position(mesh_.toVertex(mesh_.next(h)));
+  const Vec3& d = mesh_.position(mesh_.toVertex(mesh_.next(o)));
+  if (cotAngle(a, b, c) + cotAngle(b, a, d) >= -1e-6f)
+    return false;
+  // The flipped pair must not fold over: both new faces agree with the old ones.
+  const Vec3 n_old = (b - a).cross(c - a) + (a - b).cross(d - b);
+  const Vec3 n1 = (c - d).cross(a - d);
+  const Vec3 n2 = (d - c).cross(b - c);
+  if (n1.dot(n_old) <= 0.0f || n2.dot(n_old) <= 0.0f || n1.dot(n2) <= 0.0f)
+    return false;
+  if (!mesh_.isFlipOk(e))
+    return false;
+  mesh_.flip(e);
+  return true;
+}
+
+bool
+Trainer::flipIfMoreRegular(EdgeId e)
+{
+  if (mesh_.isDeleted(e) || mesh_.isBoundary(e))
+    return false;
+  const HalfedgeId h = NeuralMesh::halfedge(e, 0);
+  const HalfedgeId o = NeuralMesh::halfedge(e, 1);
+  const VertexId va = mesh_.fromVertex(h);
+  const VertexId vb = mesh_.toVertex(h);
+  const VertexId vc = mesh_.toVertex(mesh_.next(h));
+  const VertexId vd = mesh_.toVertex(mesh_.next(o));
+  const std::array<VertexId, 4> v{va, vb, vc, vd};
+  const std::array<int, 4> change{-1, -1, 1, 1};
+  int before = 0;
+  int after = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int val = static_cast<int>(mesh_.valence(v[i]));
+    const bool boundary = mesh_.isBoundary(v[i]);
+    before += valenceDeviation(val, boundary);
+    after += valenceDeviation(val + change[i], boundary);
+  }
+  if (after >= before)
+    return false;
+  const Vec3& a = mesh_.position(va);
+  const Vec3& b = mesh_.position(vb);
+  const Vec3& c = mesh_.position(vc);
+  const Vec3& d = mesh_.position(vd);
+  // The new edge c-d may be slightly non-Delaunay (smoothing then relaxes it),
+  // but never a fold or a sliver pair.
+  if (angleAt(c, d, a) + angleAt(d, c, b) > kValenceFlipMaxAngleSum)
+    return false;
+  const Vec3 n_old = (b - a).cross(c - a) + (a - b).cross(d - b);
+  const Vec3 n1 = (c - d).cross(a - d);
+  const Vec3 n2 = (d - c).cross(b - c);
+  if (n1.dot(n_old) <= 0.0f || n2.dot(n_old) <= 0.0f || n1.dot(n2) <= 0.0f)
+    return false;
+  if (!mesh_.isFlipOk(e))
+    return false;
+  mesh_.flip(e);
+  return true;
+}
+
+void
+Trainer::equalizeValences(Statistics& s)
+{
+  for (std::uint32_t e = 0; e < mesh_.halfedgeCapacity() / 2; ++e)
+    if (flipIfMoreRegular(EdgeId(e)))
+      ++s.flips;
+  last_equalize_vertices_ = mesh_.numVertices();
+}
+
+void
+Trainer::flipAround(VertexId v, Statistics& s)
+{
+  std::array<EdgeId, 2 * kMaxRing> edges;
+  unsigned n = 0;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    if (n + 2 > edges.size())
+      return;
+    edges[n++] = NeuralMesh::edge(h);
+    if (!mesh_.isBoundary(h))
+      edges[n++] = NeuralMesh::edge(mesh_.next(h));
+  });
+  for (unsigned i = 0; i < n; ++i)
+    if (flipIfNotDelaunay(edges[i]))
+      ++s.flips;
+}
+
+void
+Trainer::splitBest(Statistics& s)
+{
+  const auto t0 = Clock::now();
+  const VertexId v = counters_.best();
+  HalfedgeId longest;
+  float longest_len = -1.0f;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    const float len = mesh_.edgeLengthSquared(h);
+    if (len > longest_len) {
+      longest_len = len;
+      longest = h;
+    }
+  });
+  const Vec3 mid = 0.5f * (mesh_.position(v) + mesh_.position(mesh_.toVertex(longest)));
+  const VertexId m = mesh_.splitEdge(NeuralMesh::edge(longest), mid);
+  const double half = 0.5 * counters_.value(v);
+  counters_.set(v, half);
+  registerVertex(m, half);
+  flipAround(m, s);
+  ++s.splits;
+  s.seconds_split += seconds(t0, Clock::now());
+}
+
+void
+Trainer::collapseWorst(Statistics& s)
+{
+  const auto t0 = Clock::now();
+  const double threshold = params_.min_resource * counters_.mean();
+  for (std::uint32_t i = 0; i < 2 * params_.splits_per_collapse && mesh_.numVertices() > 4; ++i) {
+    const VertexId v = counters_.worst();
+    if (counters_.value(v) >= threshold)
+      break;
+    if (!collapseVertex(v, s))
+      counters_.set(v, counters_.mean());
+  }
+  s.seconds_collapse += seconds(t0, Clock::now());
+}
+
+bool
+Trainer::isCollapseGeometryOk(HalfedgeId h) const
+{
+  // Moving fromVertex(h) onto toVertex(h) must not flip any remaining face.
+  const VertexId v0 = mesh_.fromVertex(h);
+  const VertexId v1 = mesh_.toVertex(h);
+  const Vec3& p0 = mesh_.position(v0);
+  const Vec3& p1 = mesh_.position(v1);
+  bool ok = true;
+  mesh_.forEachOutgoing(v0, [&](HalfedgeId g) {
+    if (!ok || mesh_.isBoundary(g))
+      return;
+    const VertexId a = mesh_.toVertex(g);
+    const VertexId b = mesh_.toVertex(mesh_.next(g));
+    if (a == v1 || b == v1)
+      return;
+    const Vec3& pa = mesh_.position(a);
+    const Vec3& pb = mesh_.position(b);
+    const Vec3 before = (pa - p0).cross(pb - p0);
+    const Vec3 after = (pa - p1).cross(pb - p1);
+    if (before.dot(after) <= 0.25f * before.norm() * after.norm())
+      ok = false;
+  });
+  return ok;
+}
+
+int
+Trainer::collapseIrregularity(HalfedgeId h) const
+{
+  // Valence deviation from 6 at the vertices whose valence the collapse changes.
+  const VertexId v0 = mesh_.fromVertex(h);
+  const VertexId v1 = mesh_.toVertex(h);
+  const int merged = static_cast<int>(mesh_.valence(v0) + mesh_.valence(v1)) - 4;
+  int score = (merged - 6) * (merged - 6);
+  const HalfedgeId o = NeuralMesh::opposite(h);
+  for (const HalfedgeId side : {h, o}) {
+    if (mesh_.isBoundary(side))
+      continue;
+    const int val = static_cast<int>(mesh_.valence(mesh_.toVertex(mesh_.next(side)))) - 1;
+    score += (val - 6) * (val - 6);
+  }
+  return score;
+}
+
+bool
+Trainer::collapseVertex(VertexId v, Statistics& s)
+{
+  HalfedgeId best;
+  int best_score = 0;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    if (!mesh_.isCollapseOk(h) || !isCollapseGeometryOk(h))
+      return;
+    const int score = collapseIrregularity(h);
+    if (!best.valid() || score < best_score) {
+      best = h;
+      best_score = score;
+    }
+  });
+  if (!best.valid())
+    return false;
+  const VertexId keep = mesh_.toVertex(best);
+  counters_.erase(v);
+  mesh_.collapse(best);
+  flipAround(keep, s);
+  ++s.collapses;
+  return true;
+}
+
+} // namespace sgc
+} // namespace pcl

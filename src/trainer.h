@@ -1,0 +1,131 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include "random.h"
+#include "signal_counters.h"
+#include "winner_index.h"
+
+#include <pcl_sgc/engine.h>
+#include <pcl_sgc/neural_mesh.h>
+#include <pcl_sgc/parameters.h>
+
+#include <vector>
+
+namespace pcl {
+namespace sgc {
+
+/** \brief The training loop of the Smart Growing Cells network (the paper's
+ * Fig. 4 and 19), in a normalised frame where the samples' bounding box has
+ * a longest edge of 1.
+ *
+ * One step: draw a sample (step()), find its winner (findWinner()), move the
+ * winner towards it and smooth the winner's neighbours (adapt()), count the
+ * win and decay every other counter (SignalCounters), restore the local
+ * Delaunay property around the winner (flipAround()). Every k_ins steps the
+ * best vertex is split (splitBest()); every k_del splits the vertices whose
+ * counter fell below r_min of the mean are collapsed (collapseWorst()). After
+ * growth, settle() trains with decaying rates and a fixed mesh size. */
+class Trainer {
+public:
+  using Vec3 = Eigen::Vector3f;
+
+  Trainer(const Parameters& parameters, std::uint64_t seed);
+
+  /** \brief Replaces the training samples (normalised frame). Requires at
+   * least one sample. */
+  void
+  setSamples(std::vector<Vec3> samples);
+  /** \brief Runs growth to target_vertices and the settling phase. */
+  void
+  train(std::size_t target_vertices,
+        const ProgressCallback& callback,
+        std::uint64_t callback_interval,
+        std::uint64_t winner_check_interval,
+        Statistics& stats);
+  const NeuralMesh&
+  mesh() const
+  {
+    return mesh_;
+  }
+  void
+  setParameters(const Parameters& parameters)
+  {
+    params_ = parameters;
+  }
+
+private:
+  void
+  initialize();
+  bool
+  grow(std::size_t target, const ProgressCallback& cb, std::uint64_t interval, Statistics& s);
+  bool
+  settle(std::size_t target, const ProgressCallback& cb, std::uint64_t interval, Statistics& s);
+  bool
+  report(const ProgressCallback& cb, std::size_t target, bool settling, double fraction);
+  void
+  step(float eps_winner, float eps_neighbour, Statistics& s);
+  VertexId
+  findWinner(const Vec3& sample, std::uint32_t sample_index);
+  void
+  checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const;
+  void
+  adapt(VertexId winner, const Vec3& sample, float eps_winner, float eps_neighbour);
+  void
+  smoothVertex(VertexId v, float eps);
+  Vec3
+  vertexNormal(VertexId v) const;
+  void
+  flipAround(VertexId v, Statistics& s);
+  void
+  fitToSamples(Statistics& s);
+  void
+  accumulateFit(std::uint32_t sample_index,
+                const std::vector<Vec3>& normals,
+                std::vector<float>& numerator,
+                std::vector<float>& denominator);
+  bool
+  flipIfNotDelaunay(EdgeId e);
+  bool
+  flipIfMoreRegular(EdgeId e);
+  void
+  equalizeValences(Statistics& s);
+  void
+  splitBest(Statistics& s);
+  void
+  collapseWorst(Statistics& s);
+  bool
+  collapseVertex(VertexId v, Statistics& s);
+  bool
+  isCollapseGeometryOk(HalfedgeId h) const;
+  int
+  collapseIrregularity(HalfedgeId h) const;
+  void
+  registerVertex(VertexId v, double counter);
+  std::uint64_t
+  memoryKey(VertexId v) const
+  {
+    return (static_cast<std::uint64_t>(generation_[v.idx]) << 32) | v.idx;
+  }
+
+  Parameters params_;
+  Random rng_;
+  NeuralMesh mesh_;
+  SignalCounters counters_;
+  WinnerIndex index_;
+  std::vector<Vec3> samples_;
+  std::vector<std::uint64_t> memory_;     // per sample: generation << 32 | last winner
+  std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
+  double error_ms_ = 0.0;                 // running mean squared winner distance
+  std::uint64_t steps_ = 0;
+  std::size_t last_equalize_vertices_ = 4;
+  std::uint64_t check_interval_ = 0;
+  std::uint64_t callback_interval_ = 0;
+  std::uint64_t next_callback_ = 0;
+  bool cancelled_ = false;
+};
+
+} // namespace sgc
+} // namespace pcl

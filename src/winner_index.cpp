@@ -1,0 +1,118 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "winner_index.h"
+
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+
+#include <limits>
+
+namespace pcl {
+namespace sgc {
+namespace {
+constexpr double kRebuildFactor = 1.25;
+constexpr int kCandidates = 8;
+} // namespace
+
+struct WinnerIndex::Impl {
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree{true};
+  std::vector<VertexId> ids;
+  std::vector<int> found_idx;
+  std::vector<float> found_dist;
+  bool built = false;
+};
+
+WinnerIndex::WinnerIndex() : impl_(std::make_unique<Impl>()) {}
+WinnerIndex::~WinnerIndex() = default;
+
+void
+WinnerIndex::rebuild(const NeuralMesh& mesh)
+{
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->reserve(mesh.numVertices());
+  impl_->ids.clear();
+  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
+    const VertexId v(i);
+    if (mesh.isDeleted(v))
+      continue;
+    const auto& p = mesh.position(v);
+    cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    impl_->ids.push_back(v);
+  }
+  impl_->built = !cloud->empty();
+  if (impl_->built)
+    impl_->tree.setInputCloud(cloud);
+  built_count_ = mesh.numVertices();
+  ++rebuilds_;
+}
+
+bool
+WinnerIndex::isStale(const NeuralMesh& mesh) const
+{
+  const double n = static_cast<double>(mesh.numVertices());
+  const double b = static_cast<double>(built_count_);
+  return !impl_->built || n > b * kRebuildFactor || n * kRebuildFactor < b;
+}
+
+VertexId
+WinnerIndex::candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh)
+{
+  if (isStale(mesh))
+    rebuild(mesh);
+  const pcl::PointXYZ q(p.x(), p.y(), p.z());
+  std::vector<int>& idx = impl_->found_idx;
+  std::vector<float>& dist = impl_->found_dist;
+  const int found = impl_->tree.nearestKSearch(q, kCandidates, idx, dist);
+  for (int i = 0; i < found; ++i) {
+    const VertexId v = impl_->ids[static_cast<std::size_t>(idx[i])];
+    if (!mesh.isDeleted(v))
+      return v;
+  }
+  rebuild(mesh);
+  impl_->tree.nearestKSearch(q, 1, idx, dist);
+  return impl_->ids[static_cast<std::size_t>(idx[0])];
+}
+
+VertexId
+WinnerIndex::walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f& p)
+{
+  VertexId current = start;
+  float best = (mesh.position(current) - p).squaredNorm();
+  for (;;) {
+    VertexId next = current;
+    mesh.forEachOutgoing(current, [&](HalfedgeId h) {
+      const VertexId w = mesh.toVertex(h);
+      const float d = (mesh.position(w) - p).squaredNorm();
+      if (d < best) {
+        best = d;
+        next = w;
+      }
+    });
+    if (next == current)
+      return current;
+    current = next;
+  }
+}
+
+VertexId
+WinnerIndex::bruteForce(const NeuralMesh& mesh, const Eigen::Vector3f& p)
+{
+  VertexId best;
+  float best_d = std::numeric_limits<float>::infinity();
+  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
+    const VertexId v(i);
+    if (mesh.isDeleted(v))
+      continue;
+    const float d = (mesh.position(v) - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = v;
+    }
+  }
+  return best;
+}
+
+} // namespace sgc
+} // namespace pcl

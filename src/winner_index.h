@@ -1,0 +1,63 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_sgc/neural_mesh.h>
+
+#include <memory>
+
+namespace pcl {
+namespace sgc {
+
+/** \brief Nearest-vertex lookup for the training loop: a pcl::KdTreeFLANN
+ * over a snapshot of the neural vertices, refined by a greedy walk along the
+ * mesh from the snapshot's answer (or from the sample's previous winner).
+ *
+ * The vertices move every step and the mesh grows, so the snapshot is only a
+ * good starting point: the walk moves to a closer neighbour until none is
+ * closer, which on a well-shaped mesh ends at the exact nearest vertex. The
+ * snapshot is rebuilt when the number of vertices has changed by a factor
+ * (geometric growth keeps the rebuild cost linear in the final size). */
+class WinnerIndex {
+public:
+  WinnerIndex();
+  ~WinnerIndex();
+  WinnerIndex(const WinnerIndex&) = delete;
+  WinnerIndex&
+  operator=(const WinnerIndex&) = delete;
+
+  /** \brief Rebuilds the snapshot from the live vertices of mesh. */
+  void
+  rebuild(const NeuralMesh& mesh);
+  /** \brief True when the vertex count drifted by more than the rebuild factor. */
+  bool
+  isStale(const NeuralMesh& mesh) const;
+  /** \brief A live vertex near p according to the snapshot (rebuilding it if
+   * every candidate it knows was deleted). */
+  VertexId
+  candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh);
+  /** \brief Greedy descent from start to a vertex none of whose neighbours is
+   * closer to p. */
+  static VertexId
+  walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f& p);
+  /** \brief The exact nearest live vertex by brute force (for checks). */
+  static VertexId
+  bruteForce(const NeuralMesh& mesh, const Eigen::Vector3f& p);
+  /** \brief Number of snapshot rebuilds so far. */
+  std::size_t
+  rebuilds() const
+  {
+    return rebuilds_;
+  }
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t built_count_ = 0;
+  std::size_t rebuilds_ = 0;
+};
+
+} // namespace sgc
+} // namespace pcl

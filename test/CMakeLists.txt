@@ -1,0 +1,21 @@
+# GoogleTest suite: truths on procedural shapes with known geometry and topology.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(pcl_sgc_tests
+  procedural_shapes.cpp
+  test_parameters.cpp
+  test_neural_mesh.cpp
+  test_signal_counters.cpp
+  test_winner_index.cpp
+  test_trainer.cpp
+  test_mesh_metrics.cpp
+  test_point_io.cpp
+  test_smart_growing_cells.cpp
+)
+target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc GTest::gtest GTest::gtest_main)
+target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+pcl_sgc_set_warnings(pcl_sgc_tests)
+gtest_discover_tests(pcl_sgc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/downstream/downstream_test.cmake)

@@ -1,0 +1,514 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_sgc/mesh_metrics.h>
+
+#include <gtest/gtest.h>
+
+#include "procedural_shapes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pcl {
+namespace sgc {
+namespace test {
+namespace {
+
+TriangleMesh
+fromTriangles(const Points& vertices, const std::vector<Triangle>& triangles)
+{
+  TriangleMesh mesh;
+  mesh.vertices = vertices;
+  mesh.triangles = triangles;
+  return mesh;
+}
+
+/** Appends b (shifted by offset) to a as a separate component. */
+TriangleMesh
+merged(const TriangleMesh& a, const TriangleMesh& b, const Eigen::Vector3d& offset)
+{
+  TriangleMesh result = a;
+  const auto base = static_cast<std::uint32_t>(a.vertices.size());
+  for (const Eigen::Vector3d& v : b.vertices)
+    result.vertices.push_back(v + offset);
+  for (const Triangle& t : b.triangles)
+    result.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  result.normals.clear();
+  return result;
+}
+
+/** Replaces the shared diagonal of grid cell (i, j) of gridPatch(n) by the other diagonal. */
+void
+flipCellDiagonal(TriangleMesh& grid, int n, int i, int j)
+{
+  const auto index = [n](int x, int y) { return static_cast<std::uint32_t>(y * (n + 1) + x); };
+  const std::size_t cell = 2 * static_cast<std::size_t>(j * n + i);
+  const std::uint32_t v00 = index(i, j), v10 = index(i + 1, j), v11 = index(i + 1, j + 1),
+                      v01 = index(i, j + 1);
+  grid.triangles[cell] = {v00, v10, v01};
+  grid.triangles[cell + 1] = {v10, v11, v01};
+}
+
+/** gridPatch(n) sheared so that every cell is two equilateral triangles. */
+TriangleMesh
+triangularLattice(int n)
+{
+  TriangleMesh mesh = gridPatch(n);
+  for (Eigen::Vector3d& v : mesh.vertices)
+    v = Eigen::Vector3d(v.x() - 0.5 * v.y(), v.y() * std::sqrt(3.0) / 2.0, 0.0);
+  return mesh;
+}
+
+double
+bruteForceDistance(const Eigen::Vector3d& p, const TriangleMesh& mesh)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : mesh.triangles) {
+    const Eigen::Vector3d q =
+        closestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    best = std::min(best, (q - p).norm());
+  }
+  return best;
+}
+
+/** Largest gap between the unit sphere and the planes of the icosphere's faces. */
+double
+chordError(const TriangleMesh& sphere)
+{
+  double error = 0.0;
+  for (const Triangle& t : sphere.triangles) {
+    const Eigen::Vector3d& a = sphere.vertices[t[0]];
+    const Eigen::Vector3d n =
+        (sphere.vertices[t[1]] - a).cross(sphere.vertices[t[2]] - a).normalized();
+    error = std::max(error, 1.0 - std::abs(n.dot(a)));
+  }
+  return error;
+}
+
+// ---------------------------------------------------------------------------
+// Topology.
+
+TEST(MeshTopology, IcosphereIsAnOrientedGenusZeroSphere)
+{
+  for (int subdivisions = 0; subdivisions <= 3; ++subdivisions) {
+    const TopologyReport t = computeTopology(icosphere(subdivisions));
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(t.euler_characteristic, 2);
+    EXPECT_EQ(t.boundary_loops, 0u);
+    EXPECT_EQ(t.non_manifold_edges, 0u);
+    EXPECT_EQ(t.non_manifold_vertices, 0u);
+    EXPECT_EQ(t.unreferenced_vertices, 0u);
+    EXPECT_TRUE(t.oriented);
+    ASSERT_EQ(t.per_component.size(), 1u);
+    EXPECT_EQ(t.per_component[0].genus, 0);
+    EXPECT_EQ(t.per_component[0].faces, 20u << (2 * subdivisions));
+  }
+}
+
+TEST(MeshTopology, IcosphereFacesPointOutwards)
+{
+  const TriangleMesh mesh = icosphere(2);
+  for (const Triangle& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a);
+    EXPECT_GT(n.dot(a), 0.0);
+  }
+}
+
+TEST(MeshTopology, TorusHasGenusOne)
+{
+  const TriangleMesh mesh = torusMesh(24, 12);
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 0);
+  EXPECT_EQ(t.boundary_loops, 0u);
+  EXPECT_EQ(t.non_manifold_edges, 0u);
+  EXPECT_EQ(t.non_manifold_vertices, 0u);
+  EXPECT_TRUE(t.oriented);
+  ASSERT_EQ(t.per_component.size(), 1u);
+  EXPECT_EQ(t.per_component[0].genus, 1);
+  // outward: the face normal agrees with the analytic vertex normal
+  for (const Triangle& tri : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[tri[0]];
+    const Eigen::Vector3d n = (mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a);
+    EXPECT_GT(n.dot(mesh.normals[tri[0]]), 0.0);
+  }
+}
+
+TEST(MeshTopology, GridPatchHasOneBoundaryLoop)
+{
+  const TopologyReport t = computeTopology(gridPatch(6));
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.boundary_loops, 1u);
+  EXPECT_EQ(t.euler_characteristic, 1);
+  EXPECT_TRUE(t.oriented);
+  EXPECT_EQ(t.non_manifold_vertices, 0u);
+  ASSERT_EQ(t.per_component.size(), 1u);
+  EXPECT_EQ(t.per_component[0].boundary_loops, 1u);
+  EXPECT_EQ(t.per_component[0].genus, 0);
+}
+
+TEST(MeshTopology, DisjointMeshesAreSeparateComponents)
+{
+  const TriangleMesh sphere = icosphere(1);
+  const TriangleMesh torus = torusMesh(16, 8);
+  const TopologyReport t = computeTopology(merged(sphere, torus, Eigen::Vector3d(5.0, 0.0, 0.0)));
+  EXPECT_EQ(t.components, 2u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  ASSERT_EQ(t.per_component.size(), 2u);
+  // sorted by decreasing face count: the torus (256 faces) before the sphere (80)
+  EXPECT_EQ(t.per_component[0].faces, torus.triangles.size());
+  EXPECT_EQ(t.per_component[0].genus, 1);
+  EXPECT_EQ(t.per_component[1].faces, sphere.triangles.size());
+  EXPECT_EQ(t.per_component[1].genus, 0);
+}
+
+TEST(MeshTopology, BowTieHasOneNonManifoldVertex)
+{
+  const Points v = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+  const TopologyReport t = computeTopology(fromTriangles(v, {{0, 1, 2}, {0, 3, 4}}));
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.non_manifold_vertices, 1u);
+  EXPECT_EQ(t.non_manifold_edges, 0u);
+  EXPECT_EQ(t.boundary_loops, 2u);
+  EXPECT_TRUE(t.oriented);
+}
+
+TEST(MeshTopology, EdgeWithThreeFacesIsNonManifold)
+{
+  const Points v = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}};
+  const TopologyReport t = computeTopology(fromTriangles(v, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}));
+  EXPECT_EQ(t.non_manifold_edges, 1u);
+  EXPECT_EQ(t.non_manifold_vertices, 0u);
+  EXPECT_EQ(t.components, 1u);
+}
+
+TEST(MeshTopology, FlippedFaceIsNotOriented)
+{
+  TriangleMesh mesh = icosphere(1);
+  std::swap(mesh.triangles[7][1], mesh.triangles[7][2]);
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_FALSE(t.oriented);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.non_manifold_edges, 0u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+}
+
+TEST(MeshTopology, UnreferencedAndOutOfRangeAreReported)
+{
+  TriangleMesh mesh = gridPatch(2);
+  mesh.vertices.emplace_back(9.0, 9.0, 9.0);
+  mesh.triangles.push_back({0, 1, 1000});
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.unreferenced_vertices, 1u);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.per_component[0].faces, 8u);
+}
+
+TEST(MeshTopology, EmptyMesh)
+{
+  const TopologyReport t = computeTopology(TriangleMesh{});
+  EXPECT_EQ(t.components, 0u);
+  EXPECT_EQ(t.euler_characteristic, 0);
+  EXPECT_TRUE(t.per_component.empty());
+}
+
+// ---------------------------------------------------------------------------
+// Quality.
+
+TEST(MeshQuality, RegularSquareGrid)
+{
+  const int n = 8;
+  const QualityReport q = computeQuality(gridPatch(n));
+  EXPECT_DOUBLE_EQ(q.delaunay_fraction, 1.0); // cocircular quads: 90 + 90 degrees, a tie
+  EXPECT_DOUBLE_EQ(q.min_angle_30_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(q.valence6_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(q.valence_outside_5_7_fraction, 0.0);
+  EXPECT_EQ(q.degenerate_faces, 0u);
+  EXPECT_EQ(q.duplicate_faces, 0u);
+  const double axis_edges = 2.0 * n * (n + 1), diagonals = n * n;
+  const double expected = (axis_edges + diagonals * std::sqrt(2.0)) / n / (axis_edges + diagonals);
+  EXPECT_NEAR(q.mean_edge_length, expected, 1e-12);
+  std::size_t referenced = 0;
+  for (const std::size_t count : q.valence_histogram)
+    referenced += count;
+  EXPECT_EQ(referenced, static_cast<std::size_t>((n + 1) * (n + 1)));
+}
+
+TEST(MeshQuality, FlippedDiagonalOfSquareCellIsStillDelaunay)
+{
+  TriangleMesh grid = gridPatch(6);
+  flipCellDiagonal(grid, 6, 2, 3);
+  EXPECT_DOUBLE_EQ(computeQuality(grid).delaunay_fraction, 1.0);
+}
+
+TEST(MeshQuality, FlippedDiagonalOfEquilateralLatticeBreaksTwoFaces)
+{
+  const int n = 6;
+  const TriangleMesh lattice = triangularLattice(n);
+  EXPECT_DOUBLE_EQ(computeQuality(lattice).delaunay_fraction, 1.0);
+  TriangleMesh flipped = lattice;
+  flipCellDiagonal(flipped, n, 2, 3);
+  ASSERT_TRUE(computeTopology(flipped).oriented);
+  const double faces = 2.0 * n * n;
+  const QualityReport q = computeQuality(flipped);
+  EXPECT_NEAR(q.delaunay_fraction, (faces - 2.0) / faces, 1e-12);
+  // the two new triangles have angles 30, 30, 120 degrees: still >= 30
+  EXPECT_DOUBLE_EQ(q.min_angle_30_fraction, 1.0);
+}
+
+TEST(MeshQuality, IcosphereValences)
+{
+  const TriangleMesh mesh = icosphere(2);
+  const QualityReport q = computeQuality(mesh);
+  ASSERT_GE(q.valence_histogram.size(), 7u);
+  EXPECT_EQ(q.valence_histogram[5], 12u);
+  EXPECT_EQ(q.valence_histogram[6], mesh.vertices.size() - 12);
+  EXPECT_NEAR(q.valence6_fraction, (mesh.vertices.size() - 12.0) / mesh.vertices.size(), 1e-12);
+  EXPECT_DOUBLE_EQ(q.valence_outside_5_7_fraction, 0.0);
+}
+
+TEST(MeshQuality, DegenerateAndDuplicateFaces)
+{
+  const Points v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
+  const QualityReport q =
+      computeQuality(fromTriangles(v, {{0, 1, 2}, {2, 1, 0}, {0, 1, 3}, {0, 0, 2}}));
+  EXPECT_EQ(q.duplicate_faces, 1u);
+  EXPECT_EQ(q.degenerate_faces, 2u); // collinear (0,1,3) and repeated-index (0,0,2)
+}
+
+// ---------------------------------------------------------------------------
+// Closest point and distances.
+
+TEST(ClosestPoint, EachVoronoiRegionOfATriangle)
+{
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  const struct {
+    Eigen::Vector3d p, expected;
+  } cases[] = {
+      {{-1, -1, 0.5}, a},
+      {{2, -0.5, 1}, b},
+      {{-0.3, 2, -1}, c},
+      {{0.5, -1, 0.3}, {0.5, 0, 0}},
+      {{1, 1, 0.7}, {0.5, 0.5, 0}},
+      {{-1, 0.4, 2}, {0, 0.4, 0}},
+      {{0.2, 0.3, 5}, {0.2, 0.3, 0}},
+      {{0.2, 0.3, -5}, {0.2, 0.3, 0}},
+      {{0.25, 0.25, 0}, {0.25, 0.25, 0}},
+  };
+  for (const auto& test_case : cases) {
+    EXPECT_LT((closestPointOnTriangle(test_case.p, a, b, c) - test_case.expected).norm(), 1e-14)
+        << test_case.p.transpose();
+    // the answer does not depend on the vertex order
+    EXPECT_LT((closestPointOnTriangle(test_case.p, c, b, a) - test_case.expected).norm(), 1e-14);
+  }
+}
+
+TEST(ClosestPoint, DegenerateTriangleActsAsSegment)
+{
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(2, 0, 0);
+  const Eigen::Vector3d q = closestPointOnTriangle({1.5, 1, 0}, a, b, c);
+  EXPECT_LT((q - Eigen::Vector3d(1.5, 0, 0)).norm(), 1e-14);
+  const Eigen::Vector3d r = closestPointOnTriangle({-1, 0, 0}, a, a, a);
+  EXPECT_LT(r.norm(), 1e-14);
+}
+
+TEST(ClosestPoint, MatchesBruteForceOnRandomTriangles)
+{
+  SplitMix64 rng(42);
+  const auto random_point = [&rng](double extent) {
+    return Eigen::Vector3d(
+        rng.uniform(-extent, extent), rng.uniform(-extent, extent), rng.uniform(-extent, extent));
+  };
+  constexpr int kGrid = 150;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d a = random_point(1.0), b = random_point(1.0), c = random_point(1.0);
+    const Eigen::Vector3d p = random_point(2.0);
+    const Eigen::Vector3d q = closestPointOnTriangle(p, a, b, c);
+    double brute = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= kGrid; ++i)
+      for (int j = 0; i + j <= kGrid; ++j) {
+        const Eigen::Vector3d g = a + (b - a) * i / kGrid + (c - a) * j / kGrid;
+        brute = std::min(brute, (g - p).norm());
+      }
+    const double spacing = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()}) / kGrid;
+    EXPECT_LE((q - p).norm(), brute + 1e-12) << "trial " << trial;
+    EXPECT_GE((q - p).norm(), brute - spacing) << "trial " << trial;
+    // q lies in the triangle: its barycentric coordinates are in [0, 1]
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    EXPECT_LT(std::abs(n.normalized().dot(q - a)), 1e-9);
+    EXPECT_GE(n.dot((b - a).cross(q - a)), -1e-12);
+    EXPECT_GE(n.dot((c - b).cross(q - b)), -1e-12);
+    EXPECT_GE(n.dot((a - c).cross(q - c)), -1e-12);
+  }
+}
+
+TEST(MeshDistance, TreeMatchesBruteForce)
+{
+  const TriangleMesh mesh = torusMesh(20, 10);
+  SplitMix64 rng(7);
+  Points queries;
+  for (int i = 0; i < 300; ++i)
+    queries.emplace_back(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-1, 1));
+  const std::vector<double> distances = distancesToMesh(queries, mesh);
+  ASSERT_EQ(distances.size(), queries.size());
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    EXPECT_NEAR(distances[i], bruteForceDistance(queries[i], mesh), 1e-12);
+}
+
+TEST(MeshDistance, IcosphereAgainstAnalyticSphere)
+{
+  const TriangleMesh mesh = icosphere(4);
+  const double chord = chordError(mesh);
+  ASSERT_GT(chord, 0.0);
+  for (const double radius : {1.0, 1.5, 0.5}) {
+    const Points samples = sampleSphere(2000, radius, Eigen::Vector3d::Zero(), 3);
+    const std::vector<double> d = distancesToMesh(samples, mesh);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double analytic = sphereDistance(samples[i], Eigen::Vector3d::Zero(), 1.0);
+      EXPECT_LE(std::abs(d[i] - analytic), chord + 1e-12) << "radius " << radius;
+    }
+  }
+}
+
+TEST(MeshDistance, ReportOnSphereSamples)
+{
+  const TriangleMesh mesh = icosphere(4);
+  const double chord = chordError(mesh);
+  const Points samples = sampleSphere(5000, 1.0, Eigen::Vector3d::Zero(), 11);
+  const DistanceReport d = computeDistances(samples, mesh);
+  EXPECT_GT(d.rms_samples_to_mesh, 0.0);
+  EXPECT_LE(d.rms_samples_to_mesh, d.max_samples_to_mesh);
+  EXPECT_LE(d.max_samples_to_mesh, chord + 1e-12);
+  EXPECT_GT(d.max_mesh_to_samples, 0.0);
+  EXPECT_LT(d.max_mesh_to_samples, 0.1);
+  EXPECT_NEAR(d.bbox_longest_edge, 2.0, 0.02);
+  // about sqrt(area / n) for a uniform sample, times a constant below 1
+  const double typical = std::sqrt(4.0 * std::acos(-1.0) / 5000);
+  EXPECT_GT(d.mean_sample_spacing, 0.1 * typical);
+  EXPECT_LT(d.mean_sample_spacing, typical);
+  EXPECT_GE(d.samples_within_tenth_spacing_fraction, 0.0);
+  EXPECT_LE(d.samples_within_tenth_spacing_fraction, 1.0);
+}
+
+TEST(MeshDistance, SamplesOnThePlaneOfAGrid)
+{
+  const TriangleMesh grid = gridPatch(4);
+  Points samples = samplePlanarPatch(500, 1.0, 5);
+  for (Eigen::Vector3d& p : samples)
+    p += Eigen::Vector3d(0.5, 0.5, 0.0);
+  const DistanceReport d = computeDistances(samples, grid);
+  EXPECT_LT(d.max_samples_to_mesh, 1e-12);
+  EXPECT_DOUBLE_EQ(d.samples_within_tenth_spacing_fraction, 1.0);
+}
+
+TEST(MeshDistance, EmptyInputsGiveNaNNotCrashes)
+{
+  const DistanceReport no_samples = computeDistances({}, icosphere(0));
+  EXPECT_TRUE(std::isnan(no_samples.rms_samples_to_mesh));
+  EXPECT_TRUE(std::isnan(no_samples.mean_sample_spacing));
+  const DistanceReport no_mesh = computeDistances(sampleSphere(10, 1.0, {0, 0, 0}, 1), {});
+  EXPECT_TRUE(std::isnan(no_mesh.max_samples_to_mesh));
+  EXPECT_TRUE(std::isnan(no_mesh.rms_mesh_to_samples));
+  EXPECT_GT(no_mesh.mean_sample_spacing, 0.0);
+}
+
+// ---------------------------------------------------------------------------
+// Evaluation and formatting.
+
+TEST(MeshEvaluation, JsonAndTextContainTheFields)
+{
+  const MeshEvaluation e =
+      evaluateMesh(sampleSphere(1000, 1.0, Eigen::Vector3d::Zero(), 5), icosphere(3));
+  EXPECT_EQ(e.topology.components, 1u);
+  const std::string json = toJson(e);
+  for (const char* key : {"\"topology\"",
+                          "\"quality\"",
+                          "\"distance\"",
+                          "\"per_component\"",
+                          "\"genus\":0",
+                          "\"oriented\":true",
+                          "\"delaunay_fraction\"",
+                          "\"valence_histogram\"",
+                          "\"rms_samples_to_mesh\"",
+                          "\"samples_within_tenth_spacing_fraction\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_EQ(json.front(), '{');
+  EXPECT_EQ(json.back(), '}');
+  EXPECT_EQ(std::count(json.begin(), json.end(), '{'), std::count(json.begin(), json.end(), '}'));
+  const std::string text = toText(e);
+  EXPECT_NE(text.find("1 component(s)"), std::string::npos);
+  EXPECT_NE(text.find("genus 0"), std::string::npos);
+}
+
+TEST(MeshEvaluation, NonFiniteValuesAreJsonNull)
+{
+  const std::string json = toJson(evaluateMesh({}, icosphere(0)));
+  EXPECT_NE(json.find("\"rms_samples_to_mesh\":null"), std::string::npos);
+  EXPECT_EQ(json.find("nan"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------
+// Procedural shapes: samples lie on their analytic surfaces.
+
+TEST(ProceduralShapes, SamplesLieOnTheirSurfaces)
+{
+  for (const Eigen::Vector3d& p : sampleSphere(500, 2.0, {1, 2, 3}, 1))
+    EXPECT_LT(sphereDistance(p, {1, 2, 3}, 2.0), 1e-12);
+  for (const Eigen::Vector3d& p : sampleEllipsoid(500, {3, 2, 1}, 2))
+    EXPECT_LT(ellipsoidDistance(p, {3, 2, 1}), 1e-9);
+  for (const Eigen::Vector3d& p : sampleTorus(500, 2.0, 0.5, 3))
+    EXPECT_LT(torusDistance(p, 2.0, 0.5), 1e-12);
+  for (const Eigen::Vector3d& p : sampleCube(500, 2.0, 4))
+    EXPECT_LT(cubeDistance(p, 2.0), 1e-12);
+  for (const Eigen::Vector3d& p : samplePlanarPatch(500, 2.0, 5))
+    EXPECT_LT(planarPatchDistance(p, 2.0), 1e-12);
+  for (const Eigen::Vector3d& p : sampleBlob(500, 1.0, 6))
+    EXPECT_LT(blobRadialDistance(p, 1.0), 1e-12);
+}
+
+TEST(ProceduralShapes, DeterministicAndSeedDependent)
+{
+  const Points a = sampleTorus(100, 1.0, 0.3, 9);
+  const Points b = sampleTorus(100, 1.0, 0.3, 9);
+  const Points c = sampleTorus(100, 1.0, 0.3, 10);
+  EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin()));
+  EXPECT_FALSE(std::equal(a.begin(), a.end(), c.begin()));
+}
+
+TEST(ProceduralShapes, AnalyticDistancesOffTheSurface)
+{
+  EXPECT_NEAR(sphereDistance({0, 0, 3}, {0, 0, 0}, 1.0), 2.0, 1e-15);
+  EXPECT_NEAR(torusDistance({0, 0, 0}, 2.0, 0.5), 1.5, 1e-15);
+  EXPECT_NEAR(torusDistance({2, 0, 1}, 2.0, 0.5), 0.5, 1e-15);
+  EXPECT_NEAR(cubeDistance({0, 0, 0}, 2.0), 1.0, 1e-15);
+  EXPECT_NEAR(cubeDistance({2, 2, 0}, 2.0), std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(ellipsoidDistance({5, 0, 0}, {3, 2, 1}), 2.0, 1e-9);
+  EXPECT_NEAR(ellipsoidDistance({0, 0, 0}, {3, 2, 1}), 1.0, 1e-9);
+  EXPECT_NEAR(ellipsoidDistance({0, 0, 4}, {3, 2, 1}), 3.0, 1e-9);
+  EXPECT_NEAR(planarPatchDistance({2, 0, 1}, 2.0), std::sqrt(2.0), 1e-15);
+}
+
+TEST(ProceduralShapes, EllipsoidDistanceMatchesDenseSearch)
+{
+  const Eigen::Vector3d radii(2.0, 1.2, 0.7);
+  SplitMix64 rng(13);
+  const Points surface = sampleEllipsoid(200000, radii, 14);
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::Vector3d p(rng.uniform(-3, 3), rng.uniform(-2, 2), rng.uniform(-1.5, 1.5));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& s : surface)
+      nearest = std::min(nearest, (s - p).norm());
+    const double d = ellipsoidDistance(p, radii);
+    EXPECT_LE(d, nearest + 1e-9);
+    EXPECT_GE(d, nearest - 0.02);
+  }
+}
+
+} // namespace
+} // namespace test
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,250 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "procedural_shapes.h"
+#include "random.h"
+
+#include <pcl_sgc/mesh_metrics.h>
+#include <pcl_sgc/neural_mesh.h>
+
+#include <gtest/gtest.h>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+NeuralMesh
+toNeuralMesh(const TriangleMesh& m)
+{
+  NeuralMesh mesh;
+  for (const auto& p : m.vertices)
+    mesh.addVertex(p.cast<float>());
+  for (const auto& t : m.triangles) {
+    const FaceId f = mesh.addTriangle(VertexId(t[0]), VertexId(t[1]), VertexId(t[2]), true);
+    EXPECT_TRUE(f.valid());
+  }
+  return mesh;
+}
+
+TriangleMesh
+toTriangleMesh(const NeuralMesh& mesh)
+{
+  TriangleMesh out;
+  const auto index = mesh.compactVertexIndex();
+  for (std::uint32_t i = 0; i < index.size(); ++i)
+    if (index[i] != VertexId::kInvalid)
+      out.vertices.push_back(mesh.position(VertexId(i)).cast<double>());
+  for (std::uint32_t f = 0; f < mesh.faceCapacity(); ++f) {
+    if (mesh.isDeleted(FaceId(f)))
+      continue;
+    const auto v = mesh.faceVertices(FaceId(f));
+    out.triangles.push_back({index[v[0].idx], index[v[1].idx], index[v[2].idx]});
+  }
+  return out;
+}
+
+long
+euler(const NeuralMesh& m)
+{
+  return static_cast<long>(m.numVertices()) - static_cast<long>(m.numEdges()) +
+         static_cast<long>(m.numFaces());
+}
+
+TEST(NeuralMesh, BuildsAClosedIcosphere)
+{
+  const NeuralMesh mesh = toNeuralMesh(test::icosphere(2));
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_EQ(mesh.numVertices(), 162u);
+  EXPECT_EQ(mesh.numFaces(), 320u);
+  EXPECT_EQ(euler(mesh), 2);
+  for (std::uint32_t v = 0; v < mesh.vertexCapacity(); ++v)
+    EXPECT_FALSE(mesh.isBoundary(VertexId(v)));
+}
+
+TEST(NeuralMesh, AddTriangleRefusesNonManifoldFaces)
+{
+  NeuralMesh mesh;
+  std::vector<VertexId> v;
+  for (int i = 0; i < 6; ++i)
+    v.push_back(mesh.addVertex(NeuralMesh::Position(float(i), float(i * i), 0)));
+  ASSERT_TRUE(mesh.addTriangle(v[0], v[1], v[2]).valid());
+  // Same orientation over an existing half-edge: the edge would carry two faces on one side.
+  EXPECT_FALSE(mesh.addTriangle(v[0], v[1], v[3]).valid());
+  // A face meeting the mesh only at a vertex would make a bow-tie.
+  EXPECT_FALSE(mesh.addTriangle(v[0], v[4], v[5]).valid());
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_FALSE(mesh.addTriangle(v[0], v[0], v[5]).valid());
+  // Across the edge, properly oriented: accepted.
+  EXPECT_TRUE(mesh.addTriangle(v[1], v[0], v[3]).valid());
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_EQ(mesh.numFaces(), 2u);
+  EXPECT_EQ(mesh.numEdges(), 5u);
+}
+
+TEST(NeuralMesh, SplitAddsOneVertexThreeEdgesTwoFaces)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(1));
+  const std::size_t v = mesh.numVertices(), e = mesh.numEdges(), f = mesh.numFaces();
+  const EdgeId edge(7);
+  const auto a = mesh.position(mesh.fromVertex(NeuralMesh::halfedge(edge, 0)));
+  const auto b = mesh.position(mesh.toVertex(NeuralMesh::halfedge(edge, 0)));
+  const VertexId m = mesh.splitEdge(edge, 0.5f * (a + b));
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_EQ(mesh.numVertices(), v + 1);
+  EXPECT_EQ(mesh.numEdges(), e + 3);
+  EXPECT_EQ(mesh.numFaces(), f + 2);
+  EXPECT_EQ(mesh.valence(m), 4u);
+}
+
+TEST(NeuralMesh, SplitOfABoundaryEdgeAddsOneFace)
+{
+  NeuralMesh mesh = toNeuralMesh(test::gridPatch(4));
+  std::uint32_t boundary_edge = 0;
+  while (!mesh.isBoundary(EdgeId(boundary_edge)))
+    ++boundary_edge;
+  const std::size_t e = mesh.numEdges(), f = mesh.numFaces();
+  const VertexId m = mesh.splitEdge(EdgeId(boundary_edge), NeuralMesh::Position(9, 9, 9));
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_EQ(mesh.numEdges(), e + 2);
+  EXPECT_EQ(mesh.numFaces(), f + 1);
+  EXPECT_TRUE(mesh.isBoundary(m));
+  EXPECT_EQ(mesh.valence(m), 3u);
+}
+
+TEST(NeuralMesh, CollapseRemovesOneVertexThreeEdgesTwoFaces)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(2));
+  const HalfedgeId h = NeuralMesh::halfedge(EdgeId(11), 0);
+  ASSERT_TRUE(mesh.isCollapseOk(h));
+  const std::size_t v = mesh.numVertices(), e = mesh.numEdges(), f = mesh.numFaces();
+  mesh.collapse(h);
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_EQ(mesh.numVertices(), v - 1);
+  EXPECT_EQ(mesh.numEdges(), e - 3);
+  EXPECT_EQ(mesh.numFaces(), f - 2);
+}
+
+TEST(NeuralMesh, TetrahedronCannotCollapse)
+{
+  NeuralMesh mesh;
+  std::vector<VertexId> v;
+  for (int i = 0; i < 4; ++i)
+    v.push_back(mesh.addVertex(NeuralMesh::Position::Random()));
+  mesh.addTriangle(v[0], v[1], v[2]);
+  mesh.addTriangle(v[0], v[3], v[1]);
+  mesh.addTriangle(v[0], v[2], v[3]);
+  mesh.addTriangle(v[1], v[3], v[2]);
+  ASSERT_EQ(mesh.validate(), "");
+  for (std::uint32_t h = 0; h < mesh.halfedgeCapacity(); ++h)
+    EXPECT_FALSE(mesh.isCollapseOk(HalfedgeId(h)));
+}
+
+TEST(NeuralMesh, FlipKeepsCountsAndChangesValences)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(2));
+  const EdgeId e(20);
+  const HalfedgeId h = NeuralMesh::halfedge(e, 0);
+  const VertexId a = mesh.fromVertex(h), b = mesh.toVertex(h);
+  const VertexId c = mesh.toVertex(mesh.next(h));
+  const unsigned va = mesh.valence(a), vc = mesh.valence(c);
+  ASSERT_TRUE(mesh.isFlipOk(e));
+  mesh.flip(e);
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_EQ(mesh.valence(a), va - 1);
+  EXPECT_EQ(mesh.valence(c), vc + 1);
+  EXPECT_FALSE(mesh.findHalfedge(a, b).valid());
+  EXPECT_EQ(euler(mesh), 2);
+}
+
+TEST(NeuralMesh, DeleteFaceAndVertexLeaveBoundaries)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(2));
+  mesh.deleteFace(FaceId(0));
+  EXPECT_EQ(mesh.validate(), "");
+  TopologyReport t = computeTopology(toTriangleMesh(mesh));
+  EXPECT_EQ(t.boundary_loops, 1u);
+  EXPECT_EQ(t.euler_characteristic, 1);
+
+  NeuralMesh other = toNeuralMesh(test::icosphere(2));
+  other.deleteVertex(VertexId(100));
+  EXPECT_EQ(other.validate(), "");
+  EXPECT_TRUE(other.isDeleted(VertexId(100)));
+  t = computeTopology(toTriangleMesh(other));
+  EXPECT_EQ(t.boundary_loops, 1u);
+  EXPECT_EQ(t.non_manifold_vertices, 0u);
+}
+
+TEST(NeuralMesh, DeletingAnIsolatedTriangleRemovesEverything)
+{
+  NeuralMesh mesh;
+  const VertexId a = mesh.addVertex({0, 0, 0});
+  const VertexId b = mesh.addVertex({1, 0, 0});
+  const VertexId c = mesh.addVertex({0, 1, 0});
+  const FaceId f = mesh.addTriangle(a, b, c);
+  mesh.deleteFace(f);
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_EQ(mesh.numVertices(), 0u);
+  EXPECT_EQ(mesh.numEdges(), 0u);
+  EXPECT_EQ(mesh.numFaces(), 0u);
+}
+
+/** Random splits, collapses and flips, validating after each one. */
+void
+randomOperations(NeuralMesh& mesh, int operations, std::uint64_t seed, long expected_euler)
+{
+  Random rng(seed);
+  for (int i = 0; i < operations; ++i) {
+    const auto e = EdgeId(rng.index(static_cast<std::uint32_t>(mesh.halfedgeCapacity() / 2)));
+    if (mesh.isDeleted(e))
+      continue;
+    const HalfedgeId h = NeuralMesh::halfedge(e, static_cast<int>(rng.index(2)));
+    switch (rng.index(3)) {
+    case 0: {
+      const auto p = 0.5f * (mesh.position(mesh.fromVertex(h)) + mesh.position(mesh.toVertex(h)));
+      mesh.splitEdge(e, p);
+      break;
+    }
+    case 1:
+      if (mesh.isCollapseOk(h))
+        mesh.collapse(h);
+      break;
+    default:
+      if (mesh.isFlipOk(e))
+        mesh.flip(e);
+    }
+    const std::string error = mesh.validate();
+    ASSERT_EQ(error, "") << "after operation " << i;
+    ASSERT_EQ(euler(mesh), expected_euler);
+  }
+}
+
+TEST(NeuralMesh, RandomOperationsKeepAClosedMeshValid)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(1));
+  randomOperations(mesh, 3000, 7, 2);
+  const TopologyReport t = computeTopology(toTriangleMesh(mesh));
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_TRUE(t.oriented);
+  EXPECT_EQ(t.non_manifold_edges + t.non_manifold_vertices, 0u);
+}
+
+TEST(NeuralMesh, RandomOperationsKeepAnOpenMeshValid)
+{
+  NeuralMesh mesh = toNeuralMesh(test::gridPatch(6));
+  randomOperations(mesh, 3000, 11, 1);
+  const TopologyReport t = computeTopology(toTriangleMesh(mesh));
+  EXPECT_EQ(t.boundary_loops, 1u);
+  EXPECT_EQ(t.non_manifold_edges + t.non_manifold_vertices, 0u);
+}
+
+TEST(NeuralMesh, RandomOperationsKeepATorusValid)
+{
+  NeuralMesh mesh = toNeuralMesh(test::torusMesh(12, 8));
+  randomOperations(mesh, 3000, 13, 0);
+  EXPECT_EQ(computeTopology(toTriangleMesh(mesh)).per_component.at(0).genus, 1);
+}
+
+} // namespace
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,416 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_sgc/mesh_metrics.h>
+#include <pcl_sgc/point_io.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <gtest/gtest.h>
+
+#include "procedural_shapes.h"
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+namespace pcl {
+namespace sgc {
+namespace test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Debian's PCL is built without AddressSanitizer: under ASan, Eigen switches to its own aligned
+// allocator in our code only, so a PointCloud<PointXYZ> that PCL's VTK readers (vtk2mesh)
+// allocate and our inline code frees is reported as a bad free. Those two readers are
+// exercised in non-sanitized builds only.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kVtkReadersUsable = false;
+#else
+constexpr bool kVtkReadersUsable = true;
+#endif
+
+/** Each test gets its own empty directory, removed afterwards. */
+class PointIo : public ::testing::Test {
+protected:
+  void
+  SetUp() override
+  {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::random_device entropy;
+    dir_ = fs::temp_directory_path() /
+           ("pcl_sgc_point_io_" + std::string(info->name()) + "_" + std::to_string(entropy()));
+    fs::create_directories(dir_);
+  }
+
+  void
+  TearDown() override
+  {
+    std::error_code ec;
+    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(dir_, ec);
+  }
+
+  std::string
+  path(const std::string& name) const
+  {
+    return (dir_ / name).string();
+  }
+
+  void
+  writeText(const std::string& name, const std::string& content) const
+  {
+    std::ofstream(path(name), std::ios::binary) << content;
+  }
+
+  std::size_t
+  entryCount() const
+  {
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+
+  fs::path dir_;
+};
+
+pcl::PointCloud<pcl::PointXYZ>
+floatCloud(const Points& points)
+{
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (const Eigen::Vector3d& p : points)
+    cloud.push_back(pcl::PointXYZ(
+        static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  return cloud;
+}
+
+void
+expectSamePoints(const pcl::PointCloud<pcl::PointXYZ>& expected, const Points& actual, double tol)
+{
+  ASSERT_EQ(actual.size(), expected.size());
+  for (std::size_t i = 0; i < actual.size(); ++i)
+    EXPECT_LT((actual[i] - expected[i].getVector3fMap().cast<double>()).norm(), tol) << i;
+}
+
+/** Every corner of every triangle sits at the same position in both meshes. */
+void
+expectSameTriangles(const TriangleMesh& expected, const TriangleMesh& actual)
+{
+  ASSERT_EQ(actual.triangles.size(), expected.triangles.size());
+  for (std::size_t t = 0; t < actual.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LT(
+          (actual.vertices[actual.triangles[t][k]] - expected.vertices[expected.triangles[t][k]])
+              .norm(),
+          1e-6);
+}
+
+// ---------------------------------------------------------------------------
+// Point clouds.
+
+TEST_F(PointIo, PcdRoundTripsInEveryEncoding)
+{
+  const auto cloud = floatCloud(sampleSphere(200, 1.5, {1, 2, 3}, 1));
+  ASSERT_EQ(pcl::io::savePCDFileASCII(path("a.pcd"), cloud), 0);
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path("b.pcd"), cloud), 0);
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(path("c.PCD"), cloud), 0);
+  for (const char* name : {"a.pcd", "b.pcd", "c.PCD"}) {
+    Points points;
+    std::string error;
+    ASSERT_TRUE(loadPoints(path(name), points, error)) << error;
+    expectSamePoints(cloud, points, 1e-6);
+    pcl::PCLPointCloud2 blob;
+    ASSERT_TRUE(loadPointCloud(path(name), blob, error)) << error;
+    EXPECT_EQ(blob.width * blob.height, 200u);
+  }
+}
+
+TEST_F(PointIo, NonFinitePointsAreSkipped)
+{
+  auto cloud = floatCloud(sampleSphere(10, 1.0, {0, 0, 0}, 2));
+  cloud[3].x = std::numeric_limits<float>::quiet_NaN();
+  cloud[7].z = std::numeric_limits<float>::infinity();
+  cloud.is_dense = false;
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path("nan.pcd"), cloud), 0);
+  Points points;
+  std::string error;
+  ASSERT_TRUE(loadPoints(path("nan.pcd"), points, error)) << error;
+  EXPECT_EQ(points.size(), 8u);
+}
+
+TEST_F(PointIo, PlyRoundTripsAsciiAndBinary)
+{
+  const auto cloud = floatCloud(sampleTorus(150, 1.0, 0.3, 3));
+  ASSERT_EQ(pcl::io::savePLYFileASCII(path("a.ply"), cloud), 0);
+  ASSERT_EQ(pcl::io::savePLYFileBinary(path("b.ply"), cloud), 0);
+  for (const char* name : {"a.ply", "b.ply"}) {
+    Points points;
+    std::string error;
+    ASSERT_TRUE(loadPoints(path(name), points, error)) << error;
+    expectSamePoints(cloud, points, 1e-5);
+  }
+}
+
+TEST_F(PointIo, MeshPlyLoadsItsVertices)
+{
+  const TriangleMesh mesh = icosphere(1);
+  ASSERT_EQ(pcl::io::savePLYFile(path("mesh.ply"), toPolygonMesh(mesh)), 0);
+  Points points;
+  std::string error;
+  ASSERT_TRUE(loadPoints(path("mesh.ply"), points, error)) << error;
+  ASSERT_EQ(points.size(), mesh.vertices.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    EXPECT_LT((points[i] - mesh.vertices[i]).norm(), 1e-4);
+}
+
+TEST_F(PointIo, StanfordStylePlyWithExtraPropertiesAndFaces)
+{
+  writeText("bunny.ply",
+            "ply\nformat ascii 1.0\ncomment zipper output\nelement vertex 4\n"
+            "property float x\nproperty float y\nproperty float z\n"
+            "property float confidence\nproperty float intensity\n"
+            "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0 1 0.5\n1 0 0 1 0.5\n1 1 0 1 0.5\n0 1 0 1 0.5\n"
+            "3 0 1 2\n3 0 2 3\n");
+  Points points;
+  std::string error;
+  ASSERT_TRUE(loadPoints(path("bunny.ply"), points, error)) << error;
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[2], Eigen::Vector3d(1, 1, 0));
+  pcl::PolygonMesh polygon_mesh;
+  ASSERT_TRUE(loadPolygonMesh(path("bunny.ply"), polygon_mesh, error)) << error;
+  TriangleMesh mesh;
+  ASSERT_TRUE(toTriangleMesh(polygon_mesh, mesh, error)) << error;
+  EXPECT_EQ(mesh.triangles.size(), 2u);
+  EXPECT_EQ(computeTopology(mesh).boundary_loops, 1u);
+}
+
+TEST_F(PointIo, XyzTextWithCommentsCommasAndExtraColumns)
+{
+  writeText("p.xyz", "# header comment\n\n1 2 3\n4,5,6\n  7\t8\t9 255 extra\r\n# end\n");
+  Points points;
+  std::string error;
+  ASSERT_TRUE(loadPoints(path("p.xyz"), points, error)) << error;
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0], Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(points[1], Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(points[2], Eigen::Vector3d(7, 8, 9));
+  writeText("p.TXT", "0.1 0.2 0.3\n");
+  pcl::PCLPointCloud2 cloud;
+  ASSERT_TRUE(loadPointCloud(path("p.TXT"), cloud, error)) << error;
+  EXPECT_EQ(cloud.width * cloud.height, 1u);
+}
+
+TEST_F(PointIo, XyzKeepsDoublePrecision)
+{
+  writeText("p.xyz", "1000000.123456789 -2.000000000001 3\n");
+  Points points;
+  std::string error;
+  ASSERT_TRUE(loadPoints(path("p.xyz"), points, error)) << error;
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_DOUBLE_EQ(points[0].x(), 1000000.123456789);
+  EXPECT_DOUBLE_EQ(points[0].y(), -2.000000000001);
+}
+
+TEST_F(PointIo, FailureCases)
+{
+  writeText("empty.pcd", "");
+  writeText("empty.xyz", "");
+  writeText("garbage.xyz", "1 2 3\n# ok\n4 5 x\n7 8 9\n");
+  writeText("short.xyz", "1 2 3\n4 5\n");
+  writeText("comments.xyz", "# nothing\n\n");
+  writeText("cloud.foo", "1 2 3\n");
+  const struct {
+    const char* name;
+    const char* message;
+  } cases[] = {
+      {"missing.pcd", "no such file"},
+      {"empty.pcd", "empty"},
+      {"empty.xyz", "empty"},
+      {"garbage.xyz", "line 3"},
+      {"short.xyz", "line 2"},
+      {"comments.xyz", "no points"},
+      {"cloud.foo", "unknown"},
+  };
+  for (const auto& c : cases) {
+    Points points;
+    pcl::PCLPointCloud2 cloud;
+    std::string error;
+    EXPECT_FALSE(loadPoints(path(c.name), points, error)) << c.name;
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.name << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+    error.clear();
+    EXPECT_FALSE(loadPointCloud(path(c.name), cloud, error)) << c.name;
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.name << ": " << error;
+  }
+}
+
+TEST_F(PointIo, TruncatedBinaryPcdIsRejected)
+{
+  const auto cloud = floatCloud(sampleSphere(1000, 1.0, {0, 0, 0}, 4));
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path("cut.pcd"), cloud), 0);
+  fs::resize_file(path("cut.pcd"), fs::file_size(path("cut.pcd")) - 6000);
+  Points points;
+  std::string error;
+  EXPECT_FALSE(loadPoints(path("cut.pcd"), points, error));
+  EXPECT_NE(error.find("promises 1000 points"), std::string::npos) << error;
+}
+
+TEST_F(PointIo, TruncatedCompressedPcdIsRejected)
+{
+  const auto cloud = floatCloud(sampleSphere(1000, 1.0, {0, 0, 0}, 5));
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(path("cut.pcd"), cloud), 0);
+  fs::resize_file(path("cut.pcd"), fs::file_size(path("cut.pcd")) - 100);
+  Points points;
+  std::string error;
+  EXPECT_FALSE(loadPoints(path("cut.pcd"), points, error));
+  EXPECT_FALSE(error.empty());
+}
+
+TEST_F(PointIo, AsciiPcdWithMissingLinesIsRejected)
+{
+  writeText("short.pcd",
+            "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+            "COUNT 1 1 1\nWIDTH 5\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 5\n"
+            "DATA ascii\n1 2 3\n4 5 6\n");
+  Points points;
+  std::string error;
+  EXPECT_FALSE(loadPoints(path("short.pcd"), points, error));
+  EXPECT_FALSE(error.empty());
+}
+
+// ---------------------------------------------------------------------------
+// Meshes.
+
+TEST_F(PointIo, MeshRoundTripsInEveryFormat)
+{
+  const TriangleMesh mesh = icosphere(2);
+  for (const char* name : {"m.ply", "m.vtk", "m.obj", "m.stl"}) {
+    std::string error;
+    ASSERT_TRUE(savePolygonMesh(path(name), toPolygonMesh(mesh), error)) << name << ": " << error;
+    const bool vtk_reader = std::string(name) == "m.vtk" || std::string(name) == "m.stl";
+    if (vtk_reader && !kVtkReadersUsable) {
+      EXPECT_GT(fs::file_size(path(name)), 0u) << name;
+      continue;
+    }
+    pcl::PolygonMesh loaded;
+    ASSERT_TRUE(loadPolygonMesh(path(name), loaded, error)) << name << ": " << error;
+    TriangleMesh back;
+    ASSERT_TRUE(toTriangleMesh(loaded, back, error)) << name << ": " << error;
+    expectSameTriangles(mesh, back);
+    const TopologyReport t = computeTopology(back);
+    EXPECT_TRUE(t.oriented) << name;
+    if (std::string(name) != "m.stl") { // STL stores triangle soup
+      EXPECT_EQ(back.vertices.size(), mesh.vertices.size()) << name;
+      EXPECT_EQ(t.euler_characteristic, 2) << name;
+    }
+  }
+  EXPECT_EQ(entryCount(), 4u); // no temporary file left behind
+}
+
+TEST_F(PointIo, SaveFailuresLeaveNothingBehind)
+{
+  const pcl::PolygonMesh mesh = toPolygonMesh(icosphere(1));
+  writeText("plain_file", "x");
+  const std::string cases[] = {path("m.xyz"),
+                               path("m"),
+                               path("missing_dir/m.ply"),
+                               path("plain_file/m.ply"),
+                               dir_.string() + "/"};
+  for (const std::string& target : cases) {
+    std::string error;
+    EXPECT_FALSE(savePolygonMesh(target, mesh, error)) << target;
+    EXPECT_FALSE(error.empty()) << target;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  EXPECT_EQ(entryCount(), 1u); // only plain_file
+}
+
+TEST_F(PointIo, SaveIntoReadOnlyDirectoryFails)
+{
+  const fs::path locked = dir_ / "locked";
+  fs::create_directory(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  if (std::ofstream((locked / "probe").string())) {
+    fs::remove(locked / "probe");
+    GTEST_SKIP() << "running with privileges that ignore directory permissions";
+  }
+  std::string error;
+  EXPECT_FALSE(savePolygonMesh((locked / "m.ply").string(), toPolygonMesh(icosphere(1)), error));
+  EXPECT_FALSE(error.empty());
+  EXPECT_TRUE(fs::is_empty(locked));
+}
+
+TEST_F(PointIo, FailedSaveKeepsTheExistingFile)
+{
+  writeText("m.ply", "previous content");
+  std::string error;
+  EXPECT_FALSE(savePolygonMesh(path("m.ply"), pcl::PolygonMesh(), error));
+  std::ifstream in(path("m.ply"));
+  std::stringstream content;
+  content << in.rdbuf();
+  EXPECT_EQ(content.str(), "previous content");
+  EXPECT_EQ(entryCount(), 1u);
+}
+
+TEST_F(PointIo, LoadMeshFailures)
+{
+  writeText("empty.ply", "");
+  writeText("m.xyz", "1 2 3\n");
+  writeText("junk.ply", "this is not a ply file\n");
+  for (const char* name : {"missing.ply", "empty.ply", "m.xyz", "junk.ply"}) {
+    pcl::PolygonMesh mesh;
+    std::string error;
+    EXPECT_FALSE(loadPolygonMesh(path(name), mesh, error)) << name;
+    EXPECT_FALSE(error.empty()) << name;
+  }
+}
+
+TEST(PolygonMeshConversion, FanTriangulationAndIndexChecks)
+{
+  TriangleMesh square;
+  square.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  pcl::PolygonMesh polygon_mesh = toPolygonMesh(square);
+  pcl::Vertices quad;
+  quad.vertices = {0, 1, 2, 3};
+  polygon_mesh.polygons.push_back(quad);
+  TriangleMesh mesh;
+  std::string error;
+  ASSERT_TRUE(toTriangleMesh(polygon_mesh, mesh, error)) << error;
+  ASSERT_EQ(mesh.triangles.size(), 2u);
+  EXPECT_EQ(mesh.triangles[0], (Triangle{0, 1, 2}));
+  EXPECT_EQ(mesh.triangles[1], (Triangle{0, 2, 3}));
+  EXPECT_TRUE(mesh.normals.empty());
+
+  polygon_mesh.polygons[0].vertices[2] = 4;
+  EXPECT_FALSE(toTriangleMesh(polygon_mesh, mesh, error));
+  EXPECT_NE(error.find("out of range"), std::string::npos) << error;
+}
+
+TEST(PolygonMeshConversion, NormalsAreCarriedWhenPresent)
+{
+  const TriangleMesh with_normals = icosphere(0);
+  const pcl::PolygonMesh polygon_mesh = toPolygonMesh(with_normals);
+  ASSERT_EQ(polygon_mesh.cloud.fields.size(), 6u);
+  EXPECT_EQ(polygon_mesh.cloud.fields[3].name, "normal_x");
+  TriangleMesh back;
+  std::string error;
+  ASSERT_TRUE(toTriangleMesh(polygon_mesh, back, error)) << error;
+  ASSERT_EQ(back.normals.size(), with_normals.normals.size());
+  for (std::size_t i = 0; i < back.normals.size(); ++i)
+    EXPECT_LT((back.normals[i] - with_normals.normals[i]).norm(), 1e-6);
+
+  TriangleMesh without = with_normals;
+  without.normals.clear();
+  EXPECT_EQ(toPolygonMesh(without).cloud.fields.size(), 3u);
+}
+
+} // namespace
+} // namespace test
+} // namespace sgc
+} // namespace pcl

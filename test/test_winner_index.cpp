@@ -1,0 +1,90 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "procedural_shapes.h"
+#include "random.h"
+#include "winner_index.h"
+
+#include <gtest/gtest.h>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+NeuralMesh
+sphereMesh(int subdivisions)
+{
+  const TriangleMesh m = test::icosphere(subdivisions);
+  NeuralMesh mesh;
+  for (const auto& p : m.vertices)
+    mesh.addVertex(p.cast<float>());
+  for (const auto& t : m.triangles)
+    mesh.addTriangle(VertexId(t[0]), VertexId(t[1]), VertexId(t[2]), true);
+  return mesh;
+}
+
+Eigen::Vector3f
+randomPointNearSphere(Random& rng)
+{
+  Eigen::Vector3f p;
+  do {
+    p = Eigen::Vector3f(float(rng.uniform() * 2 - 1), float(rng.uniform() * 2 - 1),
+                        float(rng.uniform() * 2 - 1));
+  } while (p.squaredNorm() < 1e-4f || p.squaredNorm() > 1.0f);
+  return p.normalized() * float(0.95 + 0.1 * rng.uniform());
+}
+
+TEST(WinnerIndex, KdTreeCandidateIsExactRightAfterARebuild)
+{
+  const NeuralMesh mesh = sphereMesh(3);
+  WinnerIndex index;
+  index.rebuild(mesh);
+  Random rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector3f p = randomPointNearSphere(rng);
+    const VertexId exact = WinnerIndex::bruteForce(mesh, p);
+    const VertexId found = index.candidate(p, mesh);
+    EXPECT_FLOAT_EQ((mesh.position(found) - p).squaredNorm(),
+                    (mesh.position(exact) - p).squaredNorm());
+  }
+}
+
+TEST(WinnerIndex, WalkFromAnywhereFindsTheNearestVertexOnAConvexMesh)
+{
+  const NeuralMesh mesh = sphereMesh(3);
+  Random rng(9);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector3f p = randomPointNearSphere(rng);
+    const VertexId start(rng.index(static_cast<std::uint32_t>(mesh.vertexCapacity())));
+    const VertexId found = WinnerIndex::walk(mesh, start, p);
+    const VertexId exact = WinnerIndex::bruteForce(mesh, p);
+    EXPECT_FLOAT_EQ((mesh.position(found) - p).squaredNorm(),
+                    (mesh.position(exact) - p).squaredNorm());
+  }
+}
+
+TEST(WinnerIndex, StaleSnapshotStillGivesLiveVertices)
+{
+  NeuralMesh mesh = sphereMesh(2);
+  WinnerIndex index;
+  index.rebuild(mesh);
+  // Delete a third of the vertices by collapses, then ask again.
+  std::size_t collapsed = 0;
+  for (std::uint32_t h = 0; h < mesh.halfedgeCapacity() && collapsed < 50; h += 6) {
+    if (mesh.isCollapseOk(HalfedgeId(h))) {
+      mesh.collapse(HalfedgeId(h));
+      ++collapsed;
+    }
+  }
+  ASSERT_EQ(mesh.validate(), "");
+  Random rng(2);
+  for (int i = 0; i < 500; ++i) {
+    const VertexId v = index.candidate(randomPointNearSphere(rng), mesh);
+    EXPECT_FALSE(mesh.isDeleted(v));
+  }
+}
+
+} // namespace
+} // namespace sgc
+} // namespace pcl
