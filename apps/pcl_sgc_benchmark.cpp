@@ -37,6 +37,7 @@ printUsage(const char* program)
       "  -vertices N      target vertex count (default 30000)\n"
       "  -check N         compare the winner with brute force every N steps (default 997)\n"
       "  -seed N          random seed (default 1)\n"
+      "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
       "  -report FILE     append a Markdown table row to FILE\n",
       program);
@@ -91,12 +92,13 @@ main(int argc, char** argv)
     return argc < 2 ? 1 : 0;
   }
   std::string points_file, conf_file, label, report;
-  int vertices = 30000, check = 997, seed = 1;
+  int vertices = 30000, check = 997, seed = 1, flip_interval = -1;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);
   pcl::console::parse_argument(argc, argv, "-vertices", vertices);
   pcl::console::parse_argument(argc, argv, "-check", check);
   pcl::console::parse_argument(argc, argv, "-seed", seed);
+  pcl::console::parse_argument(argc, argv, "-flip_interval", flip_interval);
   pcl::console::parse_argument(argc, argv, "-label", label);
   pcl::console::parse_argument(argc, argv, "-report", report);
 
@@ -115,6 +117,8 @@ main(int argc, char** argv)
   pcl::sgc::Parameters parameters;
   parameters.target_vertices = static_cast<std::uint32_t>(vertices);
   parameters.seed = static_cast<std::uint64_t>(seed);
+  if (flip_interval >= 0)
+    parameters.flip_interval = static_cast<std::uint32_t>(flip_interval);
   pcl::sgc::TriangleMesh mesh;
   pcl::sgc::Statistics stats;
   {
@@ -167,7 +171,7 @@ main(int argc, char** argv)
   std::printf("winner exact     %.4f (%llu of %llu checked steps)\n", exact,
               static_cast<unsigned long long>(checked.winner_exact),
               static_cast<unsigned long long>(checked.winner_checks));
-  std::printf("%s\n", pcl::sgc::toText(eval).c_str());
+  std::printf("%s", pcl::sgc::toText(eval).c_str());
   std::printf("RMS/size         %.3g\n", rel_rms);
 
   if (!report.empty()) {

@@ -41,7 +41,15 @@ namespace {
 
 using pcl::console::print_error;
 using pcl::console::print_info;
-using pcl::console::print_value;
+
+/** print_value() when informational output is enabled (print_value ignores -q). */
+template <typename... Args>
+void
+print_value(const char* format, Args... args)
+{
+  if (pcl::console::isVerbosityLevelEnabled(pcl::console::L_INFO))
+    pcl::console::print_value(format, args...);
+}
 
 void
 printHelp(const char* program)

@@ -61,6 +61,36 @@ computeFrame(const Points& points, Frame& frame)
   return true;
 }
 
+/** Interleaves the low 21 bits of x, y and z (a Morton code). */
+std::uint64_t
+mortonCode(const Eigen::Vector3f& p)
+{
+  const auto spread = [](float v) {
+    auto x = static_cast<std::uint64_t>(std::clamp(v + 0.5f, 0.0f, 1.0f) * 2097151.0f);
+    x = (x | (x << 32)) & 0x1f00000000ffffull;
+    x = (x | (x << 16)) & 0x1f0000ff0000ffull;
+    x = (x | (x << 8)) & 0x100f00f00f00f00full;
+    x = (x | (x << 4)) & 0x10c30c30c30c30c3ull;
+    x = (x | (x << 2)) & 0x1249249249249249ull;
+    return x;
+  };
+  return spread(p.x()) | (spread(p.y()) << 1) | (spread(p.z()) << 2);
+}
+
+/** Sorts local-frame samples along the Morton curve (ties keep input order). */
+void
+sortSpatially(std::vector<Eigen::Vector3f>& samples)
+{
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(samples.size());
+  for (std::uint32_t i = 0; i < samples.size(); ++i)
+    keys[i] = {mortonCode(samples[i]), i};
+  std::sort(keys.begin(), keys.end());
+  std::vector<Eigen::Vector3f> sorted(samples.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    sorted[i] = samples[keys[i].second];
+  samples.swap(sorted);
+}
+
 std::size_t
 defaultTarget(std::size_t n)
 {
@@ -158,6 +188,7 @@ Engine::run(TriangleMesh& out, std::string& error)
   local.reserve(samples_.size());
   for (const auto& p : samples_)
     local.push_back(frame_->toLocal(p));
+  sortSpatially(local);
   trainer_->setSamples(std::move(local));
 
   const std::size_t target = parameters_.target_vertices != 0 ? parameters_.target_vertices

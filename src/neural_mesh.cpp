@@ -31,7 +31,7 @@ HalfedgeId
 NeuralMesh::findHalfedge(VertexId a, VertexId b) const
 {
   HalfedgeId found;
-  const HalfedgeId start = v_halfedge_[a.idx];
+  const HalfedgeId start = v_[a.idx].halfedge;
   if (!start.valid())
     return found;
   HalfedgeId h = start;
@@ -66,14 +66,13 @@ NeuralMesh::addVertex(const Position& p)
   if (!free_vertices_.empty()) {
     v = free_vertices_.back();
     free_vertices_.pop_back();
-    v_halfedge_[v.idx] = HalfedgeId();
-    v_position_[v.idx] = p;
+    v_[v.idx].halfedge = HalfedgeId();
+    v_[v.idx].position = p;
     v_deleted_[v.idx] = 0;
   }
   else {
-    v = VertexId(static_cast<std::uint32_t>(v_halfedge_.size()));
-    v_halfedge_.emplace_back();
-    v_position_.push_back(p);
+    v = VertexId(static_cast<std::uint32_t>(v_.size()));
+    v_.push_back({p, HalfedgeId()});
     v_deleted_.push_back(0);
   }
   ++num_vertices_;
@@ -92,19 +91,16 @@ NeuralMesh::newEdge(VertexId from, VertexId to)
   else {
     e = EdgeId(static_cast<std::uint32_t>(e_deleted_.size()));
     e_deleted_.push_back(0);
-    he_to_.resize(he_to_.size() + 2);
-    he_next_.resize(he_next_.size() + 2);
-    he_prev_.resize(he_prev_.size() + 2);
-    he_face_.resize(he_face_.size() + 2);
+    he_.resize(he_.size() + 2);
   }
   const HalfedgeId h = halfedge(e, 0);
   const HalfedgeId o = halfedge(e, 1);
-  he_to_[h.idx] = to;
-  he_to_[o.idx] = from;
-  he_face_[h.idx] = FaceId();
-  he_face_[o.idx] = FaceId();
-  he_next_[h.idx] = he_prev_[h.idx] = HalfedgeId();
-  he_next_[o.idx] = he_prev_[o.idx] = HalfedgeId();
+  he_[h.idx].to = to;
+  he_[o.idx].to = from;
+  he_[h.idx].face = FaceId();
+  he_[o.idx].face = FaceId();
+  he_[h.idx].next = he_[h.idx].prev = HalfedgeId();
+  he_[o.idx].next = he_[o.idx].prev = HalfedgeId();
   ++num_edges_;
   return h;
 }
@@ -150,7 +146,7 @@ NeuralMesh::removeVertex(VertexId v)
 {
   PCL_SGC_ASSERT(!v_deleted_[v.idx]);
   v_deleted_[v.idx] = 1;
-  v_halfedge_[v.idx] = HalfedgeId();
+  v_[v.idx].halfedge = HalfedgeId();
   free_vertices_.push_back(v);
   --num_vertices_;
 }
@@ -158,13 +154,13 @@ NeuralMesh::removeVertex(VertexId v)
 void
 NeuralMesh::adjustOutgoingHalfedge(VertexId v)
 {
-  const HalfedgeId start = v_halfedge_[v.idx];
+  const HalfedgeId start = v_[v.idx].halfedge;
   if (!start.valid())
     return;
   HalfedgeId h = start;
   do {
     if (isBoundary(h)) {
-      v_halfedge_[v.idx] = h;
+      v_[v.idx].halfedge = h;
       return;
     }
     h = nextOutgoing(h);
@@ -239,30 +235,30 @@ NeuralMesh::addTriangle(VertexId a, VertexId b, VertexId c, bool allow_new_fan)
     const HalfedgeId outer_next = opposite(inner_prev);
     if (is_new[i] && !is_new[ii]) {
       links.emplace_back(prev(inner_next), outer_next);
-      v_halfedge_[vv.idx] = outer_next;
+      v_[vv.idx].halfedge = outer_next;
     }
     else if (!is_new[i] && is_new[ii]) {
       const HalfedgeId boundary_next = next(inner_prev);
       links.emplace_back(outer_prev, boundary_next);
-      v_halfedge_[vv.idx] = boundary_next;
+      v_[vv.idx].halfedge = boundary_next;
     }
     else if (is_new[i] && is_new[ii]) {
       if (isIsolated(vv)) {
-        v_halfedge_[vv.idx] = outer_next;
+        v_[vv.idx].halfedge = outer_next;
         links.emplace_back(outer_prev, outer_next);
       }
       else { // a new fan at vv, inserted before its boundary half-edge
-        const HalfedgeId boundary_next = v_halfedge_[vv.idx];
+        const HalfedgeId boundary_next = v_[vv.idx].halfedge;
         links.emplace_back(prev(boundary_next), outer_next);
         links.emplace_back(outer_prev, boundary_next);
       }
     }
     else {
-      needs_adjust[ii] = v_halfedge_[vv.idx] == inner_next;
+      needs_adjust[ii] = v_[vv.idx].halfedge == inner_next;
     }
     if (is_new[i] || is_new[ii])
       links.emplace_back(inner_prev, inner_next);
-    he_face_[h[i].idx] = f;
+    he_[h[i].idx].face = f;
   }
   for (const auto& l : links)
     link(l.first, l.second);
@@ -283,7 +279,7 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
   const VertexId m = addVertex(p);
   const HalfedgeId hn = newEdge(m, b); // m -> b
   const HalfedgeId on = opposite(hn);  // b -> m
-  he_to_[h0.idx] = m;
+  he_[h0.idx].to = m;
 
   if (!isBoundary(h0)) {
     const FaceId f0 = face(h0);
@@ -298,8 +294,8 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     link(hn, n0);
     link(n0, x2);
     link(x2, hn);
-    he_face_[x1.idx] = f0;
-    he_face_[hn.idx] = he_face_[n0.idx] = he_face_[x2.idx] = f1;
+    he_[x1.idx].face = f0;
+    he_[hn.idx].face = he_[n0.idx].face = he_[x2.idx].face = f1;
     f_halfedge_[f0.idx] = h0;
     f_halfedge_[f1.idx] = hn;
   }
@@ -322,8 +318,8 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     link(on, y1);
     link(y1, r0);
     link(r0, on);
-    he_face_[y2.idx] = g0;
-    he_face_[on.idx] = he_face_[y1.idx] = he_face_[r0.idx] = g1;
+    he_[y2.idx].face = g0;
+    he_[on.idx].face = he_[y1.idx].face = he_[r0.idx].face = g1;
     f_halfedge_[g0.idx] = o0;
     f_halfedge_[g1.idx] = on;
   }
@@ -333,9 +329,9 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     link(on, o0);
   }
 
-  if (v_halfedge_[b.idx] == o0)
-    v_halfedge_[b.idx] = on;
-  v_halfedge_[m.idx] = isBoundary(o0) ? o0 : hn;
+  if (v_[b.idx].halfedge == o0)
+    v_[b.idx].halfedge = on;
+  v_[m.idx].halfedge = isBoundary(o0) ? o0 : hn;
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
   return m;
 }
@@ -387,7 +383,7 @@ NeuralMesh::takeOverHalfedge(HalfedgeId keep, HalfedgeId gone)
 {
   // 'keep' replaces 'gone' in gone's face (or boundary loop).
   const FaceId f = face(gone);
-  he_face_[keep.idx] = f;
+  he_[keep.idx].face = f;
   link(prev(gone), keep);
   link(keep, next(gone));
   if (f.valid() && f_halfedge_[f.idx] == gone)
@@ -404,7 +400,7 @@ NeuralMesh::collapse(HalfedgeId h)
   const FaceId fh = face(h);
   const FaceId fo = face(o);
 
-  forEachOutgoing(v0, [&](HalfedgeId g) { he_to_[opposite(g).idx] = v1; });
+  forEachOutgoing(v0, [&](HalfedgeId g) { he_[opposite(g).idx].to = v1; });
 
   HalfedgeId v1_out;
   if (fh.valid()) {
@@ -413,8 +409,8 @@ NeuralMesh::collapse(HalfedgeId h)
     const HalfedgeId x = opposite(hp); // v0 -> vl, replaced by hn
     const VertexId vl = toVertex(hn);
     takeOverHalfedge(hn, x);
-    if (v_halfedge_[vl.idx] == hp)
-      v_halfedge_[vl.idx] = opposite(hn);
+    if (v_[vl.idx].halfedge == hp)
+      v_[vl.idx].halfedge = opposite(hn);
     removeEdge(edge(hp));
     removeFace(fh);
     v1_out = hn;
@@ -428,8 +424,8 @@ NeuralMesh::collapse(HalfedgeId h)
     const HalfedgeId x = opposite(on); // vr -> v0, replaced by op
     const VertexId vr = toVertex(on);
     takeOverHalfedge(op, x);
-    if (v_halfedge_[vr.idx] == x)
-      v_halfedge_[vr.idx] = op;
+    if (v_[vr.idx].halfedge == x)
+      v_[vr.idx].halfedge = op;
     removeEdge(edge(on));
     removeFace(fo);
     if (!v1_out.valid())
@@ -438,7 +434,7 @@ NeuralMesh::collapse(HalfedgeId h)
   else {
     link(prev(o), next(o));
   }
-  v_halfedge_[v1.idx] = v1_out;
+  v_[v1.idx].halfedge = v1_out;
   adjustOutgoingHalfedge(v1);
   removeEdge(edge(h));
   removeVertex(v0);
@@ -476,22 +472,22 @@ NeuralMesh::flip(EdgeId e)
   const FaceId fa = face(h0);
   const FaceId fb = face(o0);
 
-  he_to_[h0.idx] = c; // d -> c
-  he_to_[o0.idx] = d; // c -> d
+  he_[h0.idx].to = c; // d -> c
+  he_[o0.idx].to = d; // c -> d
   link(h0, h2);
   link(h2, o1);
   link(o1, h0);
   link(o0, o2);
   link(o2, h1);
   link(h1, o0);
-  he_face_[o1.idx] = fa;
-  he_face_[h1.idx] = fb;
+  he_[o1.idx].face = fa;
+  he_[h1.idx].face = fb;
   f_halfedge_[fa.idx] = h0;
   f_halfedge_[fb.idx] = o0;
-  if (v_halfedge_[a.idx] == h0)
-    v_halfedge_[a.idx] = o1;
-  if (v_halfedge_[b.idx] == o0)
-    v_halfedge_[b.idx] = h1;
+  if (v_[a.idx].halfedge == h0)
+    v_[a.idx].halfedge = o1;
+  if (v_[b.idx].halfedge == o0)
+    v_[b.idx].halfedge = h1;
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
 }
 
@@ -505,7 +501,7 @@ NeuralMesh::deleteFace(FaceId f)
   for (int i = 0; i < 3; ++i) {
     hs[i] = h;
     vs[i] = toVertex(h);
-    he_face_[h.idx] = FaceId();
+    he_[h.idx].face = FaceId();
     h = next(h);
   }
   for (const HalfedgeId g : hs) {
@@ -521,10 +517,10 @@ NeuralMesh::deleteFace(FaceId f)
     const HalfedgeId prev1 = prev(go);
     link(prev0, next1);
     link(prev1, next0);
-    if (v_halfedge_[v0.idx] == go)
-      v_halfedge_[v0.idx] = next0 == go ? HalfedgeId() : next0;
-    if (v_halfedge_[v1.idx] == g)
-      v_halfedge_[v1.idx] = next1 == g ? HalfedgeId() : next1;
+    if (v_[v0.idx].halfedge == go)
+      v_[v0.idx].halfedge = next0 == go ? HalfedgeId() : next0;
+    if (v_[v1.idx].halfedge == g)
+      v_[v1.idx].halfedge = next1 == g ? HalfedgeId() : next1;
     removeEdge(edge(g));
   }
   removeFace(f);
@@ -557,7 +553,7 @@ NeuralMesh::compactVertexIndex() const
   std::vector<std::uint32_t> index(vertexCapacity(), VertexId::kInvalid);
   std::uint32_t next_index = 0;
   for (std::uint32_t i = 0; i < vertexCapacity(); ++i)
-    if (!v_deleted_[i] && v_halfedge_[i].valid())
+    if (!v_deleted_[i] && v_[i].halfedge.valid())
       index[i] = next_index++;
   return index;
 }

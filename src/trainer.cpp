@@ -21,10 +21,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
 constexpr unsigned kMaxRing = 64;           // ring scratch size; larger rings are skipped
+constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (2 edges)^2
 constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
 constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
 constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal move taken per sweep
 constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
+constexpr std::size_t kFitSamplesPerVertex = 4;
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
 
 double
@@ -67,8 +69,10 @@ Trainer::Trainer(const Parameters& parameters, std::uint64_t seed) : params_(par
 void
 Trainer::setSamples(std::vector<Vec3> samples)
 {
-  samples_ = std::move(samples);
-  memory_.assign(samples_.size(), ~std::uint64_t{0});
+  samples_.clear();
+  samples_.reserve(samples.size());
+  for (const Vec3& p : samples)
+    samples_.push_back({p, ~std::uint64_t{0}});
 }
 
 void
@@ -84,8 +88,8 @@ void
 Trainer::initialize()
 {
   Vec3 centroid = Vec3::Zero();
-  for (const Vec3& s : samples_)
-    centroid += s;
+  for (const Sample& s : samples_)
+    centroid += s.position;
   centroid /= static_cast<float>(samples_.size());
   const float r = 0.05f;
   const std::array<Vec3, 4> corners{Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1),
@@ -216,7 +220,7 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   if (timed)
     t0 = Clock::now();
   const std::uint32_t si = rng_.index(static_cast<std::uint32_t>(samples_.size()));
-  const Vec3 sample = samples_[si];
+  const Vec3 sample = samples_[si].position;
   const VertexId w = findWinner(sample, si);
   if (timed)
     t1 = Clock::now();
@@ -230,7 +234,7 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   const double n = static_cast<double>(mesh_.numVertices());
   counters_.decayAll(1.0 - 1.0 / (params_.counter_memory * n));
   counters_.add(w, 1.0);
-  memory_[si] = memoryKey(w);
+  samples_[si].memory = memoryKey(w);
   if (timed)
     t3 = Clock::now();
   if (params_.flip_interval != 0 && steps_ % params_.flip_interval == 0)
@@ -249,15 +253,30 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
 VertexId
 Trainer::findWinner(const Vec3& sample, std::uint32_t sample_index)
 {
-  const std::uint64_t key = memory_[sample_index];
+  const std::uint64_t key = samples_[sample_index].memory;
   const VertexId remembered(static_cast<std::uint32_t>(key & 0xffffffffu));
-  VertexId start;
-  if (remembered.idx < mesh_.vertexCapacity() && !mesh_.isDeleted(remembered) &&
-      memoryKey(remembered) == key)
-    start = remembered;
-  else
-    start = index_.candidate(sample, mesh_);
-  return WinnerIndex::walk(mesh_, start, sample);
+  VertexId start = isRemembered(key) ? remembered : VertexId();
+  // Samples are in spatial (Morton) order, so a neighbour's memory is a good
+  // start for a sample drawn for the first time.
+  if (!start.valid() && sample_index > 0 && isRemembered(samples_[sample_index - 1].memory))
+    start = VertexId(static_cast<std::uint32_t>(samples_[sample_index - 1].memory & 0xffffffffu));
+  if (!start.valid())
+    return WinnerIndex::walk(mesh_, index_.candidate(sample, mesh_), sample);
+  // The remembered winner may have drifted far since: a result much farther
+  // from the sample than the local edge length is checked against the kd-tree.
+  const VertexId w = WinnerIndex::walk(mesh_, start, sample);
+  const float d2 = (mesh_.position(w) - sample).squaredNorm();
+  if (d2 <= kSuspiciousDistance * mesh_.edgeLengthSquared(mesh_.halfedge(w)))
+    return w;
+  const VertexId other = WinnerIndex::walk(mesh_, index_.candidate(sample, mesh_), sample);
+  return (mesh_.position(other) - sample).squaredNorm() < d2 ? other : w;
+}
+
+bool
+Trainer::isRemembered(std::uint64_t key) const
+{
+  const VertexId v(static_cast<std::uint32_t>(key & 0xffffffffu));
+  return v.idx < mesh_.vertexCapacity() && !mesh_.isDeleted(v) && memoryKey(v) == key;
 }
 
 void
@@ -339,6 +358,10 @@ Trainer::fitToSamples(Statistics& s)
   const std::size_t cap = mesh_.vertexCapacity();
   std::vector<Vec3> normals(cap, Vec3::Zero());
   std::vector<float> numerator(cap), denominator(cap), reach(cap);
+  // Dense inputs are thinned to about kFitSamplesPerVertex samples per vertex
+  // (every stride-th sample along the Morton curve).
+  const auto stride = static_cast<std::uint32_t>(std::max<std::size_t>(
+      1, samples_.size() / (kFitSamplesPerVertex * std::max<std::size_t>(mesh_.numVertices(), 1))));
   for (std::uint32_t it = 0; it < params_.fit_iterations; ++it) {
     for (std::uint32_t i = 0; i < cap; ++i) {
       const VertexId v(i);
@@ -354,7 +377,7 @@ Trainer::fitToSamples(Statistics& s)
       });
       reach[i] = kFitMaxMove * len / static_cast<float>(std::max(n, 1u));
     }
-    for (std::uint32_t si = 0; si < samples_.size(); ++si)
+    for (std::uint32_t si = 0; si < samples_.size(); si += stride)
       accumulateFit(si, normals, numerator, denominator);
     for (std::uint32_t i = 0; i < cap; ++i) {
       if (mesh_.isDeleted(VertexId(i)) || !(denominator[i] > 0.0f))
@@ -372,9 +395,9 @@ Trainer::accumulateFit(std::uint32_t sample_index,
                        std::vector<float>& numerator,
                        std::vector<float>& denominator)
 {
-  const Vec3& p = samples_[sample_index];
+  const Vec3& p = samples_[sample_index].position;
   const VertexId w = findWinner(p, sample_index);
-  memory_[sample_index] = memoryKey(w);
+  samples_[sample_index].memory = memoryKey(w);
   float best = std::numeric_limits<float>::infinity();
   std::array<VertexId, 3> corners{};
   Vec3 weights = Vec3::Zero();

@@ -35,7 +35,8 @@ public:
   Trainer(const Parameters& parameters, std::uint64_t seed);
 
   /** \brief Replaces the training samples (normalised frame). Requires at
-   * least one sample. */
+   * least one sample. Samples in spatially coherent order (e.g. Morton order)
+   * make the first lookup of each sample cheaper. */
   void
   setSamples(std::vector<Vec3> samples);
   /** \brief Runs growth to target_vertices and the settling phase. */
@@ -69,6 +70,8 @@ private:
   step(float eps_winner, float eps_neighbour, Statistics& s);
   VertexId
   findWinner(const Vec3& sample, std::uint32_t sample_index);
+  bool
+  isRemembered(std::uint64_t memory_key) const;
   void
   checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const;
   void
@@ -115,8 +118,13 @@ private:
   NeuralMesh mesh_;
   SignalCounters counters_;
   WinnerIndex index_;
-  std::vector<Vec3> samples_;
-  std::vector<std::uint64_t> memory_;     // per sample: generation << 32 | last winner
+  /** A training sample with the memory of its last winner, side by side so a
+   * step touches one cache line for both. */
+  struct Sample {
+    Vec3 position;
+    std::uint64_t memory; // generation << 32 | last winner; ~0 = none
+  };
+  std::vector<Sample> samples_;
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
   double error_ms_ = 0.0;                 // running mean squared winner distance
   std::uint64_t steps_ = 0;

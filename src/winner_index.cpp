@@ -75,11 +75,12 @@ WinnerIndex::candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh)
   return impl_->ids[static_cast<std::size_t>(idx[0])];
 }
 
+namespace {
+
+/** Steepest descent over 1-rings; best is the squared distance of the result. */
 VertexId
-WinnerIndex::walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f& p)
+descend(const NeuralMesh& mesh, VertexId current, const Eigen::Vector3f& p, float& best)
 {
-  VertexId current = start;
-  float best = (mesh.position(current) - p).squaredNorm();
   for (;;) {
     VertexId next = current;
     mesh.forEachOutgoing(current, [&](HalfedgeId h) {
@@ -94,6 +95,15 @@ WinnerIndex::walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f&
       return current;
     current = next;
   }
+}
+
+} // namespace
+
+VertexId
+WinnerIndex::walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f& p)
+{
+  float best = (mesh.position(start) - p).squaredNorm();
+  return descend(mesh, start, p, best);
 }
 
 VertexId

@@ -75,12 +75,12 @@ public:
   std::size_t
   vertexCapacity() const
   {
-    return v_halfedge_.size();
+    return v_.size();
   }
   std::size_t
   halfedgeCapacity() const
   {
-    return he_to_.size();
+    return he_.size();
   }
   std::size_t
   faceCapacity() const
@@ -124,7 +124,7 @@ public:
   HalfedgeId
   halfedge(VertexId v) const
   {
-    return v_halfedge_[v.idx];
+    return v_[v.idx].halfedge;
   }
   HalfedgeId
   halfedge(FaceId f) const
@@ -149,32 +149,32 @@ public:
   VertexId
   toVertex(HalfedgeId h) const
   {
-    return he_to_[h.idx];
+    return he_[h.idx].to;
   }
   VertexId
   fromVertex(HalfedgeId h) const
   {
-    return he_to_[opposite(h).idx];
+    return he_[opposite(h).idx].to;
   }
   HalfedgeId
   next(HalfedgeId h) const
   {
-    return he_next_[h.idx];
+    return he_[h.idx].next;
   }
   HalfedgeId
   prev(HalfedgeId h) const
   {
-    return he_prev_[h.idx];
+    return he_[h.idx].prev;
   }
   FaceId
   face(HalfedgeId h) const
   {
-    return he_face_[h.idx];
+    return he_[h.idx].face;
   }
   bool
   isBoundary(HalfedgeId h) const
   {
-    return !he_face_[h.idx].valid();
+    return !he_[h.idx].face.valid();
   }
   bool
   isBoundary(EdgeId e) const
@@ -185,26 +185,26 @@ public:
   bool
   isBoundary(VertexId v) const
   {
-    const HalfedgeId h = v_halfedge_[v.idx];
+    const HalfedgeId h = v_[v.idx].halfedge;
     return !h.valid() || isBoundary(h);
   }
   bool
   isIsolated(VertexId v) const
   {
-    return !v_halfedge_[v.idx].valid();
+    return !v_[v.idx].halfedge.valid();
   }
   /** \brief Next outgoing half-edge around the origin of \a h. */
   HalfedgeId
   nextOutgoing(HalfedgeId h) const
   {
-    return he_next_[opposite(h).idx];
+    return he_[opposite(h).idx].next;
   }
   /** \brief Calls f(h) for every outgoing half-edge h of v. */
   template <class F>
   void
   forEachOutgoing(VertexId v, F&& f) const
   {
-    const HalfedgeId start = v_halfedge_[v.idx];
+    const HalfedgeId start = v_[v.idx].halfedge;
     if (!start.valid())
       return;
     HalfedgeId h = start;
@@ -229,12 +229,12 @@ public:
   Position&
   position(VertexId v)
   {
-    return v_position_[v.idx];
+    return v_[v.idx].position;
   }
   const Position&
   position(VertexId v) const
   {
-    return v_position_[v.idx];
+    return v_[v.idx].position;
   }
   /** \brief Unnormalised face normal (twice the area, times the unit normal). */
   Eigen::Vector3f
@@ -310,8 +310,8 @@ private:
   void
   link(HalfedgeId a, HalfedgeId b)
   {
-    he_next_[a.idx] = b;
-    he_prev_[b.idx] = a;
+    he_[a.idx].next = b;
+    he_[b.idx].prev = a;
   }
   void
   adjustOutgoingHalfedge(VertexId v);
@@ -333,13 +333,22 @@ private:
   std::string
   validateFace(FaceId f) const;
 
-  std::vector<HalfedgeId> v_halfedge_;
-  std::vector<Position> v_position_;
+  /** A vertex's position beside its outgoing half-edge (one cache line per
+   * ring step). */
+  struct Vertex {
+    Position position;
+    HalfedgeId halfedge; // outgoing; the boundary one on a boundary vertex
+  };
+  /** All of a half-edge in one record; the two of an edge are adjacent. */
+  struct Halfedge {
+    VertexId to;
+    HalfedgeId next;
+    HalfedgeId prev;
+    FaceId face; // invalid on a boundary half-edge
+  };
+  std::vector<Vertex> v_;
   std::vector<std::uint8_t> v_deleted_;
-  std::vector<VertexId> he_to_;
-  std::vector<HalfedgeId> he_next_;
-  std::vector<HalfedgeId> he_prev_;
-  std::vector<FaceId> he_face_;
+  std::vector<Halfedge> he_;
   std::vector<std::uint8_t> e_deleted_;
   std::vector<HalfedgeId> f_halfedge_;
   std::vector<std::uint8_t> f_deleted_;

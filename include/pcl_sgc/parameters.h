@@ -58,8 +58,8 @@ struct Parameters {
 
   /** \brief Settling phase length, in training steps per vertex, run after
    * growth with decaying learning rates and no splits or collapses.
-   * Range >= 0, default 20. Larger = vertices closer to the samples. */
-  double settle_steps_per_vertex = 20.0;
+   * Range >= 0, default 10. Larger = vertices closer to the samples. */
+  double settle_steps_per_vertex = 10.0;
 
   /** \brief Strength of the tangential smoothing of the winner's neighbours
    * at the start of the settling phase (it decays like the learning rate).
@@ -79,8 +79,9 @@ struct Parameters {
 
   /** \brief Steps between two checks of the local Delaunay condition at the
    * winner's edges (edge flips keep triangles well shaped). 0 = no flips.
-   * Range >= 0, default 1 (every step). */
-  std::uint32_t flip_interval = 1;
+   * Range >= 0, default 5. Smaller costs more time per step and, measured on
+   * the bunny, gives no better triangles (flips then undo the valence sweeps). */
+  std::uint32_t flip_interval = 5;
 
   /** \brief Seed of the random sample order. The same seed and input give
    * the same mesh on every platform. */
