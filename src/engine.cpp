@@ -2,6 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include "morton.h"
 #include "trainer.h"
 
 #include <pcl_sgc/engine.h>
@@ -59,22 +60,6 @@ computeFrame(const Points& points, Frame& frame)
   frame.center = 0.5 * (lo + hi);
   frame.scale = 1.0 / extent;
   return true;
-}
-
-/** Interleaves the low 21 bits of x, y and z (a Morton code). */
-std::uint64_t
-mortonCode(const Eigen::Vector3f& p)
-{
-  const auto spread = [](float v) {
-    auto x = static_cast<std::uint64_t>(std::clamp(v + 0.5f, 0.0f, 1.0f) * 2097151.0f);
-    x = (x | (x << 32)) & 0x1f00000000ffffull;
-    x = (x | (x << 16)) & 0x1f0000ff0000ffull;
-    x = (x | (x << 8)) & 0x100f00f00f00f00full;
-    x = (x | (x << 4)) & 0x10c30c30c30c30c3ull;
-    x = (x | (x << 2)) & 0x1249249249249249ull;
-    return x;
-  };
-  return spread(p.x()) | (spread(p.y()) << 1) | (spread(p.z()) << 2);
 }
 
 /** Sorts local-frame samples along the Morton curve (ties keep input order). */

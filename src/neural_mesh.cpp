@@ -19,6 +19,26 @@ NeuralMesh::clear()
   *this = NeuralMesh();
 }
 
+void
+NeuralMesh::reserve(std::size_t vertices, void (*advise)(void*, std::size_t))
+{
+  const auto grow = [advise](auto& array, std::size_t n) {
+    if (array.capacity() >= n)
+      return;
+    array.reserve(n);
+    if (advise)
+      advise(array.data(), array.capacity() * sizeof(array[0]));
+  };
+  // A closed triangle mesh has about 3 edges and 2 faces per vertex.
+  const std::size_t v = vertices + vertices / 16 + 16;
+  grow(v_, v);
+  grow(v_deleted_, v);
+  grow(he_, 6 * v);
+  grow(e_deleted_, 3 * v);
+  grow(f_halfedge_, 2 * v);
+  grow(f_deleted_, 2 * v);
+}
+
 unsigned
 NeuralMesh::valence(VertexId v) const
 {
@@ -545,6 +565,73 @@ NeuralMesh::deleteVertex(VertexId v)
     deleteFace(f);
   if (!isDeleted(v))
     removeVertex(v);
+}
+
+std::vector<std::uint32_t>
+NeuralMesh::compact(const std::vector<VertexId>& vertex_order)
+{
+  constexpr std::uint32_t kNone = VertexId::kInvalid;
+  std::vector<std::uint32_t> vmap(vertexCapacity(), kNone);
+  for (std::uint32_t i = 0; i < vertex_order.size(); ++i) {
+    PCL_SGC_ASSERT(!isDeleted(vertex_order[i]) && vmap[vertex_order[i].idx] == kNone);
+    vmap[vertex_order[i].idx] = i;
+  }
+#ifndef NDEBUG
+  for (std::uint32_t i = 0; i < vertexCapacity(); ++i)
+    PCL_SGC_ASSERT(isDeleted(VertexId(i)) || isIsolated(VertexId(i)) || vmap[i] != kNone);
+#endif
+  // Edges and faces sorted by the new id of a vertex of theirs.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> order;
+  order.reserve(e_deleted_.size());
+  for (std::uint32_t e = 0; e < e_deleted_.size(); ++e)
+    if (!e_deleted_[e])
+      order.emplace_back(vmap[fromVertex(halfedge(EdgeId(e), 0)).idx], e);
+  std::sort(order.begin(), order.end());
+  std::vector<std::uint32_t> hmap(halfedgeCapacity(), kNone);
+  for (std::uint32_t i = 0; i < order.size(); ++i) {
+    hmap[2 * order[i].second] = 2 * i;
+    hmap[2 * order[i].second + 1] = 2 * i + 1;
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> face_order;
+  for (std::uint32_t f = 0; f < f_deleted_.size(); ++f)
+    if (!f_deleted_[f])
+      face_order.emplace_back(vmap[toVertex(f_halfedge_[f]).idx], f);
+  std::sort(face_order.begin(), face_order.end());
+  std::vector<std::uint32_t> fmap(faceCapacity(), kNone);
+  for (std::uint32_t i = 0; i < face_order.size(); ++i)
+    fmap[face_order[i].second] = i;
+
+  const auto mapH = [&](HalfedgeId h) { return h.valid() ? HalfedgeId(hmap[h.idx]) : h; };
+  const auto mapF = [&](FaceId f) { return f.valid() ? FaceId(fmap[f.idx]) : f; };
+  std::vector<Vertex> v(vertex_order.size());
+  for (std::uint32_t i = 0; i < vertex_order.size(); ++i)
+    v[i] = {v_[vertex_order[i].idx].position, mapH(v_[vertex_order[i].idx].halfedge)};
+  std::vector<Halfedge> he(2 * order.size());
+  for (std::uint32_t h = 0; h < hmap.size(); ++h) {
+    if (hmap[h] == kNone)
+      continue;
+    const Halfedge& old = he_[h];
+    he[hmap[h]] = {VertexId(vmap[old.to.idx]), mapH(old.next), mapH(old.prev), mapF(old.face)};
+  }
+  std::vector<HalfedgeId> fh(face_order.size());
+  for (std::uint32_t i = 0; i < face_order.size(); ++i)
+    fh[i] = mapH(f_halfedge_[face_order[i].second]);
+
+  // assign() keeps the reserved (and possibly huge-page backed) storage.
+  v_.assign(v.begin(), v.end());
+  he_.assign(he.begin(), he.end());
+  f_halfedge_.assign(fh.begin(), fh.end());
+  v_deleted_.assign(v_.size(), 0);
+  e_deleted_.assign(he_.size() / 2, 0);
+  f_deleted_.assign(f_halfedge_.size(), 0);
+  free_vertices_.clear();
+  free_edges_.clear();
+  free_faces_.clear();
+  num_vertices_ = v_.size();
+  num_edges_ = e_deleted_.size();
+  num_faces_ = f_halfedge_.size();
+  PCL_SGC_EXPENSIVE_VALIDATE(*this);
+  return vmap;
 }
 
 std::vector<std::uint32_t>

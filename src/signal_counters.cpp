@@ -4,6 +4,7 @@
  */
 #include "signal_counters.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl {
@@ -112,6 +113,22 @@ SignalCounters::renormalize()
     total_stored_ += stored_[v];
   }
   scale_ = 1.0;
+}
+
+void
+SignalCounters::renumber(const std::vector<std::uint32_t>& new_id)
+{
+  std::vector<std::pair<std::uint32_t, double>> values;
+  values.reserve(max_heap_.size());
+  for (const std::uint32_t v : max_heap_) {
+    PCL_SGC_ASSERT(new_id[v] != kNone);
+    values.emplace_back(new_id[v], value(VertexId(v)));
+  }
+  *this = SignalCounters();
+  std::sort(values.begin(), values.end());
+  reserve(values.empty() ? 0 : values.back().first + 1);
+  for (const auto& [v, x] : values)
+    insert(VertexId(v), x);
 }
 
 double

@@ -68,6 +68,10 @@ public:
   /** \brief The vertex with the lowest counter. Requires size() > 0. */
   VertexId
   worst();
+  /** \brief Renumbers the counted vertices: vertex v becomes new_id[v.idx]
+   * (every counted vertex must have a valid new id). */
+  void
+  renumber(const std::vector<std::uint32_t>& new_id);
   /** \brief Checks both heaps and the running total (for tests). */
   bool
   isConsistent() const;

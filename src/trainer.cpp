@@ -5,6 +5,8 @@
 #include "trainer.h"
 
 #include "closest_point.h"
+#include "huge_pages.h"
+#include "morton.h"
 
 #include <Eigen/Geometry>
 
@@ -13,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+
 
 namespace pcl {
 namespace sgc {
@@ -28,6 +31,7 @@ constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal mov
 constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
 constexpr std::size_t kFitSamplesPerVertex = 4;
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
+constexpr double kReorderGrowth = 1.5;  // memory re-layout each time the mesh grew by 50 %
 
 double
 seconds(Clock::time_point a, Clock::time_point b)
@@ -71,6 +75,7 @@ Trainer::setSamples(std::vector<Vec3> samples)
 {
   samples_.clear();
   samples_.reserve(samples.size());
+  adviseHugePages(samples_.data(), samples_.capacity() * sizeof(Sample));
   for (const Vec3& p : samples)
     samples_.push_back({p, ~std::uint64_t{0}});
 }
@@ -120,8 +125,10 @@ Trainer::train(std::size_t target_vertices,
                Statistics& stats)
 {
   PCL_SGC_ASSERT(!samples_.empty());
-  if (mesh_.numVertices() == 0)
+  if (mesh_.numVertices() == 0) {
+    mesh_.reserve(target_vertices, adviseHugePages);
     initialize();
+  }
   check_interval_ = winner_check_interval;
   callback_interval_ = std::max<std::uint64_t>(callback_interval, 1);
   next_callback_ = steps_ + callback_interval_;
@@ -173,6 +180,9 @@ Trainer::grow(std::size_t target, const ProgressCallback& cb, std::uint64_t, Sta
     if (static_cast<double>(mesh_.numVertices()) >
         kEqualizeGrowth * static_cast<double>(last_equalize_vertices_))
       equalizeValences(s);
+    if (static_cast<double>(mesh_.numVertices()) >
+        kReorderGrowth * static_cast<double>(last_reorder_vertices_))
+      reorderForLocality();
     if (params_.target_error > 0.0 && std::sqrt(error_ms_) < params_.target_error &&
         mesh_.numVertices() > 100)
       break;
@@ -492,6 +502,39 @@ Trainer::flipIfMoreRegular(EdgeId e)
     return false;
   mesh_.flip(e);
   return true;
+}
+
+void
+Trainer::reorderForLocality()
+{
+  std::vector<std::pair<std::uint64_t, VertexId>> keys;
+  keys.reserve(mesh_.numVertices());
+  for (std::uint32_t i = 0; i < mesh_.vertexCapacity(); ++i) {
+    const VertexId v(i);
+    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v))
+      keys.emplace_back(mortonCode(mesh_.position(v)), v);
+  }
+  std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : a.second.idx < b.second.idx;
+  });
+  std::vector<VertexId> order(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    order[i] = keys[i].second;
+
+  for (Sample& s : samples_) // decode memories while the old ids are valid
+    s.memory = isRemembered(s.memory) ? (s.memory & 0xffffffffu) : ~std::uint64_t{0};
+  const std::vector<std::uint32_t> new_id = mesh_.compact(order);
+  std::vector<std::uint32_t> generation(order.size(), 0);
+  for (Sample& s : samples_) {
+    if (s.memory == ~std::uint64_t{0})
+      continue;
+    const std::uint32_t v = new_id[s.memory];
+    s.memory = v == VertexId::kInvalid ? ~std::uint64_t{0} : v;
+  }
+  generation_.swap(generation);
+  counters_.renumber(new_id);
+  index_.rebuild(mesh_);
+  last_reorder_vertices_ = mesh_.numVertices();
 }
 
 void

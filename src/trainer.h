@@ -96,6 +96,8 @@ private:
   void
   equalizeValences(Statistics& s);
   void
+  reorderForLocality();
+  void
   splitBest(Statistics& s);
   void
   collapseWorst(Statistics& s);
@@ -129,6 +131,7 @@ private:
   double error_ms_ = 0.0;                 // running mean squared winner distance
   std::uint64_t steps_ = 0;
   std::size_t last_equalize_vertices_ = 4;
+  std::size_t last_reorder_vertices_ = 4;
   std::uint64_t check_interval_ = 0;
   std::uint64_t callback_interval_ = 0;
   std::uint64_t next_callback_ = 0;

@@ -72,6 +72,11 @@ public:
   ///@{
   void
   clear();
+  /** \brief Reserves room for about `vertices` vertices of a closed mesh (and
+   * its edges and faces); advise(data, bytes), when given, is called on each
+   * newly reserved array before it is touched. */
+  void
+  reserve(std::size_t vertices, void (*advise)(void*, std::size_t) = nullptr);
   std::size_t
   vertexCapacity() const
   {
@@ -296,6 +301,14 @@ public:
    * when valid, else a description of the first violation found. */
   std::string
   validate() const;
+  /** \brief Mark-then-compact: drops every deleted element and renumbers the
+   * live ones, vertices in the given order (a permutation of the live,
+   * non-isolated vertex ids; isolated vertices are dropped), edges and faces
+   * in the order of their first vertex, so that neighbours in the mesh are
+   * neighbours in memory. \return the new id of every old vertex id
+   * (Id::kInvalid for dropped ones). */
+  std::vector<std::uint32_t>
+  compact(const std::vector<VertexId>& vertex_order);
   /** \brief Index of every live vertex in a compacted vertex array (deleted
    * and isolated vertices map to Id::kInvalid), in increasing id order. */
   std::vector<std::uint32_t>
