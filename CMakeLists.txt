@@ -32,6 +32,7 @@ add_library(pcl_sgc
   src/neural_mesh.cpp
   src/signal_counters.cpp
   src/winner_index.cpp
+  src/cut_out.cpp
   src/trainer.cpp
   src/engine.cpp
   src/mesh_metrics.cpp

@@ -16,3 +16,5 @@ target_link_libraries(pcl_sgc_render PRIVATE VTK::CommonCore VTK::CommonDataMode
   VTK::FiltersCore VTK::IOPLY VTK::IOGeometry VTK::IOLegacy VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS pcl_sgc_render MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+pcl_sgc_add_app(pcl_sgc_compare pcl_sgc_compare.cpp)
+pcl_sgc_add_app(pcl_sgc_example_pipeline example_pipeline.cpp)

@@ -91,6 +91,15 @@ printHelp(const char* program)
   print_info("  -flip_interval N        steps between Delaunay flip checks, 0 = off "
              "(default %u)\n",
              d.flip_interval);
+  print_info("  -topology 0|1           topology learning, experimental (default %d)\n",
+             d.topology_learning ? 1 : 0);
+  print_info("  -epsilon_acute X        acute-triangle threshold, (0, 1) (default %g)\n",
+             d.epsilon_acute);
+  print_info("  -degenerate_valence N   n_degvalence, >= 3 (default %u)\n", d.degenerate_valence);
+  print_info("  -degenerate_acute N     n_degacute, >= 1 (default %u)\n", d.degenerate_acute);
+  print_info("  -degenerate_neighbours N n_degnb, >= 0 (default %u)\n", d.degenerate_neighbours);
+  print_info("  -nasty_acute N          n_nastyacute, >= 1 (default %u)\n", d.nasty_acute);
+  print_info("  -nasty_valence N        n_nastyval, >= 2 (default %u)\n", d.nasty_valence);
   print_info("  -target_error X         stop growing below this relative RMS error, 0 = off "
              "(default %g)\n",
              d.target_error);
@@ -118,6 +127,13 @@ optionArity()
                                                 {"-fit_iterations", 1},
                                                 {"-flip_interval", 1},
                                                 {"-target_error", 1},
+                                                {"-topology", 1},
+                                                {"-epsilon_acute", 1},
+                                                {"-degenerate_valence", 1},
+                                                {"-degenerate_acute", 1},
+                                                {"-degenerate_neighbours", 1},
+                                                {"-nasty_acute", 1},
+                                                {"-nasty_valence", 1},
                                                 {"-sor", 2},
                                                 {"-voxel", 1},
                                                 {"-q", 0},
@@ -306,7 +322,14 @@ buildParameters(const Options& options, pcl::sgc::Parameters& p, std::string& er
          readNumber(options, "-settle_decay", p.settle_decay, error) &&
          readNumber(options, "-fit_iterations", p.fit_iterations, error) &&
          readNumber(options, "-flip_interval", p.flip_interval, error) &&
-         readNumber(options, "-target_error", p.target_error, error);
+         readNumber(options, "-target_error", p.target_error, error) &&
+         readNumber(options, "-topology", p.topology_learning, error) &&
+         readNumber(options, "-epsilon_acute", p.epsilon_acute, error) &&
+         readNumber(options, "-degenerate_valence", p.degenerate_valence, error) &&
+         readNumber(options, "-degenerate_acute", p.degenerate_acute, error) &&
+         readNumber(options, "-degenerate_neighbours", p.degenerate_neighbours, error) &&
+         readNumber(options, "-nasty_acute", p.nasty_acute, error) &&
+         readNumber(options, "-nasty_valence", p.nasty_valence, error);
 }
 
 /** Statistical outlier removal and voxel grid, as requested. */

@@ -47,6 +47,20 @@ NeuralMesh::valence(VertexId v) const
   return n;
 }
 
+unsigned
+NeuralMesh::fanCount(VertexId v) const
+{
+  unsigned gaps = 0;
+  bool any_face = false;
+  forEachOutgoing(v, [&](HalfedgeId h) {
+    gaps += isBoundary(h) ? 1u : 0u;
+    any_face = any_face || !isBoundary(h);
+  });
+  if (!any_face)
+    return 0;
+  return gaps == 0 ? 1 : gaps;
+}
+
 HalfedgeId
 NeuralMesh::findHalfedge(VertexId a, VertexId b) const
 {
@@ -512,7 +526,7 @@ NeuralMesh::flip(EdgeId e)
 }
 
 void
-NeuralMesh::deleteFace(FaceId f)
+NeuralMesh::deleteFace(FaceId f, std::vector<VertexId>* removed)
 {
   PCL_SGC_ASSERT(!isDeleted(f));
   std::array<HalfedgeId, 3> hs{};
@@ -545,16 +559,18 @@ NeuralMesh::deleteFace(FaceId f)
   }
   removeFace(f);
   for (const VertexId v : vs) {
-    if (isIsolated(v))
-      removeVertex(v);
-    else
+    if (!isIsolated(v)) {
       adjustOutgoingHalfedge(v);
+      continue;
+    }
+    removeVertex(v);
+    if (removed)
+      removed->push_back(v);
   }
-  PCL_SGC_EXPENSIVE_VALIDATE(*this);
 }
 
 void
-NeuralMesh::deleteVertex(VertexId v)
+NeuralMesh::deleteVertex(VertexId v, std::vector<VertexId>* removed)
 {
   std::vector<FaceId> faces;
   forEachOutgoing(v, [&](HalfedgeId h) {
@@ -562,9 +578,12 @@ NeuralMesh::deleteVertex(VertexId v)
       faces.push_back(face(h));
   });
   for (const FaceId f : faces)
-    deleteFace(f);
-  if (!isDeleted(v))
+    deleteFace(f, removed);
+  if (!isDeleted(v)) {
     removeVertex(v);
+    if (removed)
+      removed->push_back(v);
+  }
 }
 
 std::vector<std::uint32_t>

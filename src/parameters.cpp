@@ -56,6 +56,16 @@ Parameters::validate() const
     return rangeError("settle_smoothing", settle_smoothing, "[0, 1]");
   if (!inRange(settle_decay, 0.0, 1.0, true, false))
     return rangeError("settle_decay", settle_decay, "(0, 1]");
+  if (!inRange(epsilon_acute, 0.0, 1.0, true, true))
+    return rangeError("epsilon_acute", epsilon_acute, "(0, 1)");
+  if (degenerate_valence < 3)
+    return rangeError("degenerate_valence", degenerate_valence, ">= 3");
+  if (degenerate_acute < 1)
+    return rangeError("degenerate_acute", degenerate_acute, ">= 1");
+  if (nasty_acute < 1)
+    return rangeError("nasty_acute", nasty_acute, ">= 1");
+  if (nasty_valence < 2)
+    return rangeError("nasty_valence", nasty_valence, ">= 2");
   if (fit_iterations > 100)
     return rangeError("fit_iterations", fit_iterations, "[0, 100]");
   return {};

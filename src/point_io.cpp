@@ -93,6 +93,8 @@ checkPcdBodySize(const std::string& path, std::string& error)
   unsigned int data_index = 0;
   if (reader.readHeader(path, header, origin, orientation, version, data_type, data_index) < 0)
     return fail(error, path, "invalid PCD header");
+  if (header.fields.empty() || pointCount(header) == 0 || header.point_step == 0)
+    return fail(error, path, "PCD header declares no fields or no points");
   std::error_code ec;
   const std::uint64_t file_size = fs::file_size(path, ec);
   const std::uint64_t promised = pointCount(header) * header.point_step;

@@ -5,6 +5,7 @@
 #include "trainer.h"
 
 #include "closest_point.h"
+#include "cut_out.h"
 #include "huge_pages.h"
 #include "morton.h"
 
@@ -30,6 +31,7 @@ constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degree
 constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal move taken per sweep
 constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
 constexpr std::size_t kFitSamplesPerVertex = 4;
+constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
 constexpr double kReorderGrowth = 1.5;  // memory re-layout each time the mesh grew by 50 %
 
@@ -596,10 +598,44 @@ Trainer::collapseWorst(Statistics& s)
     const VertexId v = counters_.worst();
     if (counters_.value(v) >= threshold)
       break;
-    if (!collapseVertex(v, s))
+    if (params_.topology_learning && mesh_.numVertices() > kMinVerticesForCutOut &&
+        isDegenerateRegion(mesh_, v, params_))
+      cutOut(v, s);
+    else if (!collapseVertex(v, s))
       counters_.set(v, counters_.mean());
   }
   s.seconds_collapse += seconds(t0, Clock::now());
+}
+
+void
+Trainer::cutOut(VertexId v, Statistics& s)
+{
+  std::vector<VertexId> removed;
+  aggressiveCutOut(mesh_, v, params_, removed);
+  forget(removed, s);
+  ++s.cut_outs;
+}
+
+void
+Trainer::cure(std::vector<VertexId> candidates, Statistics& s)
+{
+  std::vector<VertexId> ring;
+  for (const VertexId c : candidates)
+    mesh_.forEachOutgoing(c, [&](HalfedgeId h) { ring.push_back(mesh_.toVertex(h)); });
+  candidates.insert(candidates.end(), ring.begin(), ring.end());
+  std::vector<VertexId> removed;
+  cureBoundaries(mesh_, std::move(candidates), params_, removed);
+  forget(removed, s);
+}
+
+void
+Trainer::forget(const std::vector<VertexId>& removed, Statistics& s)
+{
+  for (const VertexId r : removed)
+    if (counters_.contains(r))
+      counters_.erase(r);
+  s.cut_vertices += removed.size();
+  PCL_SGC_EXPENSIVE_VALIDATE(mesh_);
 }
 
 bool
@@ -665,7 +701,10 @@ Trainer::collapseVertex(VertexId v, Statistics& s)
   const VertexId keep = mesh_.toVertex(best);
   counters_.erase(v);
   mesh_.collapse(best);
-  flipAround(keep, s);
+  if (mesh_.isBoundary(keep))
+    cure({keep}, s); // a collapse along a boundary can leave a spike
+  if (!mesh_.isDeleted(keep))
+    flipAround(keep, s);
   ++s.collapses;
   return true;
 }

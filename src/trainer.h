@@ -103,6 +103,12 @@ private:
   collapseWorst(Statistics& s);
   bool
   collapseVertex(VertexId v, Statistics& s);
+  void
+  cutOut(VertexId v, Statistics& s);
+  void
+  cure(std::vector<VertexId> candidates, Statistics& s);
+  void
+  forget(const std::vector<VertexId>& removed, Statistics& s);
   bool
   isCollapseGeometryOk(HalfedgeId h) const;
   int

@@ -4,14 +4,17 @@ include(GoogleTest)
 
 add_executable(pcl_sgc_tests
   procedural_shapes.cpp
+  neural_mesh_io.cpp
   test_parameters.cpp
   test_neural_mesh.cpp
   test_signal_counters.cpp
   test_winner_index.cpp
+  test_cut_out.cpp
   test_trainer.cpp
   test_mesh_metrics.cpp
   test_point_io.cpp
   test_smart_growing_cells.cpp
+  test_incremental.cpp
 )
 target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc GTest::gtest GTest::gtest_main)
 target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
@@ -19,3 +22,7 @@ pcl_sgc_set_warnings(pcl_sgc_tests)
 gtest_discover_tests(pcl_sgc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/downstream/downstream_test.cmake)
+
+if(PCL_SGC_BUILD_APPS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_tests.cmake)
+endif()

@@ -2,6 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include "neural_mesh_io.h"
 #include "procedural_shapes.h"
 #include "random.h"
 #include "winner_index.h"
@@ -15,13 +16,7 @@ namespace {
 NeuralMesh
 sphereMesh(int subdivisions)
 {
-  const TriangleMesh m = test::icosphere(subdivisions);
-  NeuralMesh mesh;
-  for (const auto& p : m.vertices)
-    mesh.addVertex(p.cast<float>());
-  for (const auto& t : m.triangles)
-    mesh.addTriangle(VertexId(t[0]), VertexId(t[1]), VertexId(t[2]), true);
-  return mesh;
+  return test::toNeuralMesh(test::icosphere(subdivisions));
 }
 
 Eigen::Vector3f

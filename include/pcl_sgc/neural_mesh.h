@@ -287,12 +287,19 @@ public:
   void
   flip(EdgeId e);
   /** \brief Deletes face f; edges left without faces and vertices left
-   * without edges are deleted with it. */
+   * without edges are deleted with it (and appended to *removed when given).
+   * Deleting faces may leave a vertex with several fans (a needle eye):
+   * the structure represents it, validate() reports it, and the caller is
+   * expected to cure it (pcl::sgc::cureBoundaries()). */
   void
-  deleteFace(FaceId f);
-  /** \brief Deletes vertex v with all its faces. */
+  deleteFace(FaceId f, std::vector<VertexId>* removed = nullptr);
+  /** \brief Deletes vertex v with all its faces (see deleteFace()). */
   void
-  deleteVertex(VertexId v);
+  deleteVertex(VertexId v, std::vector<VertexId>* removed = nullptr);
+  /** \brief Number of fans (edge-connected groups of faces) around v: 1 for
+   * a manifold vertex, more for a needle eye, 0 when isolated. */
+  unsigned
+  fanCount(VertexId v) const;
   ///@}
 
   /// \name Checks and export

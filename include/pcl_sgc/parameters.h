@@ -71,6 +71,38 @@ struct Parameters {
    * phase. Range (0, 1], default 0.3. */
   double settle_decay = 0.3;
 
+  /** \brief Topology learning, first part: aggressive cut-out at degenerate
+   * regions and boundary curing (spike, nasty vertex, needle eye), so the
+   * network can open holes where there are no samples. Default off: without
+   * coalescing (not implemented yet) cut-outs leave ragged openings on real
+   * scans, so the default mesh is one closed genus-0 surface. */
+  bool topology_learning = false;
+
+  /** \brief ε_acute: a triangle whose area is below this fraction of the
+   * area of the equilateral triangle on its longest edge is acute-angled.
+   * Range (0, 1), default 0.5 (paper). Larger = cut-out triggers earlier. */
+  double epsilon_acute = 0.5;
+
+  /** \brief n_degvalence: valence above which a vertex counts towards a
+   * degenerate region. Range >= 3, default 8 (the paper gives no value). */
+  std::uint32_t degenerate_valence = 8;
+
+  /** \brief n_degacute: acute triangles at a vertex that count towards a
+   * degenerate region. Range >= 1, default 4 (paper). */
+  std::uint32_t degenerate_acute = 4;
+
+  /** \brief n_degnb: a vertex starts a cut-out when more than this many of
+   * its neighbours are suspicious too. Range >= 0, default 1 (paper). */
+  std::uint32_t degenerate_neighbours = 1;
+
+  /** \brief n_nastyacute: acute triangles that make a boundary vertex nasty
+   * (deleted by curing). Range >= 1, default 4 (paper). */
+  std::uint32_t nasty_acute = 4;
+
+  /** \brief n_nastyval: valence above which a boundary vertex with
+   * nasty_acute acute triangles is nasty. Range >= 2, default 3 (paper). */
+  std::uint32_t nasty_valence = 3;
+
   /** \brief Sweeps of the final fit, which moves every vertex along its
    * normal to minimise the squared distances from the samples to the mesh.
    * Range [0, 100], default 6; 0 = off. Each sweep costs about one pass over

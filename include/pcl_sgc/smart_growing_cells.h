@@ -276,6 +276,90 @@ public:
     return parameters_.fit_iterations;
   }
 
+  /** \brief Topology learning (cut-out and curing; experimental, default off). */
+  void
+  setTopologyLearning(bool on)
+  {
+    parameters_.topology_learning = on;
+  }
+  bool
+  getTopologyLearning() const
+  {
+    return parameters_.topology_learning;
+  }
+
+  /** \brief epsilon_acute of the acute-triangle test, (0, 1). */
+  void
+  setEpsilonAcute(double value)
+  {
+    parameters_.epsilon_acute = value;
+  }
+  double
+  getEpsilonAcute() const
+  {
+    return parameters_.epsilon_acute;
+  }
+
+  /** \brief n_degvalence of the degenerate-region test, >= 3. */
+  void
+  setDegenerateValence(std::uint32_t value)
+  {
+    parameters_.degenerate_valence = value;
+  }
+  std::uint32_t
+  getDegenerateValence() const
+  {
+    return parameters_.degenerate_valence;
+  }
+
+  /** \brief n_degacute of the degenerate-region test, >= 1. */
+  void
+  setDegenerateAcute(std::uint32_t value)
+  {
+    parameters_.degenerate_acute = value;
+  }
+  std::uint32_t
+  getDegenerateAcute() const
+  {
+    return parameters_.degenerate_acute;
+  }
+
+  /** \brief n_degnb of the degenerate-region test, >= 0. */
+  void
+  setDegenerateNeighbours(std::uint32_t value)
+  {
+    parameters_.degenerate_neighbours = value;
+  }
+  std::uint32_t
+  getDegenerateNeighbours() const
+  {
+    return parameters_.degenerate_neighbours;
+  }
+
+  /** \brief n_nastyacute of boundary curing, >= 1. */
+  void
+  setNastyAcute(std::uint32_t value)
+  {
+    parameters_.nasty_acute = value;
+  }
+  std::uint32_t
+  getNastyAcute() const
+  {
+    return parameters_.nasty_acute;
+  }
+
+  /** \brief n_nastyval of boundary curing, >= 2. */
+  void
+  setNastyValence(std::uint32_t value)
+  {
+    parameters_.nasty_valence = value;
+  }
+  std::uint32_t
+  getNastyValence() const
+  {
+    return parameters_.nasty_valence;
+  }
+
   /** \brief Steps between local Delaunay flip checks; 0 = no flips. */
   void
   setFlipInterval(std::uint32_t n)

@@ -1,0 +1,252 @@
+#!/usr/bin/env bash
+# pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+# SPDX-License-Identifier: BSD-3-Clause
+#
+# One case of the command-line tool tests (see tools_tests.cmake).
+# Usage: run_tool_tests.sh CASE WORKDIR SOURCE_DIR RECONSTRUCT EVALUATE COMPARE RENDER
+# WORKDIR is wiped and recreated. Exit 0 = pass, 77 = skipped, anything else = fail.
+set -u
+
+if [ $# -ne 7 ]; then
+  echo "usage: $0 CASE WORKDIR SOURCE_DIR RECONSTRUCT EVALUATE COMPARE RENDER" >&2
+  exit 1
+fi
+CASE=$1
+WORK=$2
+SOURCE_DIR=$3
+RECONSTRUCT=$4
+EVALUATE=$5
+COMPARE=$6
+RENDER=$7
+BUNNY=$SOURCE_DIR/data/bunny.pcd
+
+fail() {
+  echo "FAIL [$CASE]: $*" >&2
+  exit 1
+}
+
+rm -rf "$WORK" && mkdir -p "$WORK/in" "$WORK/out" || fail "cannot create $WORK"
+cd "$WORK" || fail "cannot enter $WORK"
+
+# N points on a Fibonacci lattice of the unit sphere (deterministic, near-uniform), "x y z".
+sphere_xyz() {
+  awk -v n="$1" 'BEGIN {
+    golden = 3.14159265358979 * (3 - sqrt(5));
+    for (i = 0; i < n; i++) {
+      z = 1 - (2 * i + 1) / n; r = sqrt(1 - z * z); phi = i * golden;
+      printf "%.7f %.7f %.7f\n", r * cos(phi), r * sin(phi), z;
+    }
+  }'
+}
+
+# The same sphere as an ASCII PLY point cloud (vertex element only).
+sphere_ply() {
+  printf 'ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty float y\n' "$1"
+  printf 'property float z\nend_header\n'
+  sphere_xyz "$1"
+}
+
+# Runs the command, keeping stdout in stdout.txt and stderr in stderr.txt; sets RC.
+run() {
+  "$@" > stdout.txt 2> stderr.txt
+  RC=$?
+}
+
+show_output() {
+  echo "--- stdout:" >&2; cat stdout.txt >&2
+  echo "--- stderr:" >&2; cat stderr.txt >&2
+}
+
+expect_success() {
+  run "$@"
+  if [ "$RC" -ne 0 ]; then
+    show_output
+    fail "expected exit 0, got $RC from: $*"
+  fi
+}
+
+# Asserts a failure: non-zero exit that is not a crash, exactly one message line of the tool
+# itself (diagnostics of PCL's readers, "[pcl::...", are not the tool's and are not counted),
+# and an empty output directory (no output file, no temporary left behind).
+expect_clean_failure() {
+  run "$@"
+  if [ "$RC" -eq 0 ]; then
+    show_output
+    fail "expected a non-zero exit, got 0 from: $*"
+  fi
+  if [ "$RC" -ge 126 ]; then
+    show_output
+    fail "the tool crashed or could not run (exit $RC) on: $*"
+  fi
+  local lines
+  lines=$(cat stdout.txt stderr.txt | grep -v '^\[pcl::' | grep -c -v '^[[:space:]]*$')
+  if [ "$lines" -ne 1 ]; then
+    show_output
+    fail "expected a one-line message, got $lines lines from: $*"
+  fi
+  if [ -n "$(ls -A out)" ]; then
+    ls -la out >&2
+    fail "output directory not empty after a failure of: $*"
+  fi
+  echo "ok (exit $RC): $(grep -v '^\[pcl::' stderr.txt stdout.txt | head -n 1)"
+}
+
+expect_file() {
+  [ -s "$1" ] || fail "missing or empty output file $1"
+}
+
+# Validates a JSON document on stdin; with a Python expression, also evaluates it on the
+# parsed document `d` and fails when it is false.
+check_json() {
+  python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+expr = sys.argv[1] if len(sys.argv) > 1 else "True"
+if not eval("(" + expr + ")"):
+    sys.exit("JSON check failed: " + expr)
+' "$@"
+}
+
+# The mesh loads and evaluates; for the sphere, it is one closed genus-0 component.
+evaluate_closed_sphere() {
+  expect_success "$EVALUATE" in/sphere.xyz "$1" -json
+  check_json 'd["topology"]["components"] == 1 and d["topology"]["boundary_loops"] == 0 and
+d["topology"]["per_component"][0]["genus"] == 0' < stdout.txt ||
+    fail "the mesh $1 is not a closed genus-0 sphere: $(cat stdout.txt)"
+}
+
+case "$CASE" in
+reconstruct_help)
+  expect_success "$RECONSTRUCT" -h
+  grep -q "Usage" stdout.txt stderr.txt || fail "-h printed no usage"
+  ;;
+reconstruct_pcd_to_ply)
+  [ -f "$BUNNY" ] || fail "missing $BUNNY"
+  expect_success "$RECONSTRUCT" "$BUNNY" out/bunny.ply -vertices 2000 -q
+  expect_file out/bunny.ply
+  expect_success "$EVALUATE" "$BUNNY" out/bunny.ply -json
+  check_json 'd["topology"]["components"] >= 1 and d["topology"]["per_component"][0]["faces"] > 3000' \
+    < stdout.txt || fail "unexpected bunny mesh: $(cat stdout.txt)"
+  ;;
+reconstruct_xyz_to_obj)
+  sphere_xyz 600 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/sphere.obj -vertices 300
+  expect_file out/sphere.obj
+  grep -q "Saved" stdout.txt || fail "no summary on stdout"
+  evaluate_closed_sphere out/sphere.obj
+  ;;
+reconstruct_ply_to_vtk)
+  sphere_xyz 600 > in/sphere.xyz
+  sphere_ply 600 > in/sphere.ply
+  expect_success "$RECONSTRUCT" in/sphere.ply out/sphere.vtk -vertices 300
+  expect_file out/sphere.vtk
+  evaluate_closed_sphere out/sphere.vtk
+  ;;
+reconstruct_xyz_to_stl)
+  sphere_xyz 600 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/sphere.stl -vertices 300
+  expect_file out/sphere.stl
+  evaluate_closed_sphere out/sphere.stl
+  ;;
+reconstruct_fail_missing_input)
+  expect_clean_failure "$RECONSTRUCT" in/does_not_exist.pcd out/mesh.ply
+  ;;
+reconstruct_fail_empty_input)
+  : > in/empty.pcd
+  expect_clean_failure "$RECONSTRUCT" in/empty.pcd out/mesh.ply
+  : > in/empty.xyz
+  expect_clean_failure "$RECONSTRUCT" in/empty.xyz out/mesh.ply
+  ;;
+reconstruct_fail_garbage_pcd)
+  # Deterministic binary garbage (no PCD header at all).
+  awk 'BEGIN { for (i = 0; i < 4000; i++) printf "%c", (i * 7919 + 13) % 251 + 1 }' > in/garbage.pcd
+  expect_clean_failure "$RECONSTRUCT" in/garbage.pcd out/mesh.ply
+  printf 'this is not a point cloud\n\001\002 garbage\n' > in/text.pcd
+  expect_clean_failure "$RECONSTRUCT" in/text.pcd out/mesh.ply
+  ;;
+reconstruct_fail_garbage_ply)
+  printf 'this is not a PLY file\n1 2 3\n' > in/garbage.ply
+  expect_clean_failure "$RECONSTRUCT" in/garbage.ply out/mesh.ply
+  printf '1 2 3\n4 5 6\nseven eight nine\n' > in/garbage.xyz
+  expect_clean_failure "$RECONSTRUCT" in/garbage.xyz out/mesh.ply
+  ;;
+reconstruct_fail_unknown_input_extension)
+  sphere_xyz 100 > in/sphere.abc
+  expect_clean_failure "$RECONSTRUCT" in/sphere.abc out/mesh.ply
+  ;;
+reconstruct_fail_unknown_output_extension)
+  sphere_xyz 100 > in/sphere.xyz
+  expect_clean_failure "$RECONSTRUCT" in/sphere.xyz out/mesh.xyz
+  ;;
+reconstruct_fail_unwritable_output_dir)
+  sphere_xyz 100 > in/sphere.xyz
+  # A directory that does not exist, and a "directory" that is a regular file: both fail for
+  # root too (a chmod'ed directory would not).
+  expect_clean_failure "$RECONSTRUCT" in/sphere.xyz out/no_such_dir/mesh.ply
+  expect_clean_failure "$RECONSTRUCT" in/sphere.xyz in/sphere.xyz/mesh.ply
+  ;;
+reconstruct_fail_invalid_parameter)
+  sphere_xyz 100 > in/sphere.xyz
+  expect_clean_failure "$RECONSTRUCT" in/sphere.xyz out/mesh.ply -epsilon_winner 5
+  grep -q "epsilon_winner" stderr.txt || fail "the message does not name epsilon_winner"
+  ;;
+evaluate_happy)
+  expect_success "$EVALUATE" -h
+  sphere_xyz 600 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/sphere.ply -vertices 300 -q
+  expect_success "$EVALUATE" in/sphere.xyz out/sphere.ply
+  [ -s stdout.txt ] || fail "empty text report"
+  expect_success "$EVALUATE" in/sphere.xyz out/sphere.ply -json
+  check_json '"topology" in d and "quality" in d and "distance" in d' < stdout.txt ||
+    fail "-json output is not the expected JSON object: $(cat stdout.txt)"
+  ;;
+evaluate_fail_missing_mesh)
+  sphere_xyz 100 > in/sphere.xyz
+  expect_clean_failure "$EVALUATE" in/sphere.xyz out/no_such_mesh.ply
+  ;;
+compare_sphere)
+  expect_success "$COMPARE" -h
+  sphere_xyz 3000 > in/sphere.xyz
+  mkdir -p meshes
+  expect_success "$COMPARE" in/sphere.xyz -outdir meshes -vertices 500 -json
+  check_json 'all(m["ok"] for m in d["methods"]) and [m["method"] for m in d["methods"]] ==
+["sgc", "gp3", "poisson"] and d["points"] == 3000' < stdout.txt ||
+    fail "unexpected comparison: $(cat stdout.txt) $(cat stderr.txt)"
+  for mesh in sgc gp3 poisson; do expect_file "meshes/$mesh.ply"; done
+  # The table form.
+  expect_success "$COMPARE" in/sphere.xyz -outdir meshes -vertices 500
+  grep -q '^sgc ' stdout.txt && grep -q '^gp3 ' stdout.txt && grep -q '^poisson ' stdout.txt ||
+    fail "table misses a method row: $(cat stdout.txt)"
+  # Failures: missing input, missing output directory.
+  expect_clean_failure "$COMPARE" in/does_not_exist.xyz -outdir out
+  expect_clean_failure "$COMPARE" in/sphere.xyz -outdir out/no_such_dir
+  ;;
+render_xvfb)
+  if ! command -v xvfb-run > /dev/null 2>&1; then
+    echo "xvfb-run not installed: skipped"
+    exit 77
+  fi
+  sphere_xyz 600 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz in/sphere.ply -vertices 300 -q
+  expect_success xvfb-run -a "$RENDER" in/sphere.ply out/sphere.png -width 160 -height 120 -edges
+  expect_file out/sphere.png
+  [ "$(head -c 8 out/sphere.png | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] ||
+    fail "out/sphere.png is not a PNG"
+  ;;
+render_no_display)
+  sphere_xyz 600 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz in/sphere.ply -vertices 300 -q
+  run env -u DISPLAY "$RENDER" in/sphere.ply out/sphere.png
+  if [ "$RC" -ne 2 ]; then
+    show_output
+    fail "expected exit 2 without a display, got $RC"
+  fi
+  grep -q "xvfb-run" stderr.txt || fail "the message does not suggest xvfb-run: $(cat stderr.txt)"
+  [ -z "$(ls -A out)" ] || fail "an image was written without a display"
+  ;;
+*)
+  fail "unknown case"
+  ;;
+esac
+echo "PASS [$CASE]"
+exit 0

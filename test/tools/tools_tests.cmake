@@ -1,0 +1,41 @@
+# CTest tests of the command-line tools (label "tools"), included from test/CMakeLists.txt
+# when the tools are built. Every test is one case of run_tool_tests.sh, run in its own
+# scratch directory under the build tree; the inputs are generated there by the script
+# (a Fibonacci-lattice sphere, written as .xyz, ASCII .ply and .pcd) except the Stanford
+# bunny, data/bunny.pcd, for one happy path.
+find_program(PCL_SGC_BASH bash REQUIRED)
+
+set(_pcl_sgc_tool_cases
+  reconstruct_help
+  reconstruct_pcd_to_ply
+  reconstruct_xyz_to_obj
+  reconstruct_ply_to_vtk
+  reconstruct_xyz_to_stl
+  reconstruct_fail_missing_input
+  reconstruct_fail_empty_input
+  reconstruct_fail_garbage_pcd
+  reconstruct_fail_garbage_ply
+  reconstruct_fail_unknown_input_extension
+  reconstruct_fail_unknown_output_extension
+  reconstruct_fail_unwritable_output_dir
+  reconstruct_fail_invalid_parameter
+  evaluate_happy
+  evaluate_fail_missing_mesh
+  compare_sphere
+  render_xvfb
+  render_no_display
+)
+
+foreach(_case IN LISTS _pcl_sgc_tool_cases)
+  add_test(NAME tools_${_case}
+    COMMAND ${PCL_SGC_BASH} ${CMAKE_CURRENT_LIST_DIR}/run_tool_tests.sh ${_case}
+      ${CMAKE_CURRENT_BINARY_DIR}/tools_scratch/${_case}
+      ${PROJECT_SOURCE_DIR}
+      $<TARGET_FILE:pcl_sgc_reconstruct>
+      $<TARGET_FILE:pcl_sgc_evaluate>
+      $<TARGET_FILE:pcl_sgc_compare>
+      $<TARGET_FILE:pcl_sgc_render>)
+  set_tests_properties(tools_${_case} PROPERTIES LABELS tools TIMEOUT 60)
+endforeach()
+# 77: xvfb-run is not installed.
+set_tests_properties(tools_render_xvfb PROPERTIES SKIP_RETURN_CODE 77)
