@@ -66,3 +66,14 @@ if(PCL_SGC_BUILD_TESTS)
 endif()
 
 include(PclSgcInstall)
+
+# ---------------------------------------------------------------------------
+# libFuzzer targets (fuzz/; run with fuzz/run_fuzzers.sh). Clang only.
+option(PCL_SGC_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(PCL_SGC_BUILD_FUZZERS)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_subdirectory(fuzz)
+  else()
+    message(WARNING "PCL_SGC_BUILD_FUZZERS needs clang (CMAKE_CXX_COMPILER=clang++); fuzzers not built")
+  endif()
+endif()

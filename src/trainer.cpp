@@ -35,6 +35,16 @@ constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
 constexpr double kReorderGrowth = 1.5;  // memory re-layout each time the mesh grew by 50 %
 
+inline void
+prefetch(const void* p)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 double
 seconds(Clock::time_point a, Clock::time_point b)
 {
@@ -75,6 +85,7 @@ Trainer::Trainer(const Parameters& parameters, std::uint64_t seed) : params_(par
 void
 Trainer::setSamples(std::vector<Vec3> samples)
 {
+  next_sample_ = 0;
   samples_.clear();
   samples_.reserve(samples.size());
   adviseHugePages(samples_.data(), samples_.capacity() * sizeof(Sample));
@@ -231,7 +242,11 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   Clock::time_point t0, t1, t2, t3, t4;
   if (timed)
     t0 = Clock::now();
-  const std::uint32_t si = rng_.index(static_cast<std::uint32_t>(samples_.size()));
+  // The next step's sample is drawn now and prefetched, so its cache miss
+  // overlaps with this step's work.
+  const std::uint32_t si = next_sample_;
+  next_sample_ = rng_.index(static_cast<std::uint32_t>(samples_.size()));
+  prefetch(&samples_[next_sample_]);
   const Vec3 sample = samples_[si].position;
   const VertexId w = findWinner(sample, si);
   if (timed)

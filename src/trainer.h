@@ -133,6 +133,7 @@ private:
     std::uint64_t memory; // generation << 32 | last winner; ~0 = none
   };
   std::vector<Sample> samples_;
+  std::uint32_t next_sample_ = 0; // drawn one step ahead, for prefetching
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
   double error_ms_ = 0.0;                 // running mean squared winner distance
   std::uint64_t steps_ = 0;
