@@ -13,6 +13,8 @@
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
 
 #include <Eigen/Geometry>
 
@@ -39,7 +41,8 @@ printUsage(const char* program)
       "  -seed N          random seed (default 1)\n"
       "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
-      "  -report FILE     append a Markdown table row to FILE\n",
+      "  -report FILE     append a Markdown table row to FILE\n"
+      "  -save_samples F  also write the loaded samples to F (binary .pcd), e.g. the merged scans\n",
       program);
 }
 
@@ -91,7 +94,7 @@ main(int argc, char** argv)
     printUsage(argv[0]);
     return argc < 2 ? 1 : 0;
   }
-  std::string points_file, conf_file, label, report;
+  std::string points_file, conf_file, label, report, save_samples;
   int vertices = 30000, check = 997, seed = 1, flip_interval = -1;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);
@@ -101,6 +104,7 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-flip_interval", flip_interval);
   pcl::console::parse_argument(argc, argv, "-label", label);
   pcl::console::parse_argument(argc, argv, "-report", report);
+  pcl::console::parse_argument(argc, argv, "-save_samples", save_samples);
 
   pcl::sgc::Points samples;
   std::string error;
@@ -109,6 +113,16 @@ main(int argc, char** argv)
   if (!loaded || vertices < 4 || check < 0) {
     pcl::console::print_error("%s\n", loaded ? "invalid -vertices or -check" : error.c_str());
     return 1;
+  }
+  if (!save_samples.empty()) {
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    for (const auto& p : samples)
+      cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                    static_cast<float>(p.z())));
+    if (pcl::io::savePCDFileBinary(save_samples, cloud) < 0) {
+      pcl::console::print_error("cannot write %s\n", save_samples.c_str());
+      return 1;
+    }
   }
   if (label.empty())
     label = conf_file.empty() ? points_file : conf_file;

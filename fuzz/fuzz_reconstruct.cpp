@@ -10,6 +10,8 @@
 // they come: NaN, infinities, denormals, duplicates and extremes included.
 // The run must either fail with an error sentence or give a mesh whose indices
 // are all in range and whose topology has no non-manifold edge or vertex.
+// PCL_SGC_FUZZ_TOPOLOGY=0 in the environment keeps topology learning off (the
+// engine's default) whatever byte 1 says.
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl/console/print.h>
@@ -38,18 +40,18 @@ die(const char* what, const std::string& detail)
 extern "C" int
 LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static const bool quiet = [] {
+  static const bool topology_allowed = [] {
     pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-    return true;
+    const char* value = std::getenv("PCL_SGC_FUZZ_TOPOLOGY");
+    return value == nullptr || std::string(value) != "0";
   }();
-  (void)quiet;
   if (size < kHeader)
     return 0;
 
   pcl::sgc::Parameters parameters;
   parameters.target_vertices = 4u + data[0] % 61u;
   parameters.steps_per_split = 10u + (data[1] & 0x3fu);
-  parameters.topology_learning = (data[1] & 0x40u) != 0;
+  parameters.topology_learning = topology_allowed && (data[1] & 0x40u) != 0;
   parameters.fit_iterations = (data[1] & 0x80u) != 0 ? 2u : 0u;
   parameters.settle_steps_per_vertex = 2.0;
   parameters.seed = data[2];

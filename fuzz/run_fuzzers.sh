@@ -10,7 +10,8 @@
 # which is only read: new inputs go to a temporary corpus directory that is
 # deleted afterwards, so the committed corpus never grows. Crashing, leaking,
 # hanging or out-of-memory inputs are written to build-fuzz/artifacts/<name>/.
-# Exits non-zero when a target finds such an input or the build fails.
+# Exits non-zero when a target finds such an input or the build fails. One line per
+# target is printed at the end and written to build-fuzz/fuzz_summary.log.
 #
 # Environment (all optional):
 #   PCL_SGC_FUZZ_BUILD_DIR  build directory (default: build-fuzz)
@@ -53,6 +54,7 @@ echo "== configure and build took $((SECONDS - start)) s"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:alloc_dealloc_mismatch=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
+rm -f "${build_dir}/fuzz_summary.log" # never report a previous run's results
 work="$(mktemp -d "${TMPDIR:-/tmp}/pcl_sgc_fuzz.XXXXXX")"
 trap 'rm -rf "${work}"' EXIT
 
@@ -72,7 +74,7 @@ for target in "${targets[@]}"; do
     -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="${artifacts}/" "${extra_args[@]}" \
     "${work}/${corpus_name}" "${seeds}" > "${log}" 2>&1 || rc=$?
-  runs="$(grep -Eo 'Done [0-9]+ runs' "${log}" | grep -Eo '[0-9]+' | tail -n 1 || true)"
+  runs="$(grep -Eo 'number_of_executed_units: *[0-9]+' "${log}" | grep -Eo '[0-9]+' | tail -n 1 || true)"
   line="${target}: exit ${rc}, ${runs:-?} runs, corpus $(ls "${work}/${corpus_name}" | wc -l) new inputs"
   if [[ ${rc} -ne 0 ]]; then
     overall=1
@@ -84,5 +86,5 @@ for target in "${targets[@]}"; do
 done
 
 echo "== fuzz summary"
-printf '   %s\n' "${summary[@]}"
+printf '%s\n' "${summary[@]}" | tee "${build_dir}/fuzz_summary.log"
 exit "${overall}"

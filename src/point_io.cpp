@@ -58,6 +58,21 @@ checkReadableFile(const std::string& path, std::string& error)
   return true;
 }
 
+/** Runs a call into one of PCL's readers, which throw on some malformed input (e.g.
+ * std::out_of_range from PCDReader::readHeader on a header line without a value, or
+ * std::bad_alloc on absurd element counts): an exception becomes a failure. */
+template <typename Read>
+bool
+guardedRead(Read read)
+{
+  try {
+    return read();
+  }
+  catch (...) {
+    return false;
+  }
+}
+
 std::uint64_t
 pointCount(const pcl::PCLPointCloud2& cloud)
 {
@@ -91,7 +106,10 @@ checkPcdBodySize(const std::string& path, std::string& error)
   Eigen::Quaternionf orientation;
   int version = 0, data_type = 0;
   unsigned int data_index = 0;
-  if (reader.readHeader(path, header, origin, orientation, version, data_type, data_index) < 0)
+  if (!guardedRead([&] {
+        return reader.readHeader(
+                   path, header, origin, orientation, version, data_type, data_index) >= 0;
+      }))
     return fail(error, path, "invalid PCD header");
   if (header.fields.empty() || pointCount(header) == 0 || header.point_step == 0)
     return fail(error, path, "PCD header declares no fields or no points");
@@ -127,7 +145,7 @@ loadPcd(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 {
   if (!checkPcdBodySize(path, error))
     return false;
-  if (pcl::io::loadPCDFile(path, cloud) < 0)
+  if (!guardedRead([&] { return pcl::io::loadPCDFile(path, cloud) >= 0; }))
     return fail(error, path, "PCD reader failed");
   return true;
 }
@@ -136,7 +154,7 @@ bool
 loadPly(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 {
   pcl::PLYReader reader;
-  if (reader.read(path, cloud) < 0)
+  if (!guardedRead([&] { return reader.read(path, cloud) >= 0; }))
     return fail(error, path, "PLY reader failed");
   return true;
 }
@@ -311,13 +329,15 @@ isMeshExtension(const std::string& extension)
 bool
 readPolygonMesh(const std::string& path, const std::string& extension, pcl::PolygonMesh& mesh)
 {
-  if (extension == ".ply")
-    return pcl::io::loadPLYFile(path, mesh) >= 0;
-  if (extension == ".obj")
-    return pcl::io::loadOBJFile(path, mesh) >= 0;
-  if (extension == ".vtk")
-    return pcl::io::loadPolygonFileVTK(path, mesh) >= 0;
-  return pcl::io::loadPolygonFileSTL(path, mesh) >= 0;
+  return guardedRead([&] {
+    if (extension == ".ply")
+      return pcl::io::loadPLYFile(path, mesh) >= 0;
+    if (extension == ".obj")
+      return pcl::io::loadOBJFile(path, mesh) >= 0;
+    if (extension == ".vtk")
+      return pcl::io::loadPolygonFileVTK(path, mesh) >= 0;
+    return pcl::io::loadPolygonFileSTL(path, mesh) >= 0;
+  });
 }
 
 bool

@@ -3,31 +3,49 @@
  * SPDX-License-Identifier: BSD-3-Clause
  *
  * Downstream consumer: compiled against an installed pcl_sgc only. It checks that
- * the public headers are found and usable and that linking pcl_sgc::pcl_sgc works.
+ * the public headers are found and usable, that linking pcl_sgc::pcl_sgc works,
+ * and that pcl::SmartGrowingCells reconstructs a closed mesh from a sphere.
  */
-#include <pcl_sgc/types.h>
+#include <pcl_sgc/mesh_metrics.h>
+#include <pcl_sgc/point_io.h>
+#include <pcl_sgc/smart_growing_cells.h>
 
+#include <cmath>
 #include <cstdio>
 
 int
 main()
 {
-  pcl::sgc::TriangleMesh mesh;
-  mesh.vertices.emplace_back(0.0, 0.0, 0.0);
-  mesh.vertices.emplace_back(1.0, 0.0, 0.0);
-  mesh.vertices.emplace_back(0.0, 1.0, 0.0);
-  mesh.triangles.push_back({0, 1, 2});
+  // Points on a unit sphere, on a Fibonacci lattice.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  const int n = 3000;
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / n;
+    const double r = std::sqrt(1.0 - z * z);
+    const double phi = 2.399963229728653 * i;
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(r * std::cos(phi)),
+                                   static_cast<float>(r * std::sin(phi)),
+                                   static_cast<float>(z)));
+  }
+  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+  sgc.setInputCloud(cloud);
+  sgc.setTargetVertices(300);
+  pcl::PolygonMesh mesh;
+  sgc.reconstruct(mesh);
 
-  const Eigen::Vector3d& a = mesh.vertices[mesh.triangles[0][0]];
-  const Eigen::Vector3d& b = mesh.vertices[mesh.triangles[0][1]];
-  const Eigen::Vector3d& c = mesh.vertices[mesh.triangles[0][2]];
-  const Eigen::Vector3d normal = (b - a).cross(c - a);
-  if (mesh.vertices.size() != 3 || mesh.triangles.size() != 1 || normal.z() <= 0.0) {
-    std::fprintf(stderr, "pcl_sgc downstream: unexpected TriangleMesh contents\n");
+  pcl::sgc::TriangleMesh triangles;
+  std::string error;
+  if (!pcl::sgc::toTriangleMesh(mesh, triangles, error)) {
+    std::fprintf(stderr, "pcl_sgc downstream: %s\n", error.c_str());
     return 1;
   }
-  std::printf("pcl_sgc downstream: TriangleMesh with %zu vertices, %zu triangle(s)\n",
-              mesh.vertices.size(),
-              mesh.triangles.size());
+  const pcl::sgc::TopologyReport t = pcl::sgc::computeTopology(triangles);
+  if (triangles.vertices.size() != 300 || t.euler_characteristic != 2 || t.components != 1) {
+    std::fprintf(stderr, "pcl_sgc downstream: unexpected mesh (%zu vertices, Euler %ld)\n",
+                 triangles.vertices.size(), t.euler_characteristic);
+    return 1;
+  }
+  std::printf("pcl_sgc downstream: sphere -> %zu vertices, %zu triangles, Euler %ld\n",
+              triangles.vertices.size(), triangles.triangles.size(), t.euler_characteristic);
   return 0;
 }

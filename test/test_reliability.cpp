@@ -1,0 +1,579 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// Reliability (issue 7): degenerate and hostile clouds through pcl::sgc::Engine and
+// pcl::SmartGrowingCells, invariance to scale and position, bitwise repeatability, and
+// memory that does not grow over many reconstructions.
+#include <pcl_sgc/engine.h>
+#include <pcl_sgc/mesh_metrics.h>
+#include <pcl_sgc/point_io.h>
+#include <pcl_sgc/smart_growing_cells.h>
+#include <pcl/console/print.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <gtest/gtest.h>
+
+#include "procedural_shapes.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Parameters
+smallParameters(std::uint32_t vertices, std::uint64_t seed = 1)
+{
+  Parameters p;
+  p.target_vertices = vertices;
+  p.seed = seed;
+  return p;
+}
+
+struct EngineResult {
+  bool ok = false;
+  std::string error;
+  TriangleMesh mesh;
+  Statistics statistics;
+};
+
+EngineResult
+runEngine(const Points& samples, const Parameters& parameters)
+{
+  Engine engine;
+  engine.setParameters(parameters);
+  engine.setSamples(samples);
+  EngineResult r;
+  r.ok = engine.run(r.mesh, r.error);
+  r.statistics = engine.getStatistics();
+  return r;
+}
+
+PointCloud<PointXYZ>::Ptr
+toCloud(const Points& points)
+{
+  PointCloud<PointXYZ>::Ptr cloud(new PointCloud<PointXYZ>);
+  for (const Eigen::Vector3d& p : points)
+    cloud->push_back(PointXYZ(
+        static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  cloud->is_dense = true;
+  for (const Eigen::Vector3d& p : points)
+    cloud->is_dense = cloud->is_dense && p.allFinite();
+  return cloud;
+}
+
+struct FacadeResult {
+  PolygonMesh polygon_mesh;
+  TriangleMesh mesh; ///< getTriangleMesh() after the run
+  Statistics statistics;
+};
+
+FacadeResult
+runFacade(const PointCloud<PointXYZ>::ConstPtr& cloud, const Parameters& parameters)
+{
+  SmartGrowingCells<PointXYZ> sgc;
+  sgc.setParameters(parameters);
+  sgc.setInputCloud(cloud);
+  FacadeResult r;
+  sgc.reconstruct(r.polygon_mesh);
+  r.mesh = sgc.getTriangleMesh();
+  r.statistics = sgc.getStatistics();
+  return r;
+}
+
+/** Every index in range, every vertex used, finite; manifold and consistently oriented. */
+void
+expectValidManifold(const TriangleMesh& mesh)
+{
+  ASSERT_FALSE(mesh.triangles.empty());
+  for (const Triangle& t : mesh.triangles)
+    for (const std::uint32_t i : t)
+      ASSERT_LT(i, mesh.vertices.size());
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    ASSERT_TRUE(v.allFinite());
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.non_manifold_edges, 0u);
+  EXPECT_EQ(t.non_manifold_vertices, 0u);
+  EXPECT_EQ(t.unreferenced_vertices, 0u);
+  EXPECT_TRUE(t.oriented);
+}
+
+/** The one closed genus-0 surface the engine makes with topology learning off. */
+void
+expectClosedGenus0(const TriangleMesh& mesh)
+{
+  expectValidManifold(mesh);
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.boundary_loops, 0u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+}
+
+/** The four corners of a regular tetrahedron around the origin. */
+Points
+tetrahedronCorners()
+{
+  return Points{Eigen::Vector3d(1, 1, 1),
+                Eigen::Vector3d(1, -1, -1),
+                Eigen::Vector3d(-1, 1, -1),
+                Eigen::Vector3d(-1, -1, 1)};
+}
+
+Points
+collinearPoints(std::size_t n)
+{
+  Points points;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(n - 1);
+    points.emplace_back(1.0 + t, 2.0 - 0.5 * t, 3.0 + 2.0 * t);
+  }
+  return points;
+}
+
+// Silences PCL_ERROR/PCL_WARN of the failure cases for the duration of one test.
+class QuietPcl {
+public:
+  QuietPcl() : level_(console::getVerbosityLevel())
+  {
+    console::setVerbosityLevel(console::L_ALWAYS);
+  }
+  ~QuietPcl() { console::setVerbosityLevel(level_); }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl&
+  operator=(const QuietPcl&) = delete;
+
+private:
+  console::VERBOSITY_LEVEL level_;
+};
+
+// ---------------------------------------------------------------------------
+// Degenerate clouds
+
+TEST(Reliability, TooFewPointsAreRefusedByTheEngine)
+{
+  const Points all = tetrahedronCorners();
+  for (std::size_t n = 0; n < 4; ++n) {
+    const Points points(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n));
+    const EngineResult r = runEngine(points, smallParameters(50));
+    EXPECT_FALSE(r.ok) << n << " points";
+    EXPECT_NE(r.error.find("at least 4"), std::string::npos) << r.error;
+    EXPECT_TRUE(r.mesh.vertices.empty());
+    EXPECT_TRUE(r.mesh.triangles.empty());
+  }
+}
+
+TEST(Reliability, TooFewPointsGiveAnEmptyFacadeResult)
+{
+  QuietPcl quiet;
+  const Points all = tetrahedronCorners();
+  for (std::size_t n = 0; n < 4; ++n) {
+    const Points points(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n));
+    const FacadeResult r = runFacade(toCloud(points), smallParameters(50));
+    EXPECT_TRUE(r.polygon_mesh.polygons.empty()) << n << " points";
+    EXPECT_EQ(std::uint64_t{r.polygon_mesh.cloud.width} * r.polygon_mesh.cloud.height, 0u)
+        << n << " points";
+    EXPECT_TRUE(r.mesh.vertices.empty());
+
+    SmartGrowingCells<PointXYZ> sgc;
+    sgc.setParameters(smallParameters(50));
+    sgc.setInputCloud(toCloud(points));
+    std::vector<Vertices> polygons(1);
+    sgc.reconstruct(polygons);
+    EXPECT_TRUE(polygons.empty()) << n << " points";
+  }
+}
+
+// Four points are enough for the engine: it grows the requested mesh around the corners.
+TEST(Reliability, TetrahedronCornersGiveAClosedMesh)
+{
+  for (const std::uint32_t target : {4u, 40u}) {
+    const EngineResult r = runEngine(tetrahedronCorners(), smallParameters(target));
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.statistics.samples, 4u);
+    EXPECT_LE(r.mesh.vertices.size(), target);
+    expectClosedGenus0(r.mesh);
+
+    const FacadeResult f = runFacade(toCloud(tetrahedronCorners()), smallParameters(target));
+    expectClosedGenus0(f.mesh);
+    EXPECT_EQ(f.polygon_mesh.polygons.size(), f.mesh.triangles.size());
+  }
+}
+
+TEST(Reliability, IdenticalPointsAreRefused)
+{
+  QuietPcl quiet;
+  const Points same(500, Eigen::Vector3d(0.25, -3.0, 1e3));
+  const EngineResult r = runEngine(same, smallParameters(50));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("identical"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.mesh.triangles.empty());
+
+  const FacadeResult f = runFacade(toCloud(same), smallParameters(50));
+  EXPECT_TRUE(f.polygon_mesh.polygons.empty());
+  EXPECT_TRUE(f.mesh.triangles.empty());
+}
+
+// Collinear points span a length but no area. The engine does not refuse them: it grows a
+// closed mesh around the segment. Asserted: the mesh is manifold and lies along the line.
+// (Its faces are numerically flat: see the degenerate-face count printed below.)
+TEST(Reliability, CollinearPointsGiveAManifoldMesh)
+{
+  const Points points = collinearPoints(200);
+  const Eigen::Vector3d a = points.front(), b = points.back();
+  const Eigen::Vector3d axis = (b - a).normalized();
+  const EngineResult r = runEngine(points, smallParameters(60));
+  ASSERT_TRUE(r.ok) << r.error;
+  expectValidManifold(r.mesh);
+  const TopologyReport t = computeTopology(r.mesh);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  double worst = 0.0;
+  for (const Eigen::Vector3d& v : r.mesh.vertices)
+    worst = std::max(worst, ((v - a) - (v - a).dot(axis) * axis).norm());
+  EXPECT_LT(worst, 0.05 * (b - a).norm());
+  const QualityReport q = computeQuality(r.mesh);
+  std::cout << "[ collinear ] " << r.mesh.vertices.size() << " vertices, "
+            << r.mesh.triangles.size() << " faces, " << q.degenerate_faces
+            << " degenerate faces, distance to the line up to " << worst << "\n";
+
+  const FacadeResult f = runFacade(toCloud(points), smallParameters(60));
+  expectValidManifold(f.mesh);
+}
+
+struct Summary {
+  double delaunay = 0.0;
+  long euler = 0;
+  std::size_t components = 0;
+  std::size_t boundary_loops = 0;
+};
+
+Summary
+summarize(const TriangleMesh& mesh)
+{
+  const TopologyReport t = computeTopology(mesh);
+  return {computeQuality(mesh).delaunay_fraction, t.euler_characteristic, t.components,
+          t.boundary_loops};
+}
+
+void
+expectSameSummary(const Summary& a, const Summary& b, double delaunay_tolerance)
+{
+  EXPECT_NEAR(a.delaunay, b.delaunay, delaunay_tolerance);
+  EXPECT_EQ(a.euler, b.euler);
+  EXPECT_EQ(a.components, b.components);
+  EXPECT_EQ(a.boundary_loops, b.boundary_loops);
+}
+
+TEST(Reliability, ExactDuplicatesDoNoHarm)
+{
+  const Points once = test::sampleBlob(3000, 0.5, 21);
+  Points twice = once;
+  twice.insert(twice.end(), once.begin(), once.end());
+  const EngineResult a = runEngine(once, smallParameters(400));
+  const EngineResult b = runEngine(twice, smallParameters(400));
+  ASSERT_TRUE(a.ok && b.ok) << a.error << b.error;
+  EXPECT_EQ(b.statistics.samples, 6000u);
+  expectClosedGenus0(b.mesh);
+  expectSameSummary(summarize(a.mesh), summarize(b.mesh), 0.02);
+
+  const FacadeResult fa = runFacade(toCloud(once), smallParameters(400));
+  const FacadeResult fb = runFacade(toCloud(twice), smallParameters(400));
+  expectClosedGenus0(fb.mesh);
+  expectSameSummary(summarize(fa.mesh), summarize(fb.mesh), 0.02);
+}
+
+/** The blob with every 7th point replaced by a NaN/Inf point of some kind. */
+Points
+blobWithNonFinite(std::size_t n, std::size_t& finite)
+{
+  Points points = test::sampleBlob(n, 0.5, 22);
+  const Eigen::Vector3d bad[] = {Eigen::Vector3d(kNaN, 0, 0), Eigen::Vector3d(0, kInf, 0),
+                                 Eigen::Vector3d(0, 0, -kInf), Eigen::Vector3d(kNaN, kNaN, kNaN),
+                                 Eigen::Vector3d(kInf, -kInf, kNaN)};
+  finite = n;
+  for (std::size_t i = 3, k = 0; i < n; i += 7, ++k) {
+    points[i] = bad[k % 5];
+    --finite;
+  }
+  return points;
+}
+
+void
+expectNearBlob(const TriangleMesh& mesh, double radius, double tolerance)
+{
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    ASSERT_LT(test::blobRadialDistance(v, radius), tolerance) << v.transpose();
+}
+
+TEST(Reliability, NonFinitePointsAreSkippedWhateverIsDenseSays)
+{
+  std::size_t finite = 0;
+  const Points points = blobWithNonFinite(3000, finite);
+  const EngineResult r = runEngine(points, smallParameters(300));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.statistics.samples, finite);
+  expectClosedGenus0(r.mesh);
+  expectNearBlob(r.mesh, 0.5, 0.05);
+
+  for (const bool dense : {false, true}) {
+    PointCloud<PointXYZ>::Ptr cloud = toCloud(points);
+    ASSERT_FALSE(cloud->is_dense);
+    cloud->is_dense = dense; // true is a lie the facade must not believe
+    const FacadeResult f = runFacade(cloud, smallParameters(300));
+    EXPECT_EQ(f.statistics.samples, finite) << "is_dense " << dense;
+    expectClosedGenus0(f.mesh);
+    expectNearBlob(f.mesh, 0.5, 0.05);
+    EXPECT_EQ(f.polygon_mesh.polygons.size(), f.mesh.triangles.size());
+
+    SmartGrowingCells<PointXYZ> sgc;
+    sgc.setParameters(smallParameters(300));
+    sgc.setInputCloud(cloud);
+    std::vector<Vertices> polygons;
+    sgc.reconstruct(polygons);
+    ASSERT_FALSE(polygons.empty());
+    for (const Vertices& polygon : polygons)
+      for (const auto i : polygon.vertices) {
+        ASSERT_LT(static_cast<std::size_t>(i), cloud->size());
+        ASSERT_TRUE(std::isfinite((*cloud)[i].x) && std::isfinite((*cloud)[i].y) &&
+                    std::isfinite((*cloud)[i].z))
+            << "polygon uses the non-finite input point " << i;
+      }
+  }
+}
+
+// A depth image of the front half of a sphere: 80 x 60 pixels, NaN where the ray misses
+// and in a dead band of pixels, as organized sensors deliver it.
+TEST(Reliability, OrganizedCloudWithInvalidPixels)
+{
+  constexpr std::uint32_t kWidth = 80, kHeight = 60;
+  PointCloud<PointXYZ>::Ptr cloud(new PointCloud<PointXYZ>(kWidth, kHeight));
+  cloud->is_dense = false;
+  std::size_t valid = 0;
+  for (std::uint32_t row = 0; row < kHeight; ++row)
+    for (std::uint32_t col = 0; col < kWidth; ++col) {
+      const double x = (col + 0.5) / kWidth * 2.4 - 1.2;
+      const double y = (row + 0.5) / kHeight * 1.8 - 0.9;
+      PointXYZ& p = cloud->at(col, row);
+      const double rr = x * x + y * y;
+      if (rr >= 1.0 || (col >= 30 && col < 34)) {
+        p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+        continue;
+      }
+      p = PointXYZ(static_cast<float>(x), static_cast<float>(y),
+                   static_cast<float>(3.0 - std::sqrt(1.0 - rr)));
+      ++valid;
+    }
+  ASSERT_TRUE(cloud->isOrganized());
+  const FacadeResult f = runFacade(cloud, smallParameters(300));
+  EXPECT_EQ(f.statistics.samples, valid);
+  expectValidManifold(f.mesh);
+  for (const Eigen::Vector3d& v : f.mesh.vertices)
+    ASSERT_TRUE(v.allFinite());
+  EXPECT_EQ(std::uint64_t{f.polygon_mesh.cloud.width} * f.polygon_mesh.cloud.height,
+            f.mesh.vertices.size());
+
+  SmartGrowingCells<PointXYZ> sgc;
+  sgc.setParameters(smallParameters(300));
+  sgc.setInputCloud(cloud);
+  std::vector<Vertices> polygons;
+  sgc.reconstruct(polygons);
+  ASSERT_FALSE(polygons.empty());
+  for (const Vertices& polygon : polygons)
+    for (const auto i : polygon.vertices) {
+      ASSERT_LT(static_cast<std::size_t>(i), cloud->size());
+      ASSERT_TRUE(std::isfinite((*cloud)[i].z)) << "polygon uses the invalid pixel " << i;
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Scale and position
+
+struct ScaleCase {
+  const char* name;
+  double size;            ///< the blob's nominal radius is 0.5 * size
+  Eigen::Vector3d offset; ///< where its centre is
+};
+
+struct Measured {
+  Summary summary;
+  double relative_distance = 0.0; ///< mean vertex distance to the blob / size
+};
+
+Measured
+measure(const TriangleMesh& mesh, const ScaleCase& c)
+{
+  Measured m;
+  m.summary = summarize(mesh);
+  double sum = 0.0;
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    sum += test::blobRadialDistance((v - c.offset) / c.size, 0.5);
+  m.relative_distance = sum / static_cast<double>(mesh.vertices.size());
+  return m;
+}
+
+Points
+placedBlob(const ScaleCase& c)
+{
+  Points points = test::sampleBlob(4000, 0.5, 23);
+  for (Eigen::Vector3d& p : points)
+    p = p * c.size + c.offset;
+  return points;
+}
+
+void
+expectSameAsReference(const Measured& m, const Measured& reference, const char* name)
+{
+  SCOPED_TRACE(name);
+  expectSameSummary(m.summary, reference.summary, 0.01);
+  EXPECT_NEAR(m.relative_distance, reference.relative_distance,
+              0.1 * reference.relative_distance);
+}
+
+TEST(Reliability, ScaleAndPositionDoNotMatter)
+{
+  const ScaleCase reference{"size 1 at the origin", 1.0, Eigen::Vector3d::Zero()};
+  const ScaleCase cases[] = {
+      {"size 1e-6", 1e-6, Eigen::Vector3d::Zero()},
+      {"size 1e6", 1e6, Eigen::Vector3d::Zero()},
+      {"size 10 at x = 5e5, y = 4.2e6", 10.0, Eigen::Vector3d(5e5, 4.2e6, 0.0)},
+  };
+  const Parameters parameters = smallParameters(500);
+
+  const EngineResult ref = runEngine(placedBlob(reference), parameters);
+  ASSERT_TRUE(ref.ok) << ref.error;
+  expectClosedGenus0(ref.mesh);
+  const Measured engine_reference = measure(ref.mesh, reference);
+  EXPECT_LT(engine_reference.relative_distance, 0.01);
+  for (const ScaleCase& c : cases) {
+    // The Engine takes double input (pcl::sgc::Points), so even the georeferenced blob keeps
+    // its full precision.
+    const EngineResult r = runEngine(placedBlob(c), parameters);
+    ASSERT_TRUE(r.ok) << c.name << ": " << r.error;
+    expectSameAsReference(measure(r.mesh, c), engine_reference, c.name);
+  }
+
+  // The PCL facade takes pcl::PointXYZ, whose float coordinates cannot hold a 10-unit object
+  // at y = 4.2e6 (float spacing 0.5 there): the georeferenced case is for the Engine only.
+  const FacadeResult fref = runFacade(toCloud(placedBlob(reference)), parameters);
+  expectClosedGenus0(fref.mesh);
+  const Measured facade_reference = measure(fref.mesh, reference);
+  for (const ScaleCase& c : {cases[0], cases[1]}) {
+    const FacadeResult f = runFacade(toCloud(placedBlob(c)), parameters);
+    ASSERT_FALSE(f.mesh.triangles.empty()) << c.name;
+    expectSameAsReference(measure(f.mesh, c), facade_reference, c.name);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Repeatability
+
+std::string
+readFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void
+expectBitwiseEqual(const Points& a, const Points& b)
+{
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_EQ(std::memcmp(a[i].data(), b[i].data(), 3 * sizeof(double)), 0) << "index " << i;
+}
+
+TEST(Reliability, SameSeedGivesTheSameMeshAndTheSameFile)
+{
+  const Points samples = test::sampleBlob(4000, 0.5, 24);
+  const EngineResult a = runEngine(samples, smallParameters(500, 99));
+  const EngineResult b = runEngine(samples, smallParameters(500, 99));
+  ASSERT_TRUE(a.ok && b.ok);
+  expectBitwiseEqual(a.mesh.vertices, b.mesh.vertices);
+  expectBitwiseEqual(a.mesh.normals, b.mesh.normals);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+
+  const FacadeResult fa = runFacade(toCloud(samples), smallParameters(500, 99));
+  const FacadeResult fb = runFacade(toCloud(samples), smallParameters(500, 99));
+  expectBitwiseEqual(fa.mesh.vertices, fb.mesh.vertices);
+  EXPECT_EQ(fa.mesh.triangles, fb.mesh.triangles);
+  EXPECT_EQ(fa.polygon_mesh.cloud.data, fb.polygon_mesh.cloud.data);
+
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("pcl_sgc_reliability_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string first = (dir / "first.ply").string();
+  const std::string second = (dir / "second.ply").string();
+  std::string error;
+  ASSERT_TRUE(savePolygonMesh(first, toPolygonMesh(a.mesh), error)) << error;
+  ASSERT_TRUE(savePolygonMesh(second, toPolygonMesh(b.mesh), error)) << error;
+  const std::string bytes = readFile(first);
+  EXPECT_GT(bytes.size(), 500u * 12u);
+  EXPECT_TRUE(bytes == readFile(second)) << "the two .ply files differ";
+  // The facade's PolygonMesh too (its cloud has normals and a different layout).
+  ASSERT_TRUE(savePolygonMesh(first, fa.polygon_mesh, error)) << error;
+  ASSERT_TRUE(savePolygonMesh(second, fb.polygon_mesh, error)) << error;
+  EXPECT_TRUE(readFile(first) == readFile(second)) << "the two facade .ply files differ";
+  std::filesystem::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------
+// Memory
+
+/** Resident set size now, in bytes (second field of /proc/self/statm). */
+std::size_t
+residentBytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  std::size_t total = 0, resident = 0;
+  statm >> total >> resident;
+  return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+TEST(ReliabilitySlow, HundredReconstructionsDoNotGrowMemory)
+{
+  if (!std::ifstream("/proc/self/statm"))
+    GTEST_SKIP() << "no /proc/self/statm";
+  const Points samples = test::sampleBlob(2000, 0.5, 25);
+  const PointCloud<PointXYZ>::Ptr cloud = toCloud(samples);
+  std::size_t rss10 = 0, rss100 = 0;
+  for (int run = 1; run <= 100; ++run) {
+    // Alternate the Engine and the facade; a fresh object each time.
+    if (run % 2 == 0) {
+      const EngineResult r = runEngine(samples, smallParameters(300, run));
+      ASSERT_TRUE(r.ok) << r.error;
+    }
+    else {
+      const FacadeResult f = runFacade(cloud, smallParameters(300, run));
+      ASSERT_FALSE(f.polygon_mesh.polygons.empty());
+    }
+    if (run == 10)
+      rss10 = residentBytes();
+    if (run == 100)
+      rss100 = residentBytes();
+  }
+  ASSERT_GT(rss10, 0u);
+  std::cout << "[ memory ] resident after run 10: " << rss10 / 1024 << " KiB, after run 100: "
+            << rss100 / 1024 << " KiB\n";
+  EXPECT_LE(static_cast<double>(rss100), 1.05 * static_cast<double>(rss10));
+}
+
+} // namespace
+} // namespace sgc
+} // namespace pcl
