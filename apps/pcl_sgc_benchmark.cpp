@@ -40,6 +40,8 @@ printUsage(const char* program)
       "  -check N         compare the winner with brute force every N steps (default 997)\n"
       "  -seed N          random seed (default 1)\n"
       "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
+      "  -granularity 0|1 curvature-driven granularity adaption (default 1)\n"
+      "  -granularity_strength X  its strength (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
       "  -report FILE     append a Markdown table row to FILE\n"
       "  -save_samples F  also write the loaded samples to F (binary .pcd), e.g. the merged scans\n",
@@ -95,13 +97,16 @@ main(int argc, char** argv)
     return argc < 2 ? 1 : 0;
   }
   std::string points_file, conf_file, label, report, save_samples;
-  int vertices = 30000, check = 997, seed = 1, flip_interval = -1;
+  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 1;
+  double strength = -1.0;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);
   pcl::console::parse_argument(argc, argv, "-vertices", vertices);
   pcl::console::parse_argument(argc, argv, "-check", check);
   pcl::console::parse_argument(argc, argv, "-seed", seed);
   pcl::console::parse_argument(argc, argv, "-flip_interval", flip_interval);
+  pcl::console::parse_argument(argc, argv, "-granularity", granularity);
+  pcl::console::parse_argument(argc, argv, "-granularity_strength", strength);
   pcl::console::parse_argument(argc, argv, "-label", label);
   pcl::console::parse_argument(argc, argv, "-report", report);
   pcl::console::parse_argument(argc, argv, "-save_samples", save_samples);
@@ -131,6 +136,9 @@ main(int argc, char** argv)
   pcl::sgc::Parameters parameters;
   parameters.target_vertices = static_cast<std::uint32_t>(vertices);
   parameters.seed = static_cast<std::uint64_t>(seed);
+  parameters.granularity_adaption = granularity != 0;
+  if (strength >= 0.0)
+    parameters.granularity_strength = strength;
   if (flip_interval >= 0)
     parameters.flip_interval = static_cast<std::uint32_t>(flip_interval);
   pcl::sgc::TriangleMesh mesh;

@@ -91,6 +91,10 @@ printHelp(const char* program)
   print_info("  -flip_interval N        steps between Delaunay flip checks, 0 = off "
              "(default %u)\n",
              d.flip_interval);
+  print_info("  -granularity 0|1        curvature-driven granularity adaption (default %d)\n",
+             d.granularity_adaption ? 1 : 0);
+  print_info("  -granularity_strength X its strength, [0, 100] (default %g)\n",
+             d.granularity_strength);
   print_info("  -topology 0|1           topology learning, experimental (default %d)\n",
              d.topology_learning ? 1 : 0);
   print_info("  -epsilon_acute X        acute-triangle threshold, (0, 1) (default %g)\n",
@@ -128,6 +132,8 @@ optionArity()
                                                 {"-flip_interval", 1},
                                                 {"-target_error", 1},
                                                 {"-topology", 1},
+                                                {"-granularity", 1},
+                                                {"-granularity_strength", 1},
                                                 {"-epsilon_acute", 1},
                                                 {"-degenerate_valence", 1},
                                                 {"-degenerate_acute", 1},
@@ -324,6 +330,8 @@ buildParameters(const Options& options, pcl::sgc::Parameters& p, std::string& er
          readNumber(options, "-flip_interval", p.flip_interval, error) &&
          readNumber(options, "-target_error", p.target_error, error) &&
          readNumber(options, "-topology", p.topology_learning, error) &&
+         readNumber(options, "-granularity", p.granularity_adaption, error) &&
+         readNumber(options, "-granularity_strength", p.granularity_strength, error) &&
          readNumber(options, "-epsilon_acute", p.epsilon_acute, error) &&
          readNumber(options, "-degenerate_valence", p.degenerate_valence, error) &&
          readNumber(options, "-degenerate_acute", p.degenerate_acute, error) &&

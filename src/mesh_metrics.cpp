@@ -643,6 +643,8 @@ writeQualityJson(std::ostream& os, const QualityReport& q)
   writeNumber(os, q.valence_outside_5_7_fraction);
   os << ",\"mean_edge_length\":";
   writeNumber(os, q.mean_edge_length);
+  os << ",\"flat_to_curved_edge_ratio\":";
+  writeNumber(os, q.flat_to_curved_edge_ratio);
   os << ",\"degenerate_faces\":" << q.degenerate_faces
      << ",\"duplicate_faces\":" << q.duplicate_faces << "}";
 }
@@ -759,6 +761,48 @@ computeTopology(const TriangleMesh& mesh)
   return report;
 }
 
+/** Mean incident edge length of the flattest over the most curved quarter. */
+double
+flatToCurvedEdgeRatio(const Points& vertices, const std::vector<Triangle>& faces)
+{
+  const std::size_t n = vertices.size();
+  if (n < 8)
+    return kNaN;
+  std::vector<Eigen::Vector3d> normal(n, Eigen::Vector3d::Zero());
+  std::vector<std::vector<std::uint32_t>> neighbours(n);
+  for (const Triangle& t : faces) {
+    const Eigen::Vector3d fn =
+        (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]);
+    for (int i = 0; i < 3; ++i) {
+      normal[t[i]] += fn;
+      neighbours[t[i]].push_back(t[(i + 1) % 3]);
+    }
+  }
+  std::vector<std::pair<double, double>> curvature_and_length;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (neighbours[v].empty() || !(normal[v].norm() > 0.0))
+      continue;
+    const Eigen::Vector3d nv = normal[v].normalized();
+    double dots = 0.0, length = 0.0;
+    for (const std::uint32_t u : neighbours[v]) {
+      dots += normal[u].norm() > 0.0 ? nv.dot(normal[u].normalized()) : 1.0;
+      length += (vertices[u] - vertices[v]).norm();
+    }
+    const double k = static_cast<double>(neighbours[v].size());
+    curvature_and_length.emplace_back(1.0 - dots / k, length / k);
+  }
+  std::sort(curvature_and_length.begin(), curvature_and_length.end());
+  const std::size_t quarter = curvature_and_length.size() / 4;
+  if (quarter == 0)
+    return kNaN;
+  double flat = 0.0, curved = 0.0;
+  for (std::size_t i = 0; i < quarter; ++i) {
+    flat += curvature_and_length[i].second;
+    curved += curvature_and_length[curvature_and_length.size() - 1 - i].second;
+  }
+  return curved > 0.0 ? flat / curved : kNaN;
+}
+
 QualityReport
 computeQuality(const TriangleMesh& mesh)
 {
@@ -780,6 +824,7 @@ computeQuality(const TriangleMesh& mesh)
   report.min_angle_30_fraction = fractionTrue(wide_angles);
   fillValenceStatistics(table, referencedVertices(faces, mesh.vertices.size()), report);
   report.mean_edge_length = meanEdgeLength(mesh.vertices, table);
+  report.flat_to_curved_edge_ratio = flatToCurvedEdgeRatio(mesh.vertices, faces);
   report.degenerate_faces =
       static_cast<std::size_t>(std::count(degenerate.begin(), degenerate.end(), true));
   report.duplicate_faces = countDuplicateFaces(faces);
@@ -857,7 +902,8 @@ toText(const MeshEvaluation& evaluation)
   os << "quality: delaunay " << q.delaunay_fraction << ", min angle >= 30deg "
      << q.min_angle_30_fraction << ", valence 6 " << q.valence6_fraction
      << ", valence outside [5,7] " << q.valence_outside_5_7_fraction << ", mean edge "
-     << q.mean_edge_length << ", degenerate " << q.degenerate_faces << ", duplicate "
+     << q.mean_edge_length << ", flat/curved edge " << q.flat_to_curved_edge_ratio
+     << ", degenerate " << q.degenerate_faces << ", duplicate "
      << q.duplicate_faces << "\n";
   os << "distance: samples->mesh rms " << d.rms_samples_to_mesh << " max " << d.max_samples_to_mesh
      << "; mesh->samples rms " << d.rms_mesh_to_samples << " max " << d.max_mesh_to_samples << "\n";

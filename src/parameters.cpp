@@ -56,6 +56,8 @@ Parameters::validate() const
     return rangeError("settle_smoothing", settle_smoothing, "[0, 1]");
   if (!inRange(settle_decay, 0.0, 1.0, true, false))
     return rangeError("settle_decay", settle_decay, "(0, 1]");
+  if (!inRange(granularity_strength, 0.0, 100.0, false, false))
+    return rangeError("granularity_strength", granularity_strength, "[0, 100]");
   if (!inRange(epsilon_acute, 0.0, 1.0, true, true))
     return rangeError("epsilon_acute", epsilon_acute, "(0, 1)");
   if (degenerate_valence < 3)

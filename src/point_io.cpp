@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_sgc/point_io.h>
+#include <pcl/common/io.h>
 #include <pcl/console/print.h>
 #include <pcl/io/obj_io.h>
 #include <pcl/io/pcd_io.h>
@@ -20,6 +21,8 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace pcl {
 namespace sgc {
@@ -95,11 +98,203 @@ checkCloudSize(const std::string& path, const pcl::PCLPointCloud2& cloud, std::s
   return true;
 }
 
+/** The leading integer of a header token as PCL would read it into an unsigned field: a
+ * negative number counts as huge (it would wrap), no digits as 0. Saturates at 2^62. */
+std::uint64_t
+headerNumber(const std::string& token)
+{
+  constexpr std::uint64_t kHuge = std::uint64_t{1} << 62;
+  std::size_t i = 0;
+  if (i < token.size() && (token[i] == '+' || token[i] == '-')) {
+    if (token[i] == '-')
+      return kHuge;
+    ++i;
+  }
+  std::uint64_t value = 0;
+  for (; i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])); ++i) {
+    value = value * 10 + static_cast<std::uint64_t>(token[i] - '0');
+    if (value >= kHuge)
+      return kHuge;
+  }
+  return value;
+}
+
+/** a * b, saturating at 2^62. */
+std::uint64_t
+saturatingProduct(std::uint64_t a, std::uint64_t b)
+{
+  constexpr std::uint64_t kHuge = std::uint64_t{1} << 62;
+  if (a != 0 && b > kHuge / a)
+    return kHuge;
+  return std::min(a * b, kHuge);
+}
+
+/** The first lines of a file (its header), at most max_lines and 1 MiB, ending after the
+ * first line whose first word is end_word; header_bytes is the offset just past it. */
+std::vector<std::vector<std::string>>
+headerLines(const std::string& path,
+            const std::string& end_word,
+            std::uint64_t& header_bytes,
+            bool& found_end)
+{
+  std::vector<std::vector<std::string>> lines;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  header_bytes = 0;
+  found_end = false;
+  while (lines.size() < 10000 && header_bytes < (1u << 20) && std::getline(in, line)) {
+    header_bytes += line.size() + 1;
+    std::replace(line.begin(), line.end(), '\t', ' ');
+    std::replace(line.begin(), line.end(), '\r', ' ');
+    std::istringstream words(line);
+    std::vector<std::string> tokens;
+    for (std::string word; words >> word;)
+      tokens.push_back(word);
+    lines.push_back(tokens);
+    if (!tokens.empty() && tokens[0] == end_word) {
+      found_end = true;
+      break;
+    }
+  }
+  return lines;
+}
+
+/** Before PCL parses a PCD header (it allocates the whole point buffer from WIDTH, HEIGHT
+ * and POINTS, so a few hundred bytes could make it allocate and clear gigabytes): the
+ * declared points must fit in the file, at one byte per value for ascii, at their full
+ * size for binary, at a compression ratio of at most 128 for binary_compressed. */
+bool
+checkPcdDeclaredSize(const std::string& path, std::string& error)
+{
+  std::uint64_t header_bytes = 0;
+  bool found_data = false;
+  const auto lines = headerLines(path, "DATA", header_bytes, found_data);
+  std::uint64_t width = 0, height = 1, points = 0;
+  std::vector<std::uint64_t> sizes, counts;
+  std::size_t fields = 0;
+  std::string data = "ascii";
+  for (const auto& tokens : lines) {
+    if (tokens.empty())
+      continue;
+    const std::string& key = tokens[0];
+    const std::string value = tokens.size() > 1 ? tokens[1] : std::string();
+    if (key == "WIDTH")
+      width = std::max(width, headerNumber(value));
+    else if (key == "HEIGHT")
+      height = std::max(height, headerNumber(value));
+    else if (key == "POINTS")
+      points = std::max(points, headerNumber(value));
+    else if (key == "FIELDS" || key == "COLUMNS")
+      fields = std::max(fields, tokens.size() - 1);
+    else if (key == "SIZE")
+      for (std::size_t i = 1; i < tokens.size(); ++i)
+        sizes.push_back(headerNumber(tokens[i]));
+    else if (key == "COUNT")
+      for (std::size_t i = 1; i < tokens.size(); ++i)
+        counts.push_back(headerNumber(tokens[i]));
+    else if (key == "DATA")
+      data = value;
+  }
+  fields = std::max({fields, sizes.size(), counts.size(), std::size_t{1}});
+  std::uint64_t values_per_point = 0, bytes_per_point = 0;
+  for (std::size_t i = 0; i < fields; ++i) {
+    const std::uint64_t count = i < counts.size() ? counts[i] : 1;
+    const std::uint64_t size = i < sizes.size() ? std::max<std::uint64_t>(sizes[i], 1) : 1;
+    values_per_point = std::min(values_per_point + count, std::uint64_t{1} << 62);
+    bytes_per_point = std::min(bytes_per_point + saturatingProduct(size, count),
+                               std::uint64_t{1} << 62);
+  }
+  const std::uint64_t declared = std::max(saturatingProduct(width, height), points);
+  std::error_code ec;
+  const std::uint64_t file_size = fs::file_size(path, ec);
+  const std::uint64_t body = file_size > header_bytes ? file_size - header_bytes : 0;
+  const std::uint64_t values = saturatingProduct(declared, values_per_point);
+  const std::uint64_t bytes = saturatingProduct(declared, bytes_per_point);
+  bool fits = true;
+  if (data == "binary")
+    fits = bytes <= body;
+  else if (data == "binary_compressed")
+    fits = bytes <= saturatingProduct(body, 128);
+  else
+    fits = values <= body && bytes <= saturatingProduct(body, 8);
+  if (!fits)
+    return fail(error,
+                path,
+                "header promises " + std::to_string(declared) + " points (" +
+                    std::to_string(bytes) + " bytes) but the file holds only " +
+                    std::to_string(body) + " bytes of data");
+  return true;
+}
+
+/** Bytes of one PLY scalar type (1 for an unknown name). */
+std::uint64_t
+plyTypeSize(const std::string& type)
+{
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+    return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" ||
+      type == "uint32" || type == "float32")
+    return 4;
+  if (type == "double" || type == "float64")
+    return 8;
+  return 1;
+}
+
+/** Before PCL parses a PLY header (it allocates the vertex buffer from the element count):
+ * every element's declared instances must fit in the file, at one byte per property for
+ * ascii and at their fixed size (a list at least its count) for binary. */
+bool
+checkPlyDeclaredSize(const std::string& path, std::string& error)
+{
+  std::uint64_t header_bytes = 0;
+  bool found_end = false;
+  const auto lines = headerLines(path, "end_header", header_bytes, found_end);
+  bool binary = false;
+  struct Element {
+    std::uint64_t count = 0;
+    std::uint64_t properties = 0;
+    std::uint64_t bytes = 0;
+  };
+  std::vector<Element> elements;
+  for (const auto& tokens : lines) {
+    if (tokens.empty())
+      continue;
+    if (tokens[0] == "format" && tokens.size() > 1)
+      binary = tokens[1].rfind("binary", 0) == 0;
+    else if (tokens[0] == "element") {
+      elements.emplace_back();
+      elements.back().count = tokens.size() > 2 ? headerNumber(tokens[2]) : 0;
+    }
+    else if (tokens[0] == "property" && !elements.empty() && tokens.size() > 1) {
+      Element& e = elements.back();
+      ++e.properties;
+      e.bytes += plyTypeSize(tokens[1] == "list" && tokens.size() > 2 ? tokens[2] : tokens[1]);
+    }
+  }
+  std::error_code ec;
+  const std::uint64_t file_size = fs::file_size(path, ec);
+  const std::uint64_t body = file_size > header_bytes ? file_size - header_bytes : 0;
+  std::uint64_t needed = 0;
+  for (const Element& e : elements) {
+    const std::uint64_t per_instance = binary ? std::max<std::uint64_t>(e.bytes, 1)
+                                              : std::max<std::uint64_t>(e.properties, 1);
+    needed = std::min(needed + saturatingProduct(e.count, per_instance), std::uint64_t{1} << 62);
+  }
+  if (needed > body)
+    return fail(error,
+                path,
+                "PLY header declares elements of at least " + std::to_string(needed) +
+                    " bytes, more than the " + std::to_string(body) + " bytes of data");
+  return true;
+}
+
 /** For binary and binary_compressed PCD files: the file is long enough for what the header
  * promises (PCL reads these through a memory map and must not run past the end). */
 bool
 checkPcdBodySize(const std::string& path, std::string& error)
 {
+  if (!checkPcdDeclaredSize(path, error))
+    return false;
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;
   Eigen::Vector4f origin;
@@ -153,6 +348,8 @@ loadPcd(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 bool
 loadPly(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 {
+  if (!checkPlyDeclaredSize(path, error))
+    return false;
   pcl::PLYReader reader;
   if (!guardedRead([&] { return reader.read(path, cloud) >= 0; }))
     return fail(error, path, "PLY reader failed");
@@ -294,7 +491,14 @@ extractTriples(const pcl::PCLPointCloud2& cloud, const char* const names[3], Poi
   for (int k = 0; k < 3; ++k)
     if (!(fields[k] = findField(cloud, names[k])))
       return false;
+  // Every field read must lie inside the point record, and the records inside the data
+  // (a reader can produce a layout that promises otherwise from a malformed header).
+  for (const pcl::PCLPointField* field : fields)
+    if (std::uint64_t{field->offset} + pcl::getFieldSize(field->datatype) > cloud.point_step)
+      return false;
   const std::size_t n = static_cast<std::size_t>(pointCount(cloud));
+  if (n != 0 && (cloud.point_step == 0 || cloud.data.size() < pointCount(cloud) * cloud.point_step))
+    return false;
   triples.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* point = &cloud.data[i * cloud.point_step];
@@ -424,7 +628,9 @@ loadPoints(const std::string& path, Points& points, std::string& error)
     if (!loadPointCloud(path, cloud, error))
       return false;
     if (!extractXyz(cloud, points))
-      return fail(error, path, "the cloud has no x, y and z fields");
+      return fail(error,
+                  path,
+                  "the cloud has no x, y and z fields inside its point records");
   }
   removeNonFinite(points);
   if (points.empty())

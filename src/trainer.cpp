@@ -27,6 +27,7 @@ constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
 constexpr unsigned kMaxRing = 64;           // ring scratch size; larger rings are skipped
 constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (2 edges)^2
 constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
+constexpr double kCurvatureMemory = 1e-4;   // weight of one step in the curvature statistics
 constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
 constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal move taken per sweep
 constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
@@ -96,9 +97,12 @@ Trainer::setSamples(std::vector<Vec3> samples)
 void
 Trainer::registerVertex(VertexId v, double counter)
 {
-  if (generation_.size() <= v.idx)
+  if (generation_.size() <= v.idx) {
     generation_.resize(mesh_.vertexCapacity(), 0);
+    normals_.resize(mesh_.vertexCapacity(), Vec3::Zero());
+  }
   ++generation_[v.idx];
+  normals_[v.idx] = Vec3::Zero();
   counters_.insert(v, counter);
 }
 
@@ -260,7 +264,7 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
     t2 = Clock::now();
   const double n = static_cast<double>(mesh_.numVertices());
   counters_.decayAll(1.0 - 1.0 / (params_.counter_memory * n));
-  counters_.add(w, 1.0);
+  counters_.add(w, params_.granularity_adaption ? resourceIncrement(w) : 1.0);
   samples_[si].memory = memoryKey(w);
   if (timed)
     t3 = Clock::now();
@@ -336,6 +340,38 @@ Trainer::adapt(VertexId winner,
     smoothVertex(ring[i], eps_neighbour);
 }
 
+double
+Trainer::resourceIncrement(VertexId w)
+{
+  // §2.2.4: curvature c = 1 - mean(n_w . n) over the neighbours' normals
+  // (kept from their last smoothing or win), a running mean and deviation of
+  // c, and a counter increment above 1 where c is unusually high.
+  const Vec3 nw = vertexNormal(w);
+  const float len = nw.norm();
+  if (!(len > 0.0f))
+    return 1.0;
+  normals_[w.idx] = nw / len;
+  float dot_sum = 0.0f;
+  unsigned count = 0;
+  mesh_.forEachOutgoing(w, [&](HalfedgeId h) {
+    const Vec3& n = normals_[mesh_.toVertex(h).idx];
+    if (n.squaredNorm() > 0.0f) {
+      dot_sum += normals_[w.idx].dot(n);
+      ++count;
+    }
+  });
+  if (count == 0)
+    return 1.0;
+  const double c = 1.0 - static_cast<double>(dot_sum) / count;
+  curvature_mean_ += kCurvatureMemory * (c - curvature_mean_);
+  curvature_var_ += kCurvatureMemory * ((c - curvature_mean_) * (c - curvature_mean_) - curvature_var_);
+  const double threshold = curvature_mean_ + std::sqrt(curvature_var_);
+  if (!(threshold > 0.0) || c < threshold)
+    return 1.0;
+  const double paper = (c / threshold) * (1.0 - params_.min_resource) + params_.min_resource;
+  return 1.0 + params_.granularity_strength * (paper - 1.0);
+}
+
 Trainer::Vec3
 Trainer::vertexNormal(VertexId v) const
 {
@@ -369,8 +405,10 @@ Trainer::smoothVertex(VertexId v, float eps)
   // the whole network towards its centre faster than winners pull it out.
   Vec3 laplacian = sum / static_cast<float>(n) - p;
   const float len2 = normal.squaredNorm();
-  if (len2 > 0.0f)
+  if (len2 > 0.0f) {
     laplacian -= normal * (normal.dot(laplacian) / len2);
+    normals_[v.idx] = normal / std::sqrt(len2);
+  }
   mesh_.position(v) = p + eps * laplacian;
 }
 
@@ -549,6 +587,10 @@ Trainer::reorderForLocality()
     s.memory = v == VertexId::kInvalid ? ~std::uint64_t{0} : v;
   }
   generation_.swap(generation);
+  std::vector<Vec3> normals(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    normals[i] = normals_[order[i].idx];
+  normals_.swap(normals);
   counters_.renumber(new_id);
   index_.rebuild(mesh_);
   last_reorder_vertices_ = mesh_.numVertices();

@@ -80,6 +80,8 @@ private:
   smoothVertex(VertexId v, float eps);
   Vec3
   vertexNormal(VertexId v) const;
+  double
+  resourceIncrement(VertexId winner);
   void
   flipAround(VertexId v, Statistics& s);
   void
@@ -135,6 +137,9 @@ private:
   std::vector<Sample> samples_;
   std::uint32_t next_sample_ = 0; // drawn one step ahead, for prefetching
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
+  std::vector<Vec3> normals_;             // per vertex: unit normal at its last update
+  double curvature_mean_ = 0.0;           // running mean of the winners' curvature
+  double curvature_var_ = 0.0;            // running variance of it
   double error_ms_ = 0.0;                 // running mean squared winner distance
   std::uint64_t steps_ = 0;
   std::size_t last_equalize_vertices_ = 4;

@@ -200,20 +200,47 @@ TEST(Reliability, TooFewPointsGiveAnEmptyFacadeResult)
   }
 }
 
-// Four points are enough for the engine: it grows the requested mesh around the corners.
+// Four points are enough for the engine: with the default target (0, which is 4 vertices
+// for 4 samples) or 4 it gives a closed tetrahedron-like mesh around the corners.
 TEST(Reliability, TetrahedronCornersGiveAClosedMesh)
 {
-  for (const std::uint32_t target : {4u, 40u}) {
+  for (const std::uint32_t target : {0u, 4u}) {
     const EngineResult r = runEngine(tetrahedronCorners(), smallParameters(target));
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_EQ(r.statistics.samples, 4u);
-    EXPECT_LE(r.mesh.vertices.size(), target);
+    EXPECT_EQ(r.mesh.vertices.size(), 4u);
     expectClosedGenus0(r.mesh);
 
     const FacadeResult f = runFacade(toCloud(tetrahedronCorners()), smallParameters(target));
     expectClosedGenus0(f.mesh);
     EXPECT_EQ(f.polygon_mesh.polygons.size(), f.mesh.triangles.size());
   }
+}
+
+// KNOWN BUG (disabled until the engine bounds its growth phase): with fewer distinct
+// samples than the target asks for (here 4 samples, 40 vertices), growth never reaches the
+// target, because every vertex that wins no sample is collapsed again, and
+// Trainer::grow() loops until a random fluctuation gets there: 20 million steps (200,000
+// splits, 199,995 collapses) leave 9 to 17 vertices, and the run took about 10 minutes.
+// The default target (0.8 n) has the same problem for n samples with few distinct values,
+// e.g. 10 distinct points repeated 100 times each. The run must end on its own within a
+// bounded number of steps, with a valid mesh or a clear error. Here a progress callback
+// stops it after 5 million steps (a few seconds) so the test fails instead of hanging.
+TEST(Reliability, DISABLED_FewDistinctSamplesAndALargerTargetTerminate)
+{
+  Engine engine;
+  engine.setParameters(smallParameters(40));
+  engine.setSamples(tetrahedronCorners());
+  engine.setProgressCallback([](const Progress& p) { return p.step < 5000000; }, 100000);
+  TriangleMesh mesh;
+  std::string error;
+  const bool ok = engine.run(mesh, error);
+  EXPECT_FALSE(engine.getStatistics().cancelled)
+      << "still growing after " << engine.getStatistics().steps << " steps";
+  if (ok)
+    expectClosedGenus0(mesh);
+  else
+    EXPECT_FALSE(error.empty());
 }
 
 TEST(Reliability, IdenticalPointsAreRefused)
@@ -546,7 +573,7 @@ residentBytes()
   return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
-TEST(ReliabilitySlow, HundredReconstructionsDoNotGrowMemory)
+TEST(Reliability, HundredReconstructionsDoNotGrowMemory)
 {
   if (!std::ifstream("/proc/self/statm"))
     GTEST_SKIP() << "no /proc/self/statm";

@@ -79,6 +79,11 @@ struct QualityReport {
   /** \brief Fraction (0..1) of interior vertices (on no boundary edge) with valence < 5 or > 7. */
   double valence_outside_5_7_fraction = 0.0;
   double mean_edge_length = 0.0; ///< mean length of the distinct edges, input units
+  /** \brief Granularity: mean incident edge length of the flattest quarter of
+   * the vertices over that of the most curved quarter, curvature as in the
+   * paper's Eq. (1): 1 - mean dot product of a vertex normal with its
+   * neighbours' normals. 1 = uniform density; NaN for fewer than 8 vertices. */
+  double flat_to_curved_edge_ratio = 0.0;
   /** \brief Faces with a repeated index or (numerically) collinear corners:
    * |cross| <= 1e-12 * longest_edge^2. */
   std::size_t degenerate_faces = 0;

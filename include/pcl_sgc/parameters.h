@@ -71,6 +71,17 @@ struct Parameters {
    * phase. Range (0, 1], default 0.3. */
   double settle_decay = 0.3;
 
+  /** \brief Granularity adaption (§2.2.4): a winner whose curvature is above
+   * the running mean plus one deviation gains more than 1 on its counter, so
+   * curved regions get more vertices than flat ones. Off = density follows
+   * the samples only. Default on. */
+  bool granularity_adaption = true;
+
+  /** \brief Scales the extra counter gain of curved winners: the paper's
+   * increment Δr becomes 1 + strength (Δr - 1). Range [0, 100], default 1
+   * (the paper's formula). Larger = denser meshes in curved regions. */
+  double granularity_strength = 1.0;
+
   /** \brief Topology learning, first part: aggressive cut-out at degenerate
    * regions and boundary curing (spike, nasty vertex, needle eye), so the
    * network can open holes where there are no samples. Default off: without

@@ -276,6 +276,30 @@ public:
     return parameters_.fit_iterations;
   }
 
+  /** \brief Curvature-driven granularity adaption (§2.2.4), default on. */
+  void
+  setGranularityAdaption(bool on)
+  {
+    parameters_.granularity_adaption = on;
+  }
+  bool
+  getGranularityAdaption() const
+  {
+    return parameters_.granularity_adaption;
+  }
+
+  /** \brief Strength of the granularity adaption, [0, 100]; 1 = the paper's formula. */
+  void
+  setGranularityStrength(double value)
+  {
+    parameters_.granularity_strength = value;
+  }
+  double
+  getGranularityStrength() const
+  {
+    return parameters_.granularity_strength;
+  }
+
   /** \brief Topology learning (cut-out and curing; experimental, default off). */
   void
   setTopologyLearning(bool on)
