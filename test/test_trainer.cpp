@@ -205,3 +205,34 @@ TEST(Trainer, NonFiniteSamplesAreSkipped)
 } // namespace
 } // namespace sgc
 } // namespace pcl
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+TEST(Trainer, GranularityAdaptionPutsShorterEdgesWhereCurved)
+{
+  const Points samples = test::sampleEllipsoid(20000, Eigen::Vector3d(2.0, 1.0, 0.4), 9);
+  const auto ratio = [&](bool adaption) {
+    Engine engine;
+    Parameters p;
+    p.target_vertices = 2000;
+    p.granularity_adaption = adaption;
+    engine.setParameters(p);
+    engine.setSamples(samples);
+    TriangleMesh mesh;
+    std::string error;
+    EXPECT_TRUE(engine.run(mesh, error)) << error;
+    const QualityReport q = computeQuality(mesh);
+    EXPECT_GT(q.delaunay_fraction, 0.95);
+    return q.flat_to_curved_edge_ratio;
+  };
+  const double off = ratio(false);
+  const double on = ratio(true);
+  std::printf("flat/curved edge ratio: adaption off %.3f, on %.3f\n", off, on);
+  EXPECT_GT(on, off + 0.05);
+}
+
+} // namespace
+} // namespace sgc
+} // namespace pcl
