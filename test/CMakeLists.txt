@@ -14,6 +14,7 @@ add_executable(pcl_sgc_tests
   test_mesh_metrics.cpp
   test_point_io.cpp
   test_smart_growing_cells.cpp
+  test_no_precompile.cpp
   test_incremental.cpp
   test_reliability.cpp
 )
