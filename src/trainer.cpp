@@ -33,6 +33,7 @@ constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal mov
 constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
 constexpr std::size_t kFitSamplesPerVertex = 4;
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
+constexpr std::uint64_t kGrowthBudget = 20; // growth steps allowed, in steps_per_split per target vertex
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
 constexpr double kReorderGrowth = 1.5;  // memory re-layout each time the mesh grew by 50 %
 
@@ -151,8 +152,7 @@ Trainer::train(std::size_t target_vertices,
   next_callback_ = steps_ + callback_interval_;
   cancelled_ = false;
   const std::uint64_t steps_before = steps_;
-  if (grow(target_vertices, callback, callback_interval, stats) &&
-      settle(target_vertices, callback, callback_interval, stats))
+  if (grow(target_vertices, callback, stats) && settle(target_vertices, callback, stats))
     fitToSamples(stats);
   stats.steps += steps_ - steps_before;
   stats.cancelled = cancelled_;
@@ -178,15 +178,29 @@ Trainer::report(const ProgressCallback& cb, std::size_t target, bool settling, d
   return !cancelled_;
 }
 
+double
+Trainer::settleShare() const
+{
+  return params_.settle_steps_per_vertex /
+         (params_.settle_steps_per_vertex + params_.steps_per_split);
+}
+
 bool
-Trainer::grow(std::size_t target, const ProgressCallback& cb, std::uint64_t, Statistics& s)
+Trainer::grow(std::size_t target, const ProgressCallback& cb, Statistics& s)
 {
   const float eps_w = static_cast<float>(params_.epsilon_winner);
   const float eps_n = static_cast<float>(params_.epsilon_neighbour);
-  const double settle_share = params_.settle_steps_per_vertex /
-                              (params_.settle_steps_per_vertex + params_.steps_per_split);
+  const double settle_share = settleShare();
+  // Collapses can outpace splits on degenerate inputs: growth ends after a
+  // generous step budget whatever the vertex count.
+  const std::uint64_t budget =
+      steps_ + kGrowthBudget * params_.steps_per_split * static_cast<std::uint64_t>(target);
   std::uint32_t splits_since_collapse = 0;
   while (mesh_.numVertices() < target) {
+    if (steps_ > budget) {
+      s.growth_stalled = true;
+      break;
+    }
     for (std::uint32_t i = 0; i < params_.steps_per_split; ++i)
       step(eps_w, eps_n, s);
     splitBest(s);
@@ -211,14 +225,13 @@ Trainer::grow(std::size_t target, const ProgressCallback& cb, std::uint64_t, Sta
 }
 
 bool
-Trainer::settle(std::size_t target, const ProgressCallback& cb, std::uint64_t, Statistics& s)
+Trainer::settle(std::size_t target, const ProgressCallback& cb, Statistics& s)
 {
   const auto total = static_cast<std::uint64_t>(
       params_.settle_steps_per_vertex * static_cast<double>(mesh_.numVertices()));
   if (total == 0)
     return true;
-  const double settle_share = params_.settle_steps_per_vertex /
-                              (params_.settle_steps_per_vertex + params_.steps_per_split);
+  const double settle_share = settleShare();
   const double log_decay = std::log(params_.settle_decay);
   constexpr std::uint64_t kChunk = 256;
   const std::uint64_t equalize_chunks = std::max<std::uint64_t>(1, total / kChunk / 5);

@@ -61,9 +61,11 @@ private:
   void
   initialize();
   bool
-  grow(std::size_t target, const ProgressCallback& cb, std::uint64_t interval, Statistics& s);
+  grow(std::size_t target, const ProgressCallback& cb, Statistics& s);
   bool
-  settle(std::size_t target, const ProgressCallback& cb, std::uint64_t interval, Statistics& s);
+  settle(std::size_t target, const ProgressCallback& cb, Statistics& s);
+  double
+  settleShare() const;
   bool
   report(const ProgressCallback& cb, std::size_t target, bool settling, double fraction);
   void

@@ -573,8 +573,20 @@ residentBytes()
   return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define PCL_SGC_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PCL_SGC_TEST_ASAN 1
+#endif
+#endif
+
 TEST(Reliability, HundredReconstructionsDoNotGrowMemory)
 {
+#ifdef PCL_SGC_TEST_ASAN
+  GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine, so the resident size "
+                  "grows by design; LeakSanitizer checks for leaks instead";
+#endif
   if (!std::ifstream("/proc/self/statm"))
     GTEST_SKIP() << "no /proc/self/statm";
   const Points samples = test::sampleBlob(2000, 0.5, 25);

@@ -41,6 +41,9 @@ struct Statistics {
   std::uint64_t winner_checks = 0; ///< steps whose winner was checked against brute force
   std::uint64_t winner_exact = 0;  ///< of which the winner was the exact nearest vertex
   bool cancelled = false;          ///< the progress callback stopped the run
+  /** \brief Growth ended before the target vertex count because collapses
+   * kept pace with splits (degenerate input) for 20 k_ins steps per target vertex. */
+  bool growth_stalled = false;
 };
 
 /** \brief Passed to the progress callback. */
