@@ -26,6 +26,7 @@ fi
 
 echo "== test: ${build_dir} ${ctest_args[*]:-}"
 start=${SECONDS}
-ctest --test-dir "${build_dir}" --output-on-failure --no-tests=error "${ctest_args[@]}" 2>&1 \
+ctest --test-dir "${build_dir}" --output-on-failure --no-tests=error \
+  --parallel "${PCL_SGC_JOBS:-$(nproc)}" "${ctest_args[@]}" 2>&1 \
   | tee "${build_dir}/ctest.log"
 echo "== test took $((SECONDS - start)) s"

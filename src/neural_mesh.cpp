@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <set>
 #include <sstream>
 
 namespace pcl {
@@ -749,7 +748,8 @@ NeuralMesh::validate() const
 {
   std::size_t edges = 0, faces = 0, vertices = 0;
   std::vector<unsigned> outgoing(vertexCapacity(), 0);
-  std::set<std::pair<std::uint32_t, std::uint32_t>> directed;
+  std::vector<std::uint64_t> directed; // from << 32 | to, checked for repeats below
+  directed.reserve(halfedgeCapacity());
   for (std::uint32_t e = 0; e < e_deleted_.size(); ++e) {
     if (e_deleted_[e])
       continue;
@@ -760,11 +760,14 @@ NeuralMesh::validate() const
       if (!err.empty())
         return err;
       ++outgoing[fromVertex(h).idx];
-      if (!directed.emplace(fromVertex(h).idx, toVertex(h).idx).second)
-        return "duplicate edge between vertices " + std::to_string(fromVertex(h).idx) + " and " +
-               std::to_string(toVertex(h).idx);
+      directed.push_back((std::uint64_t{fromVertex(h).idx} << 32) | toVertex(h).idx);
     }
   }
+  std::sort(directed.begin(), directed.end());
+  const auto repeat = std::adjacent_find(directed.begin(), directed.end());
+  if (repeat != directed.end())
+    return "duplicate edge between vertices " + std::to_string(*repeat >> 32) + " and " +
+           std::to_string(*repeat & 0xffffffffu);
   for (std::uint32_t f = 0; f < f_deleted_.size(); ++f) {
     if (f_deleted_[f])
       continue;
