@@ -171,6 +171,7 @@ checkPcdDeclaredSize(const std::string& path, std::string& error)
   const auto lines = headerLines(path, "DATA", header_bytes, found_data);
   std::uint64_t width = 0, height = 1, points = 0;
   std::vector<std::uint64_t> sizes, counts;
+  std::vector<std::string> types;
   std::size_t fields = 0;
   std::string data = "ascii";
   for (const auto& tokens : lines) {
@@ -192,8 +193,39 @@ checkPcdDeclaredSize(const std::string& path, std::string& error)
     else if (key == "COUNT")
       for (std::size_t i = 1; i < tokens.size(); ++i)
         counts.push_back(headerNumber(tokens[i]));
+    else if (key == "TYPE")
+      types.assign(tokens.begin() + 1, tokens.end());
     else if (key == "DATA")
       data = value;
+  }
+  // PCL lays the fields out by SIZE and COUNT but writes and reads each value at the size
+  // its TYPE implies: a SIZE that disagrees with the TYPE (or is 0) makes its ASCII and
+  // binary readers run past the end of the point buffer. Only consistent layouts pass.
+  if (sizes.empty() != types.empty())
+    return fail(error, path, "PCD header: SIZE and TYPE must both be given");
+  if (!sizes.empty()) {
+    if (sizes.size() != types.size() || (fields != 0 && sizes.size() != fields) ||
+        (!counts.empty() && counts.size() != sizes.size()))
+      return fail(error, path, "PCD header: FIELDS, SIZE, TYPE and COUNT differ in length");
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      const std::uint64_t size = sizes[i];
+      const char type = types[i].size() == 1
+                            ? static_cast<char>(std::toupper(static_cast<unsigned char>(types[i][0])))
+                            : '?';
+      const bool integer = (type == 'I' || type == 'U') &&
+                           (size == 1 || size == 2 || size == 4 || size == 8);
+      const bool floating = type == 'F' && (size == 4 || size == 8);
+      if (!integer && !floating)
+        return fail(error,
+                    path,
+                    "PCD header: field " + std::to_string(i + 1) + " has SIZE " +
+                        std::to_string(size) + " and TYPE '" + types[i] +
+                        "', which do not go together");
+      if (!counts.empty() && counts[i] == 0)
+        return fail(error,
+                    path,
+                    "PCD header: field " + std::to_string(i + 1) + " has COUNT 0");
+    }
   }
   fields = std::max({fields, sizes.size(), counts.size(), std::size_t{1}});
   std::uint64_t values_per_point = 0, bytes_per_point = 0;

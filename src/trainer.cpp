@@ -706,6 +706,28 @@ Trainer::forget(const std::vector<VertexId>& removed, Statistics& s)
       counters_.erase(r);
   s.cut_vertices += removed.size();
   PCL_SGC_EXPENSIVE_VALIDATE(mesh_);
+  // Curing can cascade through a small or badly shaped network until nothing
+  // is left; training then starts again from a new tetrahedron.
+  if (mesh_.numFaces() < 4) {
+    const std::vector<VertexId> rest = liveVertices();
+    for (const VertexId v : rest) {
+      mesh_.deleteVertex(v);
+      if (counters_.contains(v))
+        counters_.erase(v);
+    }
+    initialize();
+    ++s.restarts;
+  }
+}
+
+std::vector<VertexId>
+Trainer::liveVertices() const
+{
+  std::vector<VertexId> live;
+  for (std::uint32_t i = 0; i < mesh_.vertexCapacity(); ++i)
+    if (!mesh_.isDeleted(VertexId(i)))
+      live.push_back(VertexId(i));
+  return live;
 }
 
 bool

@@ -113,6 +113,8 @@ private:
   cure(std::vector<VertexId> candidates, Statistics& s);
   void
   forget(const std::vector<VertexId>& removed, Statistics& s);
+  std::vector<VertexId>
+  liveVertices() const;
   bool
   isCollapseGeometryOk(HalfedgeId h) const;
   int

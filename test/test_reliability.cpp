@@ -5,6 +5,7 @@
 // Reliability (issue 7): degenerate and hostile clouds through pcl::sgc::Engine and
 // pcl::SmartGrowingCells, invariance to scale and position, bitwise repeatability, and
 // memory that does not grow over many reconstructions.
+#include <pcl_sgc/assert.h>
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
@@ -19,12 +20,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <limits>
 #include <set>
@@ -38,9 +41,15 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/** Parameters for a small run of about `vertices` vertices. With the expensive checks (the
+ * sanitizer CI job), where every mesh operation validates the whole mesh and so a run costs
+ * about vertices^2, meshes above 100 vertices are made 2.5 times smaller; the assertions
+ * stay the same. */
 Parameters
 smallParameters(std::uint32_t vertices, std::uint64_t seed = 1)
 {
+  if (PCL_SGC_EXPENSIVE_CHECKS_ENABLED && vertices > 100)
+    vertices = std::max<std::uint32_t>(100, vertices * 2 / 5);
   Parameters p;
   p.target_vertices = vertices;
   p.seed = seed;
@@ -317,6 +326,8 @@ TEST(Reliability, ExactDuplicatesDoNoHarm)
   ASSERT_TRUE(a.ok && b.ok) << a.error << b.error;
   EXPECT_EQ(b.statistics.samples, 6000u);
   expectClosedGenus0(b.mesh);
+  std::cout << "[ duplicates ] Delaunay " << summarize(b.mesh).delaunay << " (without: "
+            << summarize(a.mesh).delaunay << ")\n";
   expectSameSummary(summarize(a.mesh), summarize(b.mesh), 0.02);
 
   const FacadeResult fa = runFacade(toCloud(once), smallParameters(400));
@@ -467,6 +478,9 @@ void
 expectSameAsReference(const Measured& m, const Measured& reference, const char* name)
 {
   SCOPED_TRACE(name);
+  std::cout << "[ scale ] " << name << ": Delaunay " << m.summary.delaunay << " (reference "
+            << reference.summary.delaunay << "), mean distance / size "
+            << m.relative_distance << " (reference " << reference.relative_distance << ")\n";
   expectSameSummary(m.summary, reference.summary, 0.01);
   EXPECT_NEAR(m.relative_distance, reference.relative_distance,
               0.1 * reference.relative_distance);
