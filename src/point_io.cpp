@@ -129,11 +129,25 @@ saturatingProduct(std::uint64_t a, std::uint64_t b)
   return std::min(a * b, kHuge);
 }
 
-/** The first lines of a file (its header), at most max_lines and 1 MiB, ending after the
- * first line whose first word is end_word; header_bytes is the offset just past it. */
+bool
+startsWith(const std::string& word, const char* prefix)
+{
+  return word.compare(0, std::strlen(prefix), prefix) == 0;
+}
+
+bool
+startsWith(const std::string& word, const std::string& prefix)
+{
+  return word.compare(0, prefix.size(), prefix) == 0;
+}
+
+/** The first lines of a file (its header), at most 10000 lines and 1 MiB, ending after the
+ * first line whose first word is end_word (or, with prefix_end, starts with it);
+ * header_bytes is the offset just past it. */
 std::vector<std::vector<std::string>>
 headerLines(const std::string& path,
             const std::string& end_word,
+            bool prefix_end,
             std::uint64_t& header_bytes,
             bool& found_end)
 {
@@ -151,7 +165,9 @@ headerLines(const std::string& path,
     for (std::string word; words >> word;)
       tokens.push_back(word);
     lines.push_back(tokens);
-    if (!tokens.empty() && tokens[0] == end_word) {
+    const bool end =
+        !tokens.empty() && (prefix_end ? startsWith(tokens[0], end_word) : tokens[0] == end_word);
+    if (end) {
       found_end = true;
       break;
     }
@@ -159,16 +175,17 @@ headerLines(const std::string& path,
   return lines;
 }
 
-/** Before PCL parses a PCD header (it allocates the whole point buffer from WIDTH, HEIGHT
- * and POINTS, so a few hundred bytes could make it allocate and clear gigabytes): the
- * declared points must fit in the file, at one byte per value for ascii, at their full
- * size for binary, at a compression ratio of at most 128 for binary_compressed. */
+/** Before PCL parses a PCD header (it recognises keywords and the DATA kind by their
+ * prefix, as done here, and allocates the whole point buffer from WIDTH, HEIGHT and POINTS,
+ * so a few hundred bytes could make it allocate and clear gigabytes): the declared points
+ * must fit in the file, at one byte per value for ascii, at their full size for binary, at
+ * a compression ratio of at most 128 for binary_compressed. */
 bool
 checkPcdDeclaredSize(const std::string& path, std::string& error)
 {
   std::uint64_t header_bytes = 0;
   bool found_data = false;
-  const auto lines = headerLines(path, "DATA", header_bytes, found_data);
+  const auto lines = headerLines(path, "DATA", true, header_bytes, found_data);
   std::uint64_t width = 0, height = 1, points = 0;
   std::vector<std::uint64_t> sizes, counts;
   std::vector<std::string> types;
@@ -179,53 +196,52 @@ checkPcdDeclaredSize(const std::string& path, std::string& error)
       continue;
     const std::string& key = tokens[0];
     const std::string value = tokens.size() > 1 ? tokens[1] : std::string();
-    if (key == "WIDTH")
+    if (startsWith(key, "WIDTH"))
       width = std::max(width, headerNumber(value));
-    else if (key == "HEIGHT")
+    else if (startsWith(key, "HEIGHT"))
       height = std::max(height, headerNumber(value));
-    else if (key == "POINTS")
+    else if (startsWith(key, "POINTS"))
       points = std::max(points, headerNumber(value));
-    else if (key == "FIELDS" || key == "COLUMNS")
+    else if (startsWith(key, "FIELDS") || startsWith(key, "COLUMNS"))
       fields = std::max(fields, tokens.size() - 1);
-    else if (key == "SIZE")
+    else if (startsWith(key, "SIZE"))
       for (std::size_t i = 1; i < tokens.size(); ++i)
         sizes.push_back(headerNumber(tokens[i]));
-    else if (key == "COUNT")
+    else if (startsWith(key, "COUNT"))
       for (std::size_t i = 1; i < tokens.size(); ++i)
         counts.push_back(headerNumber(tokens[i]));
-    else if (key == "TYPE")
+    else if (startsWith(key, "TYPE"))
       types.assign(tokens.begin() + 1, tokens.end());
-    else if (key == "DATA")
+    else if (startsWith(key, "DATA"))
       data = value;
   }
   // PCL lays the fields out by SIZE and COUNT but writes and reads each value at the size
   // its TYPE implies: a SIZE that disagrees with the TYPE (or is 0) makes its ASCII and
   // binary readers run past the end of the point buffer. Only consistent layouts pass.
-  if (sizes.empty() != types.empty())
+  if (sizes.empty() || types.empty())
     return fail(error, path, "PCD header: SIZE and TYPE must both be given");
-  if (!sizes.empty()) {
-    if (sizes.size() != types.size() || (fields != 0 && sizes.size() != fields) ||
-        (!counts.empty() && counts.size() != sizes.size()))
-      return fail(error, path, "PCD header: FIELDS, SIZE, TYPE and COUNT differ in length");
-    for (std::size_t i = 0; i < sizes.size(); ++i) {
-      const std::uint64_t size = sizes[i];
-      const char type = types[i].size() == 1
-                            ? static_cast<char>(std::toupper(static_cast<unsigned char>(types[i][0])))
-                            : '?';
-      const bool integer = (type == 'I' || type == 'U') &&
-                           (size == 1 || size == 2 || size == 4 || size == 8);
-      const bool floating = type == 'F' && (size == 4 || size == 8);
-      if (!integer && !floating)
-        return fail(error,
-                    path,
-                    "PCD header: field " + std::to_string(i + 1) + " has SIZE " +
-                        std::to_string(size) + " and TYPE '" + types[i] +
-                        "', which do not go together");
-      if (!counts.empty() && counts[i] == 0)
-        return fail(error,
-                    path,
-                    "PCD header: field " + std::to_string(i + 1) + " has COUNT 0");
-    }
+  if (sizes.size() != types.size() || (fields != 0 && sizes.size() != fields) ||
+      (!counts.empty() && counts.size() != sizes.size()))
+    return fail(error, path, "PCD header: FIELDS, SIZE, TYPE and COUNT differ in length");
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::uint64_t size = sizes[i];
+    const char type =
+        types[i].size() == 1
+            ? static_cast<char>(std::toupper(static_cast<unsigned char>(types[i][0])))
+            : '?';
+    const bool integer = (type == 'I' || type == 'U') &&
+                         (size == 1 || size == 2 || size == 4 || size == 8);
+    const bool floating = type == 'F' && (size == 4 || size == 8);
+    if (!integer && !floating)
+      return fail(error,
+                  path,
+                  "PCD header: field " + std::to_string(i + 1) + " has SIZE " +
+                      std::to_string(size) + " and TYPE '" + types[i] +
+                      "', which do not go together");
+    if (!counts.empty() && counts[i] == 0)
+      return fail(error,
+                  path,
+                  "PCD header: field " + std::to_string(i + 1) + " has COUNT 0");
   }
   fields = std::max({fields, sizes.size(), counts.size(), std::size_t{1}});
   std::uint64_t values_per_point = 0, bytes_per_point = 0;
@@ -243,10 +259,10 @@ checkPcdDeclaredSize(const std::string& path, std::string& error)
   const std::uint64_t values = saturatingProduct(declared, values_per_point);
   const std::uint64_t bytes = saturatingProduct(declared, bytes_per_point);
   bool fits = true;
-  if (data == "binary")
-    fits = bytes <= body;
-  else if (data == "binary_compressed")
+  if (startsWith(data, "binary_compressed"))
     fits = bytes <= saturatingProduct(body, 128);
+  else if (startsWith(data, "binary"))
+    fits = bytes <= body;
   else
     fits = values <= body && bytes <= saturatingProduct(body, 8);
   if (!fits)
@@ -280,7 +296,14 @@ checkPlyDeclaredSize(const std::string& path, std::string& error)
 {
   std::uint64_t header_bytes = 0;
   bool found_end = false;
-  const auto lines = headerLines(path, "end_header", header_bytes, found_end);
+  const auto lines = headerLines(path, "end_header", false, header_bytes, found_end);
+  // PCL's PLY parser reads uninitialised memory on some files that are not PLY at all
+  // (e.g. a single byte): only a file that starts with the magic line and has a complete
+  // header is handed to it.
+  if (lines.empty() || lines[0] != std::vector<std::string>{"ply"})
+    return fail(error, path, "not a PLY file (the first line is not 'ply')");
+  if (!found_end)
+    return fail(error, path, "PLY header without end_header");
   bool binary = false;
   struct Element {
     std::uint64_t count = 0;

@@ -226,16 +226,14 @@ TEST(Reliability, TetrahedronCornersGiveAClosedMesh)
   }
 }
 
-// KNOWN BUG (disabled until the engine bounds its growth phase): with fewer distinct
-// samples than the target asks for (here 4 samples, 40 vertices), growth never reaches the
-// target, because every vertex that wins no sample is collapsed again, and
-// Trainer::grow() loops until a random fluctuation gets there: 20 million steps (200,000
-// splits, 199,995 collapses) leave 9 to 17 vertices, and the run took about 10 minutes.
-// The default target (0.8 n) has the same problem for n samples with few distinct values,
-// e.g. 10 distinct points repeated 100 times each. The run must end on its own within a
-// bounded number of steps, with a valid mesh or a clear error. Here a progress callback
-// stops it after 5 million steps (a few seconds) so the test fails instead of hanging.
-TEST(Reliability, DISABLED_FewDistinctSamplesAndALargerTargetTerminate)
+// Regression (found by this test, fixed by bounding the growth phase): with fewer distinct
+// samples than the target asks for (here 4 samples, 40 vertices), growth cannot reach the
+// target, because every vertex that wins no sample is collapsed again; Trainer::grow() used
+// to loop until a random fluctuation got there (20 million steps left 9 to 17 vertices; the
+// run took about 10 minutes). The run must end on its own, with a valid mesh and
+// growth_stalled set. A progress callback stops it after 5 million steps so that a
+// regression fails the test instead of hanging it.
+TEST(Reliability, FewDistinctSamplesAndALargerTargetTerminate)
 {
   Engine engine;
   engine.setParameters(smallParameters(40));
@@ -246,10 +244,38 @@ TEST(Reliability, DISABLED_FewDistinctSamplesAndALargerTargetTerminate)
   const bool ok = engine.run(mesh, error);
   EXPECT_FALSE(engine.getStatistics().cancelled)
       << "still growing after " << engine.getStatistics().steps << " steps";
-  if (ok)
-    expectClosedGenus0(mesh);
+  ASSERT_TRUE(ok) << error;
+  EXPECT_TRUE(engine.getStatistics().growth_stalled);
+  EXPECT_LT(mesh.vertices.size(), 40u);
+  expectClosedGenus0(mesh);
+}
+
+// Regression (found by fuzz/fuzz_reconstruct, fixed by restarting from a tetrahedron when
+// curing leaves no mesh): with topology learning on, these five points (the float values
+// exactly as the fuzzer produced them) crashed the engine with a segmentation fault in
+// SignalCounters::maxSiftUp(), called from Trainer::step()'s counters_.add(winner, 1.0).
+TEST(Reliability, TopologyLearningOnFiveExtremePointsDoesNotCrash)
+{
+  const float raw[5][3] = {
+      {0x0p+0f, 0x1.c2p+89f, 0x1.e4decep+83f},
+      {-0x1.bc80e8p+62f, -0x1.bdbdbcp+62f, -0x1.bdbdbcp+62f},
+      {-0x1.6dbdbcp-18f, -0x1.6dbd6cp-18f, 0x1.929292p+19f},
+      {0x1.ccp-54f, 0x1.00c362p+89f, -0x1.ffc7c6p+94f},
+      {0x1.788032p-115f, -0x1.2f9bfcp-127f, -0x1.0101p+62f},
+  };
+  Points points;
+  for (const auto& p : raw)
+    points.emplace_back(p[0], p[1], p[2]);
+  Parameters parameters = smallParameters(59, 127);
+  parameters.steps_per_split = 43;
+  parameters.topology_learning = true;
+  parameters.fit_iterations = 0;
+  parameters.settle_steps_per_vertex = 2.0;
+  const EngineResult r = runEngine(points, parameters);
+  if (r.ok)
+    expectValidManifold(r.mesh);
   else
-    EXPECT_FALSE(error.empty());
+    EXPECT_FALSE(r.error.empty());
 }
 
 TEST(Reliability, IdenticalPointsAreRefused)
