@@ -40,7 +40,7 @@ printUsage(const char* program)
       "  -check N         compare the winner with brute force every N steps (default 997)\n"
       "  -seed N          random seed (default 1)\n"
       "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
-      "  -granularity 0|1 curvature-driven granularity adaption (default 1)\n"
+      "  -granularity 0|1 curvature-driven granularity adaption (default 0)\n"
       "  -granularity_strength X  its strength (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
       "  -report FILE     append a Markdown table row to FILE\n"
@@ -97,7 +97,7 @@ main(int argc, char** argv)
     return argc < 2 ? 1 : 0;
   }
   std::string points_file, conf_file, label, report, save_samples;
-  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 1;
+  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0;
   double strength = -1.0;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);

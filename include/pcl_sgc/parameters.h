@@ -74,8 +74,10 @@ struct Parameters {
   /** \brief Granularity adaption (§2.2.4): a winner whose curvature is above
    * the running mean plus one deviation gains more than 1 on its counter, so
    * curved regions get more vertices than flat ones. Off = density follows
-   * the samples only. Default on. */
-  bool granularity_adaption = true;
+   * the samples only. Default off: on the raw bunny scans it lets vertices
+   * that chase outliers win ever more splits (visible spikes), while its
+   * density effect at strength 1 is small (bench/RESULTS.md). */
+  bool granularity_adaption = false;
 
   /** \brief Scales the extra counter gain of curved winners: the paper's
    * increment Δr becomes 1 + strength (Δr - 1). Range [0, 100], default 1

@@ -276,7 +276,7 @@ public:
     return parameters_.fit_iterations;
   }
 
-  /** \brief Curvature-driven granularity adaption (§2.2.4), default on. */
+  /** \brief Curvature-driven granularity adaption (§2.2.4), default off. */
   void
   setGranularityAdaption(bool on)
   {
