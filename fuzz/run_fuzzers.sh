@@ -70,7 +70,9 @@ for target in "${targets[@]}"; do
   echo "== fuzz: ${target} for ${run_seconds} s (log: ${log})"
   rc=0
   # The first corpus directory receives new inputs; the seed corpus is only read.
+  # A fixed seed (PCL_SGC_FUZZ_SEED, default 1) makes a bounded CI run repeatable.
   "${build_dir}/fuzz/${target}" -max_total_time="${run_seconds}" -timeout=25 \
+    -seed="${PCL_SGC_FUZZ_SEED:-1}" \
     -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="${artifacts}/" "${extra_args[@]}" \
     "${work}/${corpus_name}" "${seeds}" > "${log}" 2>&1 || rc=$?

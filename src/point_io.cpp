@@ -309,6 +309,7 @@ checkPlyDeclaredSize(const std::string& path, std::string& error)
     std::uint64_t count = 0;
     std::uint64_t properties = 0;
     std::uint64_t bytes = 0;
+    bool vertex = false;
   };
   std::vector<Element> elements;
   for (const auto& tokens : lines) {
@@ -319,9 +320,14 @@ checkPlyDeclaredSize(const std::string& path, std::string& error)
     else if (tokens[0] == "element") {
       elements.emplace_back();
       elements.back().count = tokens.size() > 2 ? headerNumber(tokens[2]) : 0;
+      elements.back().vertex = tokens.size() > 1 && tokens[1] == "vertex";
     }
     else if (tokens[0] == "property" && !elements.empty() && tokens.size() > 1) {
       Element& e = elements.back();
+      // PCL's reader asserts (aborts) on malformed list contents in the vertex
+      // element; a point cloud's vertices need none.
+      if (e.vertex && tokens[1] == "list")
+        return fail(error, path, "PLY vertex element with a list property is not supported");
       ++e.properties;
       e.bytes += plyTypeSize(tokens[1] == "list" && tokens.size() > 2 ? tokens[2] : tokens[1]);
     }
