@@ -32,7 +32,9 @@ add_library(pcl_sgc
   src/neural_mesh.cpp
   src/signal_counters.cpp
   src/winner_index.cpp
+  src/sample_index.cpp
   src/cut_out.cpp
+  src/coalescing.cpp
   src/trainer.cpp
   src/engine.cpp
   src/mesh_metrics.cpp

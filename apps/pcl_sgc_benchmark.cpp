@@ -41,6 +41,7 @@ printUsage(const char* program)
       "  -seed N          random seed (default 1)\n"
       "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
       "  -granularity 0|1 curvature-driven granularity adaption (default 0)\n"
+      "  -topology 0|1   topology learning (default: the library's)\n"
       "  -granularity_strength X  its strength (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
       "  -report FILE     append a Markdown table row to FILE\n"
@@ -97,7 +98,7 @@ main(int argc, char** argv)
     return argc < 2 ? 1 : 0;
   }
   std::string points_file, conf_file, label, report, save_samples;
-  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0;
+  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0, topology = -1;
   double strength = -1.0;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);
@@ -106,6 +107,7 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-seed", seed);
   pcl::console::parse_argument(argc, argv, "-flip_interval", flip_interval);
   pcl::console::parse_argument(argc, argv, "-granularity", granularity);
+  pcl::console::parse_argument(argc, argv, "-topology", topology);
   pcl::console::parse_argument(argc, argv, "-granularity_strength", strength);
   pcl::console::parse_argument(argc, argv, "-label", label);
   pcl::console::parse_argument(argc, argv, "-report", report);
@@ -137,6 +139,8 @@ main(int argc, char** argv)
   parameters.target_vertices = static_cast<std::uint32_t>(vertices);
   parameters.seed = static_cast<std::uint64_t>(seed);
   parameters.granularity_adaption = granularity != 0;
+  if (topology >= 0)
+    parameters.topology_learning = topology != 0;
   if (strength >= 0.0)
     parameters.granularity_strength = strength;
   if (flip_interval >= 0)
@@ -198,17 +202,22 @@ main(int argc, char** argv)
 
   if (!report.empty()) {
     std::ofstream out(report, std::ios::app);
+    std::string genera;
+    for (std::size_t c = 0; c < eval.topology.per_component.size() && c < 4; ++c)
+      genera += (c == 0 ? "" : ", ") + std::to_string(eval.topology.per_component[c].genus);
+    if (eval.topology.per_component.size() > 4)
+      genera += ", …";
     char row[1024];
     std::snprintf(row, sizeof(row),
                   "| %s | %zu | %zu | %.2f | %ld | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.2e | "
-                  "%.1f %% | %.2f %% | %zu | %ld |\n",
+                  "%.1f %% | %.2f %% | %zu | %s | %zu |\n",
                   label.c_str(), stats.samples, stats.vertices, stats.seconds_total, peak_mb,
                   100.0 * eval.quality.delaunay_fraction,
                   100.0 * eval.quality.min_angle_30_fraction,
                   100.0 * eval.quality.valence6_fraction,
                   100.0 * eval.quality.valence_outside_5_7_fraction, rel_rms,
                   100.0 * eval.distance.samples_within_tenth_spacing_fraction, 100.0 * exact,
-                  eval.topology.components, eval.topology.euler_characteristic);
+                  eval.topology.components, genera.c_str(), eval.topology.boundary_loops);
     out << row;
   }
   return 0;

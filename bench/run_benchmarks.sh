@@ -24,16 +24,29 @@ conf="${data}/stanford_bunny/data/bun.conf"
   echo "Within 0.1 s: samples within 0.1 × the mean sample spacing of the mesh."
   echo "Exact winner: steps whose winner was the brute-force nearest vertex (one step in 997 checked, separate run)."
   echo
-  echo "| input | samples | vertices | time [s] | peak RSS [MB] | Delaunay | angles ≥ 30° | valence 6 | valence ∉ 5–7 | RMS/size | within 0.1 s | exact winner | components | Euler |"
-  echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+  echo "Genus: per component, largest first. Expected topology: bunny one component of genus 0 (zipper:"
+  echo "5 holes in its base; raw scans: the unscanned openings in the base), fertility one closed component of genus 4."
+  echo "Rows marked \"topology off\" run with topology learning switched off, for comparison."
+  echo
+  echo "| input | samples | vertices | time [s] | peak RSS [MB] | Delaunay | angles ≥ 30° | valence 6 | valence ∉ 5–7 | RMS/size | within 0.1 s | exact winner | components | genus | boundary loops |"
+  echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
 } > "${out}"
 : > "${log}"
 run() {
   "${bench}" "$@" -report "${out}" >> "${log}" 2>/dev/null
 }
+fertility_xyz="$(mktemp --suffix=.xyz)"
+trap 'rm -f "${fertility_xyz}"' EXIT
+# OFF: header line, counts line, then one vertex per line.
+awk 'NR == 2 { n = $1 } NR > 2 && NR <= 2 + n { print $1, $2, $3 }' \
+  "${data}/aimshape_fertility/fertility.off" > "${fertility_xyz}"
 run -points "${zipper}" -vertices 30000 -label "bunny zipper"
+run -points "${zipper}" -vertices 30000 -topology 0 -label "bunny zipper, topology off"
 run -conf "${conf}" -vertices 30000 -label "bunny raw scans"
+run -conf "${conf}" -vertices 30000 -topology 0 -label "bunny raw scans, topology off"
 run -conf "${conf}" -vertices 100000 -label "bunny raw scans"
+run -points "${fertility_xyz}" -vertices 20000 -label "fertility (vertices)"
+run -points "${fertility_xyz}" -vertices 20000 -topology 0 -label "fertility, topology off"
 echo >> "${out}"
 echo "Full output of each run: \`bench/RESULTS.log\`." >> "${out}"
 cat "${out}"

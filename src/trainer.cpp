@@ -5,6 +5,7 @@
 #include "trainer.h"
 
 #include "closest_point.h"
+#include "coalescing.h"
 #include "cut_out.h"
 #include "huge_pages.h"
 #include "morton.h"
@@ -33,6 +34,22 @@ constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal mov
 constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
 constexpr std::size_t kFitSamplesPerVertex = 4;
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
+// A vertex spans empty space (a membrane) when its nearest sample is farther
+// than this many of its mean edge lengths, and than kSupportSpacings sample spacings.
+constexpr float kSupportEdges = 2.0f;
+constexpr float kSupportSpacings = 4.0f;
+constexpr float kNewFaceSupport = 0.5f;
+constexpr float kFinalSupportScale = 0.5f; // final prune: half the growth-time reach
+constexpr int kPruneRounds = 3; // a coalescing face's centroid: half the vertex reach
+constexpr std::size_t kSpacingQueries = 4096;
+constexpr std::size_t kSmallHoleEdges = 3; // supported holes up to this size are closed
+constexpr int kFinalCoalescingSweeps = 8;
+constexpr std::size_t kFinalHoleEdges = 12; // largest sampled hole filled at the end
+constexpr std::uint64_t kCoalescingRounds = 4; // coalescing sweep at most every 4th collapse round
+constexpr std::size_t kBoundaryPerRound = 16;  // and at most this many boundary vertices per round
+constexpr std::uint64_t kSettleCoalescingChunks = 8;
+constexpr double kShadowComponentShare = 0.1; // components below this share of the vertices are "small"
+constexpr float kShadowEdges = 2.0f;          // "hugging": within this many mean edge lengths
 constexpr std::uint64_t kGrowthBudget = 20; // growth steps allowed, in steps_per_split per target vertex
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
 constexpr double kReorderGrowth = 1.5;  // memory re-layout each time the mesh grew by 50 %
@@ -147,13 +164,21 @@ Trainer::train(std::size_t target_vertices,
     mesh_.reserve(target_vertices, adviseHugePages);
     initialize();
   }
+  if (params_.topology_learning)
+    prepareTopologyLearning();
   check_interval_ = winner_check_interval;
   callback_interval_ = std::max<std::uint64_t>(callback_interval, 1);
   next_callback_ = steps_ + callback_interval_;
   cancelled_ = false;
   const std::uint64_t steps_before = steps_;
-  if (grow(target_vertices, callback, stats) && settle(target_vertices, callback, stats))
+  if (grow(target_vertices, callback, stats) && settle(target_vertices, callback, stats)) {
+    if (params_.topology_learning) {
+      pruneUnsupported(stats);
+      closeRemainingHoles(stats);
+      removeShadowComponents(stats);
+    }
     fitToSamples(stats);
+  }
   stats.steps += steps_ - steps_before;
   stats.cancelled = cancelled_;
   stats.index_rebuilds = index_.rebuilds();
@@ -243,6 +268,8 @@ Trainer::settle(std::size_t target, const ProgressCallback& cb, Statistics& s)
     const std::uint64_t n = std::min(kChunk, total - done);
     if ((done / kChunk) % equalize_chunks == 0)
       equalizeValences(s);
+    if (params_.topology_learning && (done / kChunk) % kSettleCoalescingChunks == 0)
+      coalesce(s);
     for (std::uint64_t i = 0; i < n; ++i)
       step(eps_w, eps_n, s);
     s.settle_steps += n;
@@ -402,6 +429,17 @@ void
 Trainer::smoothVertex(VertexId v, float eps)
 {
   const Vec3 p = mesh_.position(v);
+  if (mesh_.isBoundary(v)) {
+    // Along the boundary only: pulling a boundary vertex towards its interior
+    // neighbours would make every hole grow.
+    const HalfedgeId out = mesh_.halfedge(v);
+    if (!out.valid())
+      return;
+    const Vec3 mid = 0.5f * (mesh_.position(mesh_.toVertex(out)) +
+                             mesh_.position(mesh_.fromVertex(mesh_.prev(out))));
+    mesh_.position(v) = p + eps * (mid - p);
+    return;
+  }
   Vec3 sum = Vec3::Zero();
   Vec3 normal = Vec3::Zero();
   unsigned n = 0;
@@ -605,6 +643,7 @@ Trainer::reorderForLocality()
     normals[i] = normals_[order[i].idx];
   normals_.swap(normals);
   counters_.renumber(new_id);
+  boundary_dirty_ = true;
   index_.rebuild(mesh_);
   last_reorder_vertices_ = mesh_.numVertices();
 }
@@ -612,9 +651,17 @@ Trainer::reorderForLocality()
 void
 Trainer::equalizeValences(Statistics& s)
 {
-  for (std::uint32_t e = 0; e < mesh_.halfedgeCapacity() / 2; ++e)
+  double length = 0.0;
+  std::size_t edges = 0;
+  for (std::uint32_t e = 0; e < mesh_.halfedgeCapacity() / 2; ++e) {
     if (flipIfMoreRegular(EdgeId(e)))
       ++s.flips;
+    if (!mesh_.isDeleted(EdgeId(e))) {
+      length += std::sqrt(mesh_.edgeLengthSquared(NeuralMesh::halfedge(EdgeId(e), 0)));
+      ++edges;
+    }
+  }
+  mean_edge_length_ = edges == 0 ? 0.0f : static_cast<float>(length / static_cast<double>(edges));
   last_equalize_vertices_ = mesh_.numVertices();
 }
 
@@ -650,7 +697,10 @@ Trainer::splitBest(Statistics& s)
     }
   });
   const Vec3 mid = 0.5f * (mesh_.position(v) + mesh_.position(mesh_.toVertex(longest)));
+  const bool on_boundary = mesh_.isBoundary(NeuralMesh::edge(longest));
   const VertexId m = mesh_.splitEdge(NeuralMesh::edge(longest), mid);
+  if (on_boundary)
+    boundary_.push_back(m);
   const double half = 0.5 * counters_.value(v);
   counters_.set(v, half);
   registerVertex(m, half);
@@ -669,11 +719,17 @@ Trainer::collapseWorst(Statistics& s)
     if (counters_.value(v) >= threshold)
       break;
     if (params_.topology_learning && mesh_.numVertices() > kMinVerticesForCutOut &&
-        isDegenerateRegion(mesh_, v, params_))
+        (isDegenerateRegion(mesh_, v, params_) || isUnsupported(v, 1.0f)))
       cutOut(v, s);
     else if (!collapseVertex(v, s))
       counters_.set(v, counters_.mean());
   }
+  // The sweep costs about one test per boundary vertex: long boundaries (real
+  // openings) are swept less often, so the cost per step stays bounded.
+  const std::uint64_t interval =
+      std::max<std::uint64_t>(kCoalescingRounds, boundary_.size() / kBoundaryPerRound);
+  if (params_.topology_learning && ++collapse_rounds_ % interval == 0)
+    coalesce(s);
   s.seconds_collapse += seconds(t0, Clock::now());
 }
 
@@ -684,6 +740,238 @@ Trainer::cutOut(VertexId v, Statistics& s)
   aggressiveCutOut(mesh_, v, params_, removed);
   forget(removed, s);
   ++s.cut_outs;
+}
+
+void
+Trainer::prepareTopologyLearning()
+{
+  if (!sample_index_.empty())
+    return;
+  std::vector<Vec3> points(samples_.size());
+  for (std::size_t i = 0; i < samples_.size(); ++i)
+    points[i] = samples_[i].position;
+  sample_index_.build(points);
+  sample_spacing_ = sample_index_.meanSpacing(points, kSpacingQueries);
+}
+
+bool
+Trainer::isUnsupported(VertexId v, float scale) const
+{
+  float len = 0.0f;
+  unsigned n = 0;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    len += std::sqrt(mesh_.edgeLengthSquared(h));
+    ++n;
+  });
+  if (n == 0)
+    return false;
+  return !isSupported(mesh_.position(v), len / static_cast<float>(n), scale);
+}
+
+bool
+Trainer::isSupported(const Vec3& p, float local_edge, float scale) const
+{
+  // The smaller of the local and the global edge length: a membrane that
+  // collapses leaves a few long edges, which must not make it look supported.
+  const float edge = mean_edge_length_ > 0.0f ? std::min(local_edge, mean_edge_length_) : local_edge;
+  const float reach = scale * std::max(kSupportEdges * edge, kSupportSpacings * sample_spacing_);
+  return sample_index_.nearestSquaredDistance(p) <= reach * reach;
+}
+
+void
+Trainer::coalesce(Statistics& s)
+{
+  if (boundary_dirty_) {
+    boundary_.clear();
+    for (std::uint32_t i = 0; i < mesh_.vertexCapacity(); ++i) {
+      const VertexId v(i);
+      if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) && mesh_.isBoundary(v))
+        boundary_.push_back(v);
+    }
+    boundary_dirty_ = false;
+  }
+  else {
+    // Splits and collapses append; drop what left the boundary and repeats.
+    boundary_.erase(std::remove_if(boundary_.begin(), boundary_.end(),
+                                   [&](VertexId v) {
+                                     return mesh_.isDeleted(v) || mesh_.isIsolated(v) ||
+                                            !mesh_.isBoundary(v);
+                                   }),
+                    boundary_.end());
+    std::sort(boundary_.begin(), boundary_.end(),
+              [](VertexId a, VertexId b) { return a.idx < b.idx; });
+    boundary_.erase(std::unique(boundary_.begin(), boundary_.end()), boundary_.end());
+  }
+  if (boundary_.empty())
+    return;
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::size_t joins = coalesceBoundaries(
+      mesh_, boundary_, kSmallHoleEdges, [&](const Vec3& p) { return isSupported(p, inf, kNewFaceSupport); });
+  if (joins == 0)
+    return;
+  s.coalescings += joins; // joins only turn boundary vertices into interior ones
+  PCL_SGC_EXPENSIVE_VALIDATE(mesh_);
+}
+
+void
+Trainer::pruneUnsupported(Statistics& s)
+{
+  // After growth the mesh has converged onto the samples: a stricter reach
+  // than during growth also removes the narrow flaps a cut membrane leaves.
+  for (int round = 0; round < kPruneRounds; ++round)
+    if (!pruneUnsupportedOnce(kFinalSupportScale, s))
+      return;
+}
+
+bool
+Trainer::pruneUnsupportedOnce(float scale, Statistics& s)
+{
+  std::vector<VertexId> unsupported;
+  for (std::uint32_t i = 0; i < mesh_.vertexCapacity(); ++i) {
+    const VertexId v(i);
+    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) && isUnsupported(v, scale))
+      unsupported.push_back(v);
+  }
+  if (unsupported.empty() || unsupported.size() * 2 > mesh_.numVertices())
+    return false;
+  std::vector<VertexId> ring;
+  std::vector<VertexId> removed;
+  for (const VertexId v : unsupported) {
+    if (mesh_.isDeleted(v))
+      continue;
+    mesh_.forEachOutgoing(v, [&](HalfedgeId h) { ring.push_back(mesh_.toVertex(h)); });
+    mesh_.deleteVertex(v, &removed);
+  }
+  cureBoundaries(mesh_, std::move(ring), params_, removed);
+  forget(removed, s);
+  return true;
+}
+
+void
+Trainer::closeRemainingHoles(Statistics& s)
+{
+  // Holes opened late in growth had no time to close by coalescing: a few
+  // sweeps close the small and the narrow ones (each refuses unsupported faces).
+  for (int sweep = 0; sweep < kFinalCoalescingSweeps; ++sweep) {
+    const std::uint64_t before = s.coalescings;
+    coalesce(s);
+    if (s.coalescings == before)
+      break;
+  }
+  fillSampledHoles(s);
+}
+
+void
+Trainer::fillSampledHoles(Statistics& s)
+{
+  // A small hole with samples inside is a defect: the sample nearest to the
+  // hole's centre is much closer than the hole's radius. Over a real opening
+  // (or around a tube's cross-section) it is about as far as the radius.
+  boundary_dirty_ = true;
+  coalesce(s);
+  const std::vector<VertexId> boundary = boundary_;
+  for (const VertexId v : boundary) {
+    if (mesh_.isDeleted(v) || !mesh_.isBoundary(v) || mesh_.isIsolated(v))
+      continue;
+    std::vector<VertexId> loop;
+    const HalfedgeId start = mesh_.halfedge(v);
+    HalfedgeId h = start;
+    do {
+      loop.push_back(mesh_.toVertex(h));
+      h = mesh_.next(h);
+    } while (h != start && loop.size() <= kFinalHoleEdges);
+    if (loop.size() > kFinalHoleEdges)
+      continue;
+    Vec3 centre = Vec3::Zero();
+    for (const VertexId u : loop)
+      centre += mesh_.position(u);
+    centre /= static_cast<float>(loop.size());
+    float radius = 0.0f;
+    for (const VertexId u : loop)
+      radius += (mesh_.position(u) - centre).norm();
+    radius /= static_cast<float>(loop.size());
+    if (sample_index_.nearestSquaredDistance(centre) > 0.25f * radius * radius)
+      continue;
+    const std::size_t faces =
+        closeSmallHole(mesh_, v, kFinalHoleEdges, [](const Vec3&) { return true; });
+    s.coalescings += faces;
+  }
+  boundary_dirty_ = true;
+  PCL_SGC_EXPENSIVE_VALIDATE(mesh_);
+}
+
+std::vector<std::uint32_t>
+Trainer::componentLabels() const
+{
+  // Union-find over vertex slots, joined through faces; isolated and deleted
+  // slots keep their own label.
+  std::vector<std::uint32_t> parent(mesh_.vertexCapacity());
+  for (std::uint32_t i = 0; i < parent.size(); ++i)
+    parent[i] = i;
+  const auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  for (std::uint32_t f = 0; f < mesh_.faceCapacity(); ++f) {
+    if (mesh_.isDeleted(FaceId(f)))
+      continue;
+    const auto v = mesh_.faceVertices(FaceId(f));
+    parent[find(v[1].idx)] = find(v[0].idx);
+    parent[find(v[2].idx)] = find(v[0].idx);
+  }
+  for (std::uint32_t i = 0; i < parent.size(); ++i)
+    parent[i] = find(i);
+  return parent;
+}
+
+void
+Trainer::removeShadowComponents(Statistics& s)
+{
+  // A small component that hugs a large one is a leftover of a cut-out
+  // membrane (a bubble inside a tube, a second sheet over a surface), not a
+  // separate part of the object: most of its vertices lie within two edge
+  // lengths of the large components.
+  const std::vector<std::uint32_t> label = componentLabels();
+  std::vector<std::uint32_t> size(label.size(), 0);
+  for (std::uint32_t i = 0; i < label.size(); ++i)
+    if (!mesh_.isDeleted(VertexId(i)) && !mesh_.isIsolated(VertexId(i)))
+      ++size[label[i]];
+  const auto large = [&](std::uint32_t i) {
+    return static_cast<double>(size[label[i]]) >=
+           kShadowComponentShare * static_cast<double>(mesh_.numVertices());
+  };
+  std::vector<Vec3> anchors;
+  bool any_small = false;
+  for (std::uint32_t i = 0; i < label.size(); ++i) {
+    if (mesh_.isDeleted(VertexId(i)) || mesh_.isIsolated(VertexId(i)))
+      continue;
+    if (large(i))
+      anchors.push_back(mesh_.position(VertexId(i)));
+    else
+      any_small = true;
+  }
+  if (!any_small || anchors.empty())
+    return;
+  SampleIndex index;
+  index.build(anchors);
+  const float reach = kShadowEdges * mean_edge_length_;
+  std::vector<std::uint32_t> hugging(label.size(), 0);
+  for (std::uint32_t i = 0; i < label.size(); ++i)
+    if (!mesh_.isDeleted(VertexId(i)) && !mesh_.isIsolated(VertexId(i)) && !large(i) &&
+        index.nearestSquaredDistance(mesh_.position(VertexId(i))) <= reach * reach)
+      ++hugging[label[i]];
+  std::vector<VertexId> removed;
+  for (std::uint32_t i = 0; i < label.size(); ++i) {
+    const VertexId v(i);
+    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) && !large(i) &&
+        2 * hugging[label[i]] >= size[label[i]])
+      mesh_.deleteVertex(v, &removed);
+  }
+  if (!removed.empty())
+    forget(removed, s);
 }
 
 void
@@ -705,6 +993,7 @@ Trainer::forget(const std::vector<VertexId>& removed, Statistics& s)
     if (counters_.contains(r))
       counters_.erase(r);
   s.cut_vertices += removed.size();
+  boundary_dirty_ = boundary_dirty_ || !removed.empty();
   PCL_SGC_EXPENSIVE_VALIDATE(mesh_);
   // Curing can cascade through a small or badly shaped network until nothing
   // is left; training then starts again from a new tetrahedron.
@@ -793,8 +1082,10 @@ Trainer::collapseVertex(VertexId v, Statistics& s)
   const VertexId keep = mesh_.toVertex(best);
   counters_.erase(v);
   mesh_.collapse(best);
-  if (mesh_.isBoundary(keep))
-    cure({keep}, s); // a collapse along a boundary can leave a spike
+  if (mesh_.isBoundary(keep)) {
+    boundary_.push_back(keep); // listed already unless v was the boundary vertex
+    cure({keep}, s);           // a collapse along a boundary can leave a spike
+  }
   if (!mesh_.isDeleted(keep))
     flipAround(keep, s);
   ++s.collapses;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "random.h"
+#include "sample_index.h"
 #include "signal_counters.h"
 #include "winner_index.h"
 
@@ -26,8 +27,12 @@ namespace sgc {
  * win and decay every other counter (SignalCounters), restore the local
  * Delaunay property around the winner (flipAround()). Every k_ins steps the
  * best vertex is split (splitBest()); every k_del splits the vertices whose
- * counter fell below r_min of the mean are collapsed (collapseWorst()). After
- * growth, settle() trains with decaying rates and a fixed mesh size. */
+ * counter fell below r_min of the mean are collapsed (collapseWorst()), or,
+ * with topology learning, cut out when they sit in a degenerate region or off
+ * the samples (cutOut()); boundaries are coalesced every few rounds
+ * (coalesce()). After growth, settle() trains with decaying rates and a fixed
+ * mesh size; pruneUnsupported(), closeRemainingHoles() and
+ * removeShadowComponents() then tidy the topology before the final fit. */
 class Trainer {
 public:
   using Vec3 = Eigen::Vector3f;
@@ -109,6 +114,26 @@ private:
   collapseVertex(VertexId v, Statistics& s);
   void
   cutOut(VertexId v, Statistics& s);
+  bool
+  isUnsupported(VertexId v, float scale) const;
+  bool
+  isSupported(const Vec3& p, float local_edge, float scale) const;
+  void
+  prepareTopologyLearning();
+  void
+  coalesce(Statistics& s);
+  void
+  pruneUnsupported(Statistics& s);
+  bool
+  pruneUnsupportedOnce(float scale, Statistics& s);
+  void
+  closeRemainingHoles(Statistics& s);
+  void
+  fillSampledHoles(Statistics& s);
+  std::vector<std::uint32_t>
+  componentLabels() const;
+  void
+  removeShadowComponents(Statistics& s);
   void
   cure(std::vector<VertexId> candidates, Statistics& s);
   void
@@ -142,6 +167,12 @@ private:
   std::uint32_t next_sample_ = 0; // drawn one step ahead, for prefetching
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
   std::vector<Vec3> normals_;             // per vertex: unit normal at its last update
+  SampleIndex sample_index_;              // nearest-sample queries (topology learning)
+  float sample_spacing_ = 0.0f;           // mean nearest-neighbour distance of the samples
+  float mean_edge_length_ = 0.0f;         // over all edges, at the last valence sweep
+  std::vector<VertexId> boundary_;        // boundary vertices, rebuilt when dirty
+  bool boundary_dirty_ = false;           // boundary_ must be rebuilt from scratch
+  std::uint64_t collapse_rounds_ = 0;
   double curvature_mean_ = 0.0;           // running mean of the winners' curvature
   double curvature_var_ = 0.0;            // running variance of it
   double error_ms_ = 0.0;                 // running mean squared winner distance

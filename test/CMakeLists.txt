@@ -10,6 +10,7 @@ add_executable(pcl_sgc_tests
   test_signal_counters.cpp
   test_winner_index.cpp
   test_cut_out.cpp
+  test_coalescing.cpp
   test_trainer.cpp
   test_mesh_metrics.cpp
   test_point_io.cpp
@@ -30,6 +31,16 @@ target_include_directories(pcl_sgc_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(pcl_sgc_long_tests PRIVATE PCL_SGC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 pcl_sgc_set_warnings(pcl_sgc_long_tests)
 gtest_discover_tests(pcl_sgc_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 1500)
+
+# Topology learning end to end (reconstructions of 10,000 vertices), label
+# "topology": minutes each with the expensive checks, so CI runs them in the
+# Release job only (the long trainings cover cut-outs and coalescing under the
+# expensive checks).
+add_executable(pcl_sgc_topology_tests procedural_shapes.cpp test_topology.cpp)
+target_link_libraries(pcl_sgc_topology_tests PRIVATE pcl_sgc::pcl_sgc GTest::gtest GTest::gtest_main)
+target_include_directories(pcl_sgc_topology_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+pcl_sgc_set_warnings(pcl_sgc_topology_tests)
+gtest_discover_tests(pcl_sgc_topology_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS topology TIMEOUT 1500)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/downstream/downstream_test.cmake)
 

@@ -324,6 +324,41 @@ icosphere(int subdivisions)
   return mesh;
 }
 
+namespace {
+const Eigen::Vector3d kDoubleTorusShift(0.9, 0.0, 0.0);
+constexpr double kDoubleTorusTube = 0.3;
+} // namespace
+
+Points
+sampleDoubleTorus(std::size_t n, std::uint64_t seed)
+{
+  Points out;
+  const Points left = sampleTorus(n / 2, 1.0, kDoubleTorusTube, seed);
+  const Points right = sampleTorus(n / 2, 1.0, kDoubleTorusTube, seed + 1);
+  for (const Eigen::Vector3d& p : left) {
+    const Eigen::Vector3d q = p - kDoubleTorusShift;
+    if (std::hypot(std::hypot(q.x() - kDoubleTorusShift.x(), q.y()) - 1.0, q.z()) >= kDoubleTorusTube)
+      out.push_back(q);
+  }
+  for (const Eigen::Vector3d& p : right) {
+    const Eigen::Vector3d q = p + kDoubleTorusShift;
+    if (std::hypot(std::hypot(q.x() + kDoubleTorusShift.x(), q.y()) - 1.0, q.z()) >= kDoubleTorusTube)
+      out.push_back(q);
+  }
+  return out;
+}
+
+Points
+sampleSpheresAndTorus(std::size_t n, std::uint64_t seed)
+{
+  Points out = sampleSphere(n / 4, 0.5, Eigen::Vector3d(-1.8, 0.0, 0.0), seed);
+  const Points middle = sampleSphere(n / 4, 0.5, Eigen::Vector3d::Zero(), seed + 1);
+  out.insert(out.end(), middle.begin(), middle.end());
+  for (const Eigen::Vector3d& p : sampleTorus(n / 2, 0.6, 0.2, seed + 2))
+    out.push_back(p + Eigen::Vector3d(1.9, 0.0, 0.0));
+  return out;
+}
+
 TriangleMesh
 gridPatch(int n)
 {

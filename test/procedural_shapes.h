@@ -56,6 +56,18 @@ sampleEllipsoid(std::size_t n, const Eigen::Vector3d& radii, std::uint64_t seed)
 Points
 sampleTorus(std::size_t n, double R, double r, std::uint64_t seed);
 
+/** \brief About n points on a closed genus-2 surface: the union of two tori around the
+ * z axis (major radius 1, tube radius 0.3) centred at x = -0.9 and x = +0.9, each
+ * torus's points inside the other's tube dropped. */
+Points
+sampleDoubleTorus(std::size_t n, std::uint64_t seed);
+
+/** \brief Three separate objects side by side along x: spheres of radius 0.5 at
+ * x = -1.8 and x = 0 (n/4 points each) and a torus (major 0.6, tube 0.2) at x = 1.9
+ * (n/2 points). Expected topology: components of genus 0, 0 and 1. */
+Points
+sampleSpheresAndTorus(std::size_t n, std::uint64_t seed);
+
 /** \brief n points uniform on the surface of the origin-centred, axis-aligned cube. */
 Points
 sampleCube(std::size_t n, double edge, std::uint64_t seed);

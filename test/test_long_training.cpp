@@ -3,10 +3,10 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // Long training runs (label "slow", own executable pcl_sgc_long_tests): at least
-// 1,000,000 training steps on each of several shapes, then the final mesh must be one
-// closed, oriented, manifold genus-0 surface (topology learning is off by default, so the
-// torus too is covered by a sphere-like mesh). Built with -DPCL_SGC_EXPENSIVE_CHECKS=ON,
-// every split, collapse and flip of these runs validates the whole neural mesh: this is
+// 1,000,000 training steps on each of several shapes with the default parameters
+// (topology learning on), then the final mesh must be oriented, manifold and of the
+// shape's topology. Built with -DPCL_SGC_EXPENSIVE_CHECKS=ON, every split, collapse,
+// flip, cut-out and coalescing of these runs validates the whole neural mesh: this is
 // the proof that the mesh invariants hold under load.
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
@@ -38,11 +38,18 @@ constexpr std::size_t kSamples = 30000;
 
 using Distance = std::function<double(const Eigen::Vector3d&)>;
 
+/** The topology a shape must come out with: one component of this genus, with at
+ * most this many boundary loops. */
+struct Expected {
+  long genus;
+  std::size_t max_boundary_loops;
+};
+
 /** Trains on samples and checks the final mesh; max_distance > 0 also bounds the mean
  * distance of the vertices to the analytic surface (input units). */
 void
-trainLong(const char* name, const Points& samples, const Distance& distance = {},
-          double max_mean_distance = 0.0)
+trainLong(const char* name, const Points& samples, const Expected& expected,
+          const Distance& distance = {}, double max_mean_distance = 0.0)
 {
   Parameters p;
   p.target_vertices = kVertices;
@@ -79,9 +86,9 @@ trainLong(const char* name, const Points& samples, const Distance& distance = {}
   EXPECT_EQ(t.non_manifold_vertices, 0u);
   EXPECT_EQ(t.unreferenced_vertices, 0u);
   EXPECT_TRUE(t.oriented);
-  EXPECT_EQ(t.euler_characteristic, 2);
-  EXPECT_EQ(t.components, 1u);
-  EXPECT_EQ(t.boundary_loops, 0u);
+  ASSERT_EQ(t.components, 1u);
+  EXPECT_EQ(t.per_component[0].genus, expected.genus);
+  EXPECT_LE(t.boundary_loops, expected.max_boundary_loops);
   const QualityReport q = computeQuality(mesh);
   EXPECT_EQ(q.duplicate_faces, 0u);
   EXPECT_GT(q.delaunay_fraction, 0.8);
@@ -97,19 +104,19 @@ trainLong(const char* name, const Points& samples, const Distance& distance = {}
 TEST(LongTraining, Sphere)
 {
   const Eigen::Vector3d c(0.1, -0.2, 0.3);
-  trainLong("sphere", test::sampleSphere(kSamples, 1.0, c, 31),
+  trainLong("sphere", test::sampleSphere(kSamples, 1.0, c, 31), {0, 0},
             [&](const Eigen::Vector3d& v) { return test::sphereDistance(v, c, 1.0); }, 0.005);
 }
 
 TEST(LongTraining, TorusSamples)
 {
-  // The vertices spanning the hole are far from the torus: no distance bound.
-  trainLong("torus", test::sampleTorus(kSamples, 1.0, 0.35, 32));
+  trainLong("torus", test::sampleTorus(kSamples, 1.0, 0.35, 32), {1, 1},
+            [](const Eigen::Vector3d& v) { return test::torusDistance(v, 1.0, 0.35); }, 0.01);
 }
 
 TEST(LongTraining, CubeSamples)
 {
-  trainLong("cube", test::sampleCube(kSamples, 2.0, 33),
+  trainLong("cube", test::sampleCube(kSamples, 2.0, 33), {0, 0},
             [](const Eigen::Vector3d& v) { return test::cubeDistance(v, 2.0); }, 0.02);
 }
 
@@ -119,7 +126,8 @@ TEST(LongTraining, Bunny)
   std::string error;
   ASSERT_TRUE(loadPoints(std::string(PCL_SGC_DATA_DIR) + "/bunny.pcd", samples, error)) << error;
   ASSERT_EQ(samples.size(), 35947u);
-  trainLong("bunny", samples);
+  // The zipper bunny has five holes in its base, which stay open.
+  trainLong("bunny", samples, {0, 8});
 }
 
 } // namespace

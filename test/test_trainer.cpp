@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "procedural_shapes.h"
+#include "run_engine.h"
 #include "trainer.h"
 
 #include <pcl_sgc/engine.h>
@@ -21,16 +22,10 @@ using DistanceFunction = std::function<double(const Eigen::Vector3d&)>;
 TriangleMesh
 reconstruct(const Points& samples, std::uint32_t vertices, std::uint64_t seed = 1)
 {
-  Engine engine;
   Parameters p;
   p.target_vertices = vertices;
   p.seed = seed;
-  engine.setParameters(p);
-  engine.setSamples(samples);
-  TriangleMesh mesh;
-  std::string error;
-  EXPECT_TRUE(engine.run(mesh, error)) << error;
-  return mesh;
+  return test::runEngine(samples, p);
 }
 
 /** Closed genus-0 output, outward, vertices close to the analytic surface. */

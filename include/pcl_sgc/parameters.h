@@ -84,12 +84,17 @@ struct Parameters {
    * (the paper's formula). Larger = denser meshes in curved regions. */
   double granularity_strength = 1.0;
 
-  /** \brief Topology learning, first part: aggressive cut-out at degenerate
-   * regions and boundary curing (spike, nasty vertex, needle eye), so the
-   * network can open holes where there are no samples. Default off: without
-   * coalescing (not implemented yet) cut-outs leave ragged openings on real
-   * scans, so the default mesh is one closed genus-0 surface. */
-  bool topology_learning = false;
+  /** \brief Topology learning (§2.2.2, §2.2.3): before a collapse, a vertex
+   * in a degenerate region or farther from every sample than about two edge
+   * lengths (a membrane over empty space) is cut out and the boundary cured
+   * (spike, nasty vertex, needle eye); boundaries that meet are coalesced
+   * (sphere test, corner, long side with zipping, triangular holes). The mesh
+   * then opens real holes, grows handles and splits into separate parts.
+   * After growth, vertices off the samples are pruned and small holes with
+   * samples inside are filled. Default on; off gives one closed genus-0
+   * surface (a membrane spans every opening). Costs about 10 % of the time
+   * and a kd-tree over the samples (about 60 bytes per sample). */
+  bool topology_learning = true;
 
   /** \brief ε_acute: a triangle whose area is below this fraction of the
    * area of the equilateral triangle on its longest edge is acute-angled.

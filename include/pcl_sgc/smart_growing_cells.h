@@ -33,11 +33,22 @@
  *   every splits_per_collapse splits:           collapseWorst (collapse vertices
  *                                               whose counter is below
  *                                               min_resource x mean)
+ *     with topology_learning, before each collapse:
+ *       isDegenerateRegion(v) or isUnsupported(v) (farther than about two edge
+ *       lengths from every sample: a membrane)  -> aggressiveCutOut(v): delete v
+ *       and its faces, cureBoundaries (needle eye, spike, nasty vertex)
+ *     and every few rounds coalesceBoundaries: closeSmallHole (triangular
+ *       holes), isCoalescingCandidate (the sphere test) -> coalesce: corner face,
+ *       or long side (two faces across cb-q, then zip along both boundaries)
  *   whenever the mesh has grown by a fixed factor: equalizeValences sweep
  *                                               (flips towards valence 6)
  * settle:      settle_steps_per_vertex x vertices more steps, learning rates
  *              decaying by settle_decay, neighbours smoothed tangentially with
- *              settle_smoothing, periodic equalizeValences, no splits or collapses
+ *              settle_smoothing, periodic equalizeValences (and coalescing),
+ *              no splits or collapses
+ * topology:    pruneUnsupported (stricter reach), closeRemainingHoles
+ *              (coalescing sweeps, fillSampledHoles: small holes with samples
+ *              inside), removeShadowComponents (small pieces hugging a large one)
  * fit:         fit_iterations sweeps moving each vertex along its normal to
  *              minimise the squared sample-to-mesh distances
  * export:      the neural mesh mapped back to input units, outward-oriented, with

@@ -1,0 +1,33 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_sgc/engine.h>
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace pcl {
+namespace sgc {
+namespace test {
+
+/** \brief Runs the engine with parameters p on samples; a failed run is a test failure
+ * (and gives an empty mesh). */
+inline TriangleMesh
+runEngine(const Points& samples, const Parameters& p)
+{
+  Engine engine;
+  engine.setParameters(p);
+  engine.setSamples(samples);
+  TriangleMesh mesh;
+  std::string error;
+  EXPECT_TRUE(engine.run(mesh, error)) << error;
+  return mesh;
+}
+
+} // namespace test
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,99 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "procedural_shapes.h"
+#include "run_engine.h"
+
+#include <pcl_sgc/engine.h>
+#include <pcl_sgc/mesh_metrics.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+TriangleMesh
+reconstruct(const Points& samples, std::uint32_t vertices, bool topology_learning)
+{
+  Parameters p;
+  p.target_vertices = vertices;
+  p.topology_learning = topology_learning;
+  return test::runEngine(samples, p);
+}
+
+/** The genus of every component, largest first. */
+std::vector<long>
+genera(const TopologyReport& t)
+{
+  std::vector<long> g;
+  for (const ComponentTopology& c : t.per_component)
+    g.push_back(c.genus);
+  return g;
+}
+
+/** Manifold and oriented, with no part of the mesh spanning empty space: no
+ * vertex farther than two mean edge lengths from a sample. */
+void
+expectCleanMesh(const Points& samples, const TriangleMesh& mesh)
+{
+  const MeshEvaluation r = evaluateMesh(samples, mesh);
+  EXPECT_EQ(r.topology.non_manifold_edges, 0u);
+  EXPECT_EQ(r.topology.non_manifold_vertices, 0u);
+  EXPECT_TRUE(r.topology.oriented);
+  EXPECT_LE(r.distance.max_mesh_to_samples, 2.0 * r.quality.mean_edge_length);
+  EXPECT_GT(r.quality.delaunay_fraction, 0.95);
+}
+
+TEST(Topology, TorusBecomesOneClosedGenus1Mesh)
+{
+  const Points samples = test::sampleTorus(20000, 1.0, 0.35, 1);
+  const TriangleMesh mesh = reconstruct(samples, 10000, true);
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(genera(t), std::vector<long>{1});
+  EXPECT_EQ(t.boundary_loops, 0u);
+  expectCleanMesh(samples, mesh);
+}
+
+TEST(Topology, WithoutTopologyLearningATorusStaysGenus0)
+{
+  const Points samples = test::sampleTorus(20000, 1.0, 0.35, 1);
+  const TopologyReport t = computeTopology(reconstruct(samples, 5000, false));
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(genera(t), std::vector<long>{0});
+}
+
+TEST(Topology, DoubleTorusBecomesGenus2)
+{
+  const Points samples = test::sampleDoubleTorus(30000, 7);
+  const TriangleMesh mesh = reconstruct(samples, 10000, true);
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(genera(t), std::vector<long>{2});
+  // A late cut-out may leave a small hole (measured: none or one or two).
+  EXPECT_LE(t.boundary_loops, 2u);
+  expectCleanMesh(samples, mesh);
+}
+
+TEST(Topology, SeparateObjectsBecomeSeparateComponents)
+{
+  const Points samples = test::sampleSpheresAndTorus(32000, 1);
+  const TriangleMesh mesh = reconstruct(samples, 10000, true);
+  const TopologyReport t = computeTopology(mesh);
+  ASSERT_EQ(t.components, 3u);
+  std::vector<long> g = genera(t);
+  std::sort(g.begin(), g.end());
+  EXPECT_EQ(g, (std::vector<long>{0, 0, 1}));
+  EXPECT_LE(t.boundary_loops, 1u);
+  expectCleanMesh(samples, mesh);
+}
+
+} // namespace
+} // namespace sgc
+} // namespace pcl
