@@ -7,7 +7,6 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
-#include <algorithm>
 #include <cmath>
 
 namespace pcl {
@@ -44,33 +43,42 @@ SampleIndex::empty() const
 float
 SampleIndex::nearestSquaredDistance(const Eigen::Vector3f& p) const
 {
-  if (!impl_->tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, impl_->idx, impl_->dist))
-    return 0.0f;
-  return impl_->dist[0];
+  float d2 = 0.0f;
+  nearest(p, d2);
+  return d2;
 }
 
-float
-SampleIndex::meanSpacing(const std::vector<Eigen::Vector3f>& points, std::size_t max_queries) const
+std::size_t
+SampleIndex::nearest(const Eigen::Vector3f& p, float& squared_distance) const
 {
-  if (points.size() < 2 || max_queries == 0)
-    return 0.0f;
-  const std::size_t stride = std::max<std::size_t>(1, points.size() / max_queries);
-  double sum = 0.0;
-  std::size_t n = 0;
+  squared_distance = 0.0f;
+  if (!impl_->built ||
+      !impl_->tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, impl_->idx, impl_->dist))
+    return 0;
+  squared_distance = impl_->dist[0];
+  return static_cast<std::size_t>(impl_->idx[0]);
+}
+
+std::vector<float>
+SampleIndex::spacings(const std::vector<Eigen::Vector3f>& points, std::size_t stride) const
+{
+  std::vector<float> out;
+  if (!impl_->built || stride == 0)
+    return out;
+  out.reserve(points.size() / stride + 1);
   for (std::size_t i = 0; i < points.size(); i += stride) {
     const Eigen::Vector3f& p = points[i];
     // Exact duplicates do not tell the spacing: the first neighbour at a
     // positive distance among the closest few is used.
     const int found = impl_->tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 4,
                                                  impl_->idx, impl_->dist);
-    for (int k = 0; k < found; ++k)
-      if (impl_->dist[k] > 0.0f) {
-        sum += std::sqrt(impl_->dist[k]);
-        ++n;
-        break;
-      }
+    float spacing = 0.0f;
+    for (int k = 0; k < found && spacing == 0.0f; ++k)
+      if (impl_->dist[k] > 0.0f)
+        spacing = std::sqrt(impl_->dist[k]);
+    out.push_back(spacing);
   }
-  return n == 0 ? 0.0f : static_cast<float>(sum / static_cast<double>(n));
+  return out;
 }
 
 } // namespace sgc

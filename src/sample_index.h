@@ -31,10 +31,16 @@ public:
   /** \brief Squared distance from p to the nearest indexed point. */
   float
   nearestSquaredDistance(const Eigen::Vector3f& p) const;
-  /** \brief Mean distance from a sample to its nearest other sample, over an
-   * evenly spaced subset of at most max_queries samples. */
-  float
-  meanSpacing(const std::vector<Eigen::Vector3f>& points, std::size_t max_queries) const;
+  /** \brief Index of the indexed point nearest to p; its squared distance in
+   * squared_distance. */
+  std::size_t
+  nearest(const Eigen::Vector3f& p, float& squared_distance) const;
+  /** \brief Distance from a point to its nearest other (distinct) point, for
+   * every stride-th indexed point: entry i describes points i * stride to
+   * (i + 1) * stride - 1, which in spatially coherent (Morton) order are
+   * neighbours. Zero where no distinct neighbour is among the closest few. */
+  std::vector<float>
+  spacings(const std::vector<Eigen::Vector3f>& points, std::size_t stride) const;
 
 private:
   struct Impl;

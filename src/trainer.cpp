@@ -34,19 +34,26 @@ constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal mov
 constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
 constexpr std::size_t kFitSamplesPerVertex = 4;
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
-// A vertex spans empty space (a membrane) when its nearest sample is farther
-// than this many of its mean edge lengths, and than kSupportSpacings sample spacings.
-constexpr float kSupportEdges = 2.0f;
-constexpr float kSupportSpacings = 4.0f;
-constexpr float kNewFaceSupport = 0.5f;
-constexpr float kFinalSupportScale = 0.5f; // final prune: half the growth-time reach
+// During growth, a vertex beyond this reach spans empty space (a membrane).
+constexpr Reach kGrowthReach{2.0f, 4.0f};
+// After growth the mesh has converged: flaps left by cut membranes are pruned.
+constexpr Reach kFinalReach{1.0f, 4.0f};
+// The centroid of a face added by coalescing.
+constexpr Reach kNewFaceReach{1.0f, 2.0f};
 constexpr int kPruneRounds = 3; // a coalescing face's centroid: half the vertex reach
-constexpr std::size_t kSpacingQueries = 4096;
+constexpr std::size_t kSpacingStride = 16; // samples per local-spacing block
+constexpr float kMaxSpacingRatio = 2.0f;    // local spacing at most this many mean spacings
+constexpr double kUnsupportedCutShare = 0.1; // share of the target before support cut-outs
+// Growth check: over every window of kStallWindowSplits splits the mesh must
+// grow by kStallMinGrowth vertices per split, or topology learning is given up.
+constexpr std::uint64_t kStallWindowSplits = 2000;
+constexpr double kStallMinGrowth = 0.1;
+constexpr std::size_t kStallSamplesPerVertex = 4; // (only while samples outnumber vertices 4:1)
 constexpr std::size_t kSmallHoleEdges = 3; // supported holes up to this size are closed
 constexpr int kFinalCoalescingSweeps = 8;
 constexpr std::size_t kFinalHoleEdges = 12; // largest sampled hole filled at the end
 constexpr std::uint64_t kCoalescingRounds = 4; // coalescing sweep at most every 4th collapse round
-constexpr std::size_t kBoundaryPerRound = 16;  // and at most this many boundary vertices per round
+constexpr std::size_t kBoundaryPerRound = 64;  // and at most this many boundary vertices per round
 constexpr std::uint64_t kSettleCoalescingChunks = 8;
 constexpr double kShadowComponentShare = 0.1; // components below this share of the vertices are "small"
 constexpr float kShadowEdges = 2.0f;          // "hugging": within this many mean edge lengths
@@ -164,8 +171,13 @@ Trainer::train(std::size_t target_vertices,
     mesh_.reserve(target_vertices, adviseHugePages);
     initialize();
   }
-  if (params_.topology_learning)
+  if (params_.topology_learning) {
     prepareTopologyLearning();
+    // A coarse mesh spans concavities it will later fit: it is not cut for
+    // lack of support before it has a tenth of its vertices.
+    unsupported_cut_vertices_ = static_cast<std::size_t>(
+        kUnsupportedCutShare * static_cast<double>(target_vertices));
+  }
   check_interval_ = winner_check_interval;
   callback_interval_ = std::max<std::uint64_t>(callback_interval, 1);
   next_callback_ = steps_ + callback_interval_;
@@ -221,6 +233,8 @@ Trainer::grow(std::size_t target, const ProgressCallback& cb, Statistics& s)
   const std::uint64_t budget =
       steps_ + kGrowthBudget * params_.steps_per_split * static_cast<std::uint64_t>(target);
   std::uint32_t splits_since_collapse = 0;
+  std::uint64_t window_splits = 0;
+  std::size_t window_vertices = mesh_.numVertices();
   while (mesh_.numVertices() < target) {
     if (steps_ > budget) {
       s.growth_stalled = true;
@@ -229,6 +243,12 @@ Trainer::grow(std::size_t target, const ProgressCallback& cb, Statistics& s)
     for (std::uint32_t i = 0; i < params_.steps_per_split; ++i)
       step(eps_w, eps_n, s);
     splitBest(s);
+    if (++window_splits == kStallWindowSplits) {
+      if (isStalled(window_vertices))
+        reactToStall(s);
+      window_splits = 0;
+      window_vertices = mesh_.numVertices();
+    }
     if (++splits_since_collapse >= params_.splits_per_collapse) {
       splits_since_collapse = 0;
       collapseWorst(s);
@@ -247,6 +267,32 @@ Trainer::grow(std::size_t target, const ProgressCallback& cb, Statistics& s)
       return false;
   }
   return true;
+}
+
+bool
+Trainer::isStalled(std::size_t window_start_vertices) const
+{
+  // Cut-outs and collapses undoing most of the window's splits.
+  const double grown = static_cast<double>(mesh_.numVertices()) -
+                       static_cast<double>(window_start_vertices);
+  return grown < kStallMinGrowth * static_cast<double>(kStallWindowSplits);
+}
+
+void
+Trainer::reactToStall(Statistics& s)
+{
+  // On an open surface sampled from one side (a depth image) topology
+  // learning can shatter the network into small closed pieces that never
+  // grow: it is given up and training starts again. Otherwise (few dense
+  // patches among far outliers, or vertices approaching the number of
+  // samples) collapses are capped from now on.
+  if (params_.topology_learning && mesh_.numVertices() * kStallSamplesPerVertex < samples_.size()) {
+    params_.topology_learning = false;
+    s.topology_abandoned = true;
+    restart();
+    return;
+  }
+  cap_collapses_ = true;
 }
 
 bool
@@ -714,14 +760,24 @@ Trainer::collapseWorst(Statistics& s)
 {
   const auto t0 = Clock::now();
   const double threshold = params_.min_resource * counters_.mean();
+  // After a stall, at most half as many collapses as splits per round: where
+  // most vertices starve collapses would otherwise undo every split.
+  const std::uint32_t max_collapses = cap_collapses_ ? std::max(1u, params_.splits_per_collapse / 2)
+                                                     : 2 * params_.splits_per_collapse;
+  std::uint32_t collapses = 0;
   for (std::uint32_t i = 0; i < 2 * params_.splits_per_collapse && mesh_.numVertices() > 4; ++i) {
     const VertexId v = counters_.worst();
     if (counters_.value(v) >= threshold)
       break;
     if (params_.topology_learning && mesh_.numVertices() > kMinVerticesForCutOut &&
-        (isDegenerateRegion(mesh_, v, params_) || isUnsupported(v, 1.0f)))
+        (isDegenerateRegion(mesh_, v, params_) ||
+         (mesh_.numVertices() >= unsupported_cut_vertices_ && isUnsupported(v, kGrowthReach))))
       cutOut(v, s);
-    else if (!collapseVertex(v, s))
+    else if (collapses == max_collapses)
+      break;
+    else if (collapseVertex(v, s))
+      ++collapses;
+    else
       counters_.set(v, counters_.mean());
   }
   // The sweep costs about one test per boundary vertex: long boundaries (real
@@ -751,11 +807,25 @@ Trainer::prepareTopologyLearning()
   for (std::size_t i = 0; i < samples_.size(); ++i)
     points[i] = samples_[i].position;
   sample_index_.build(points);
-  sample_spacing_ = sample_index_.meanSpacing(points, kSpacingQueries);
+  // Local spacing per block of kSpacingStride samples along the Morton order.
+  const std::vector<float> raw = sample_index_.spacings(points, kSpacingStride);
+  double sum = 0.0;
+  std::size_t positive = 0;
+  for (const float x : raw)
+    if (x > 0.0f) {
+      sum += x;
+      ++positive;
+    }
+  const float fallback = positive == 0 ? 0.0f : static_cast<float>(sum / static_cast<double>(positive));
+  // Between the mean and twice the mean: sparser than average regions get
+  // more reach, a single isolated sample does not make a block sparse.
+  local_spacing_.resize(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    local_spacing_[i] = std::clamp(raw[i], fallback, kMaxSpacingRatio * fallback);
 }
 
 bool
-Trainer::isUnsupported(VertexId v, float scale) const
+Trainer::isUnsupported(VertexId v, const Reach& reach) const
 {
   float len = 0.0f;
   unsigned n = 0;
@@ -765,17 +835,20 @@ Trainer::isUnsupported(VertexId v, float scale) const
   });
   if (n == 0)
     return false;
-  return !isSupported(mesh_.position(v), len / static_cast<float>(n), scale);
+  return !isSupported(mesh_.position(v), len / static_cast<float>(n), reach);
 }
 
 bool
-Trainer::isSupported(const Vec3& p, float local_edge, float scale) const
+Trainer::isSupported(const Vec3& p, float local_edge, const Reach& reach) const
 {
   // The smaller of the local and the global edge length: a membrane that
   // collapses leaves a few long edges, which must not make it look supported.
   const float edge = mean_edge_length_ > 0.0f ? std::min(local_edge, mean_edge_length_) : local_edge;
-  const float reach = scale * std::max(kSupportEdges * edge, kSupportSpacings * sample_spacing_);
-  return sample_index_.nearestSquaredDistance(p) <= reach * reach;
+  float d2 = 0.0f;
+  const std::size_t nearest = sample_index_.nearest(p, d2);
+  const float spacing = local_spacing_.empty() ? 0.0f : local_spacing_[nearest / kSpacingStride];
+  const float r = std::max(reach.edges * edge, reach.spacings * spacing);
+  return d2 <= r * r;
 }
 
 void
@@ -806,7 +879,7 @@ Trainer::coalesce(Statistics& s)
     return;
   const float inf = std::numeric_limits<float>::infinity();
   const std::size_t joins = coalesceBoundaries(
-      mesh_, boundary_, kSmallHoleEdges, [&](const Vec3& p) { return isSupported(p, inf, kNewFaceSupport); });
+      mesh_, boundary_, kSmallHoleEdges, [&](const Vec3& p) { return isSupported(p, inf, kNewFaceReach); });
   if (joins == 0)
     return;
   s.coalescings += joins; // joins only turn boundary vertices into interior ones
@@ -819,17 +892,17 @@ Trainer::pruneUnsupported(Statistics& s)
   // After growth the mesh has converged onto the samples: a stricter reach
   // than during growth also removes the narrow flaps a cut membrane leaves.
   for (int round = 0; round < kPruneRounds; ++round)
-    if (!pruneUnsupportedOnce(kFinalSupportScale, s))
+    if (!pruneUnsupportedOnce(kFinalReach, s))
       return;
 }
 
 bool
-Trainer::pruneUnsupportedOnce(float scale, Statistics& s)
+Trainer::pruneUnsupportedOnce(const Reach& reach, Statistics& s)
 {
   std::vector<VertexId> unsupported;
   for (std::uint32_t i = 0; i < mesh_.vertexCapacity(); ++i) {
     const VertexId v(i);
-    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) && isUnsupported(v, scale))
+    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) && isUnsupported(v, reach))
       unsupported.push_back(v);
   }
   if (unsupported.empty() || unsupported.size() * 2 > mesh_.numVertices())
@@ -998,15 +1071,22 @@ Trainer::forget(const std::vector<VertexId>& removed, Statistics& s)
   // Curing can cascade through a small or badly shaped network until nothing
   // is left; training then starts again from a new tetrahedron.
   if (mesh_.numFaces() < 4) {
-    const std::vector<VertexId> rest = liveVertices();
-    for (const VertexId v : rest) {
-      mesh_.deleteVertex(v);
-      if (counters_.contains(v))
-        counters_.erase(v);
-    }
-    initialize();
+    restart();
     ++s.restarts;
   }
+}
+
+void
+Trainer::restart()
+{
+  for (const VertexId v : liveVertices()) {
+    mesh_.deleteVertex(v);
+    if (counters_.contains(v))
+      counters_.erase(v);
+  }
+  boundary_.clear();
+  boundary_dirty_ = false;
+  initialize();
 }
 
 std::vector<VertexId>

@@ -18,6 +18,14 @@
 namespace pcl {
 namespace sgc {
 
+/** \brief How far from the samples a point may lie and still be on the sampled
+ * surface: the larger of `edges` mean edge lengths and `spacings` local sample
+ * spacings. */
+struct Reach {
+  float edges;
+  float spacings;
+};
+
 /** \brief The training loop of the Smart Growing Cells network (the paper's
  * Fig. 4 and 19), in a normalised frame where the samples' bounding box has
  * a longest edge of 1.
@@ -115,9 +123,9 @@ private:
   void
   cutOut(VertexId v, Statistics& s);
   bool
-  isUnsupported(VertexId v, float scale) const;
+  isUnsupported(VertexId v, const Reach& reach) const;
   bool
-  isSupported(const Vec3& p, float local_edge, float scale) const;
+  isSupported(const Vec3& p, float local_edge, const Reach& reach) const;
   void
   prepareTopologyLearning();
   void
@@ -125,9 +133,15 @@ private:
   void
   pruneUnsupported(Statistics& s);
   bool
-  pruneUnsupportedOnce(float scale, Statistics& s);
+  pruneUnsupportedOnce(const Reach& reach, Statistics& s);
   void
   closeRemainingHoles(Statistics& s);
+  bool
+  isStalled(std::size_t window_start_vertices) const;
+  void
+  reactToStall(Statistics& s);
+  void
+  restart();
   void
   fillSampledHoles(Statistics& s);
   std::vector<std::uint32_t>
@@ -168,11 +182,13 @@ private:
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
   std::vector<Vec3> normals_;             // per vertex: unit normal at its last update
   SampleIndex sample_index_;              // nearest-sample queries (topology learning)
-  float sample_spacing_ = 0.0f;           // mean nearest-neighbour distance of the samples
+  std::vector<float> local_spacing_;      // nearest-neighbour distance per block of samples
   float mean_edge_length_ = 0.0f;         // over all edges, at the last valence sweep
   std::vector<VertexId> boundary_;        // boundary vertices, rebuilt when dirty
   bool boundary_dirty_ = false;           // boundary_ must be rebuilt from scratch
   std::uint64_t collapse_rounds_ = 0;
+  std::size_t unsupported_cut_vertices_ = 0; // no support cut-outs below this size
+  bool cap_collapses_ = false;               // set once growth stalled
   double curvature_mean_ = 0.0;           // running mean of the winners' curvature
   double curvature_var_ = 0.0;            // running variance of it
   double error_ms_ = 0.0;                 // running mean squared winner distance

@@ -27,6 +27,10 @@ struct Statistics {
   std::uint64_t cut_vertices = 0; ///< vertices removed by cut-outs and curing
   std::uint64_t restarts = 0;     ///< times curing left no mesh and growth restarted
   std::uint64_t coalescings = 0;  ///< boundary joins (corner, long side, triangular hole)
+  /** \brief True when growth stalled under topology learning (cut-outs and collapses
+   * undoing the splits, as on an open surface sampled from one side) and training
+   * restarted without it: the mesh is then one closed genus-0 surface. */
+  bool topology_abandoned = false;
   std::uint64_t index_rebuilds = 0; ///< kd-tree snapshot rebuilds
   std::size_t samples = 0;        ///< valid samples trained on
   std::size_t vertices = 0;       ///< vertices of the output mesh

@@ -80,6 +80,11 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
               getClassName().c_str());
     return false;
   }
+  if (engine_.getStatistics().topology_abandoned)
+    PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth (an open "
+             "surface sampled from one side?) and was switched off: the mesh is one closed "
+             "surface.\n",
+             getClassName().c_str());
   return true;
 }
 
