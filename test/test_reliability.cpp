@@ -378,6 +378,26 @@ blobWithNonFinite(std::size_t n, std::size_t& finite)
   return points;
 }
 
+/** The polygon-index overload of reconstruct() refers to input points, never to
+ * non-finite ones. */
+void
+expectPolygonsUseFinitePoints(const PointCloud<PointXYZ>::Ptr& cloud, const Parameters& parameters)
+{
+  SmartGrowingCells<PointXYZ> sgc;
+  sgc.setParameters(parameters);
+  sgc.setInputCloud(cloud);
+  std::vector<Vertices> polygons;
+  sgc.reconstruct(polygons);
+  ASSERT_FALSE(polygons.empty());
+  for (const Vertices& polygon : polygons)
+    for (const auto i : polygon.vertices) {
+      ASSERT_LT(static_cast<std::size_t>(i), cloud->size());
+      const PointXYZ& p = (*cloud)[i];
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+          << "polygon uses the non-finite input point " << i;
+    }
+}
+
 void
 expectNearBlob(const TriangleMesh& mesh, double radius, double tolerance)
 {
@@ -405,19 +425,7 @@ TEST(Reliability, NonFinitePointsAreSkippedWhateverIsDenseSays)
     expectNearBlob(f.mesh, 0.5, 0.05);
     EXPECT_EQ(f.polygon_mesh.polygons.size(), f.mesh.triangles.size());
 
-    SmartGrowingCells<PointXYZ> sgc;
-    sgc.setParameters(smallParameters(300));
-    sgc.setInputCloud(cloud);
-    std::vector<Vertices> polygons;
-    sgc.reconstruct(polygons);
-    ASSERT_FALSE(polygons.empty());
-    for (const Vertices& polygon : polygons)
-      for (const auto i : polygon.vertices) {
-        ASSERT_LT(static_cast<std::size_t>(i), cloud->size());
-        ASSERT_TRUE(std::isfinite((*cloud)[i].x) && std::isfinite((*cloud)[i].y) &&
-                    std::isfinite((*cloud)[i].z))
-            << "polygon uses the non-finite input point " << i;
-      }
+    expectPolygonsUseFinitePoints(cloud, smallParameters(300));
   }
 }
 
@@ -452,17 +460,7 @@ TEST(Reliability, OrganizedCloudWithInvalidPixels)
   EXPECT_EQ(std::uint64_t{f.polygon_mesh.cloud.width} * f.polygon_mesh.cloud.height,
             f.mesh.vertices.size());
 
-  SmartGrowingCells<PointXYZ> sgc;
-  sgc.setParameters(smallParameters(300));
-  sgc.setInputCloud(cloud);
-  std::vector<Vertices> polygons;
-  sgc.reconstruct(polygons);
-  ASSERT_FALSE(polygons.empty());
-  for (const Vertices& polygon : polygons)
-    for (const auto i : polygon.vertices) {
-      ASSERT_LT(static_cast<std::size_t>(i), cloud->size());
-      ASSERT_TRUE(std::isfinite((*cloud)[i].z)) << "polygon uses the invalid pixel " << i;
-    }
+  expectPolygonsUseFinitePoints(cloud, smallParameters(300));
 }
 
 // ---------------------------------------------------------------------------
