@@ -103,24 +103,30 @@ addCheckedTriangle(NeuralMesh& mesh,
                    VertexId b,
                    VertexId c,
                    bool allow_new_fan,
-                   const SupportTest& supported)
+                   const SupportTest& supported,
+                   bool allow_fold = false)
 {
   // A face that closes a triangular hole is taken even across a fold: a
   // hole is worse than a crease, which training then irons out.
   const bool closes_hole = mesh.findHalfedge(b, a).valid() && mesh.findHalfedge(c, b).valid() &&
                            mesh.findHalfedge(a, c).valid();
   const Vec3 centroid = (mesh.position(a) + mesh.position(b) + mesh.position(c)) / 3.0f;
-  if ((!closes_hole && !agreesWithNeighbours(mesh, a, b, c)) || !supported(centroid))
+  if ((!closes_hole && !allow_fold && !agreesWithNeighbours(mesh, a, b, c)) || !supported(centroid))
     return FaceId();
   return mesh.addTriangle(a, b, c, allow_new_fan);
 }
 
 bool
-addCorner(NeuralMesh& mesh, VertexId a, VertexId m, VertexId b, const SupportTest& supported)
+addCorner(NeuralMesh& mesh,
+          VertexId a,
+          VertexId m,
+          VertexId b,
+          const SupportTest& supported,
+          bool allow_fold = false)
 {
   if (mesh.findHalfedge(a, b).valid() && !mesh.isBoundary(mesh.findHalfedge(b, a)))
     return false;
-  return addCheckedTriangle(mesh, a, m, b, false, supported).valid();
+  return addCheckedTriangle(mesh, a, m, b, false, supported, allow_fold).valid();
 }
 
 /** A pair of faces joining two boundaries across the new edge cb-q: the quad
@@ -325,7 +331,11 @@ isCoalescingCandidate(const NeuralMesh& mesh, VertexId cb, VertexId q)
 }
 
 std::size_t
-closeSmallHole(NeuralMesh& mesh, VertexId v, std::size_t max_edges, const SupportTest& supported)
+closeSmallHole(NeuralMesh& mesh,
+               VertexId v,
+               std::size_t max_edges,
+               const SupportTest& supported,
+               bool allow_folds)
 {
   std::vector<HalfedgeId> loop;
   const HalfedgeId start = mesh.halfedge(v);
@@ -364,7 +374,8 @@ closeSmallHole(NeuralMesh& mesh, VertexId v, std::size_t max_edges, const Suppor
     for (const auto& corner : corners) {
       const HalfedgeId in = loop[corner.second];
       const HalfedgeId out = loop[(corner.second + 1) % loop.size()];
-      if (!addCorner(mesh, mesh.fromVertex(in), mesh.toVertex(in), mesh.toVertex(out), supported))
+      if (!addCorner(mesh, mesh.fromVertex(in), mesh.toVertex(in), mesh.toVertex(out), supported,
+                     allow_folds))
         continue;
       ++added;
       const HalfedgeId closing = mesh.findHalfedge(mesh.fromVertex(in), mesh.toVertex(out));
@@ -413,7 +424,7 @@ coalesceBoundaries(NeuralMesh& mesh,
   for (const VertexId cb : boundary) {
     if (!isLiveBoundary(mesh, cb))
       continue;
-    if (const std::size_t faces = closeSmallHole(mesh, cb, max_hole_edges, supported)) {
+    if (const std::size_t faces = closeSmallHole(mesh, cb, max_hole_edges, supported, false)) {
       joins += faces;
       continue;
     }

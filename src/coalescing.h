@@ -40,10 +40,16 @@ coalesce(NeuralMesh& mesh, VertexId cb, VertexId q, const SupportTest& supported
 
 /** \brief Closes the hole whose boundary passes through v when it has at most
  * max_edges edges, by repeatedly adding the corner face at the sharpest
- * corner; every new face must be supported. \return the faces added (the
- * hole may be left partly closed when a face is refused). */
+ * corner; every new face must be supported, and unless allow_folds must not
+ * fold back onto its neighbours (a hole on a thin sharp rim needs folds).
+ * \return the faces added (the hole may be left partly closed when a face is
+ * refused). */
 std::size_t
-closeSmallHole(NeuralMesh& mesh, VertexId v, std::size_t max_edges, const SupportTest& supported);
+closeSmallHole(NeuralMesh& mesh,
+               VertexId v,
+               std::size_t max_edges,
+               const SupportTest& supported,
+               bool allow_folds = false);
 
 /** \brief One coalescing sweep over the given boundary vertices: closes
  * small supported holes (at most max_hole_edges edges) and runs the coalescing

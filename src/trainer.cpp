@@ -966,7 +966,7 @@ Trainer::fillSampledHoles(Statistics& s)
     if (sample_index_.nearestSquaredDistance(centre) > 0.25f * radius * radius)
       continue;
     const std::size_t faces =
-        closeSmallHole(mesh_, v, kFinalHoleEdges, [](const Vec3&) { return true; });
+        closeSmallHole(mesh_, v, kFinalHoleEdges, [](const Vec3&) { return true; }, true);
     s.coalescings += faces;
   }
   boundary_dirty_ = true;
