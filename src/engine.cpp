@@ -7,6 +7,7 @@
 
 #include <pcl_sgc/engine.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -60,6 +61,32 @@ computeFrame(const Points& points, Frame& frame)
   frame.center = 0.5 * (lo + hi);
   frame.scale = 1.0 / extent;
   return true;
+}
+
+/** True when the finite points lie on one line, to within what the float
+ * local frame resolves: the second principal variance is below
+ * kCollinearVarianceRatio of the first. Such points span no surface. */
+bool
+isCollinear(const Points& points, const Frame& frame)
+{
+  constexpr double kCollinearVarianceRatio = 1e-12;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (const auto& p : points)
+    if (isFinite(p)) {
+      mean += (p - frame.center) * frame.scale;
+      ++n;
+    }
+  mean /= static_cast<double>(n);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& p : points)
+    if (isFinite(p)) {
+      const Eigen::Vector3d d = (p - frame.center) * frame.scale - mean;
+      covariance += d * d.transpose();
+    }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d variances = solver.eigenvalues(); // ascending
+  return variances[1] <= kCollinearVarianceRatio * variances[2];
 }
 
 /** Sorts local-frame samples along the Morton curve (ties keep input order). */
@@ -162,6 +189,11 @@ Engine::run(TriangleMesh& out, std::string& error)
   if (samples_.size() < 4 || !computeFrame(samples_, frame)) {
     error = "need at least 4 valid samples that are not all identical, got " +
             std::to_string(samples_.size()) + " valid samples";
+    return false;
+  }
+  if (isCollinear(samples_, frame)) {
+    error = "the " + std::to_string(samples_.size()) +
+            " valid samples lie on one line: they span no surface";
     return false;
   }
   if (!trainer_) {

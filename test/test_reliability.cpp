@@ -292,30 +292,32 @@ TEST(Reliability, IdenticalPointsAreRefused)
   EXPECT_TRUE(f.mesh.triangles.empty());
 }
 
-// Collinear points span a length but no area. The engine does not refuse them: it grows a
-// closed mesh around the segment. Asserted: the mesh is manifold and lies along the line.
-// (Its faces are numerically flat: see the degenerate-face count printed below.)
-TEST(Reliability, CollinearPointsGiveAManifoldMesh)
+// Collinear points span a length but no area: a clear error from the engine, an empty
+// mesh and a PCL_ERROR from the facade.
+TEST(Reliability, CollinearPointsAreRefused)
 {
   const Points points = collinearPoints(200);
-  const Eigen::Vector3d a = points.front(), b = points.back();
-  const Eigen::Vector3d axis = (b - a).normalized();
+  const EngineResult r = runEngine(points, smallParameters(60));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("lie on one line"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.mesh.triangles.empty());
+
+  const QuietPcl quiet;
+  const FacadeResult f = runFacade(toCloud(points), smallParameters(60));
+  EXPECT_TRUE(f.mesh.triangles.empty());
+  EXPECT_TRUE(f.polygon_mesh.polygons.empty());
+}
+
+// Nearly collinear points (a thin strip 1e-3 wide along a line of length 1.7) still span
+// a surface: they are reconstructed.
+TEST(Reliability, ThinStripIsNotCollinear)
+{
+  Points points = collinearPoints(400);
+  for (std::size_t i = 0; i < points.size(); i += 2)
+    points[i] += Eigen::Vector3d(1e-3, 0.0, 0.0);
   const EngineResult r = runEngine(points, smallParameters(60));
   ASSERT_TRUE(r.ok) << r.error;
   expectValidManifold(r.mesh);
-  const TopologyReport t = computeTopology(r.mesh);
-  EXPECT_EQ(t.euler_characteristic, 2);
-  double worst = 0.0;
-  for (const Eigen::Vector3d& v : r.mesh.vertices)
-    worst = std::max(worst, ((v - a) - (v - a).dot(axis) * axis).norm());
-  EXPECT_LT(worst, 0.05 * (b - a).norm());
-  const QualityReport q = computeQuality(r.mesh);
-  std::cout << "[ collinear ] " << r.mesh.vertices.size() << " vertices, "
-            << r.mesh.triangles.size() << " faces, " << q.degenerate_faces
-            << " degenerate faces, distance to the line up to " << worst << "\n";
-
-  const FacadeResult f = runFacade(toCloud(points), smallParameters(60));
-  expectValidManifold(f.mesh);
 }
 
 struct Summary {
