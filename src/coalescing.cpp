@@ -45,18 +45,6 @@ boundaryLinks(const NeuralMesh& mesh, VertexId v)
   return b;
 }
 
-float
-meanEdgeLength(const NeuralMesh& mesh, VertexId v)
-{
-  float sum = 0.0f;
-  unsigned n = 0;
-  mesh.forEachOutgoing(v, [&](HalfedgeId h) {
-    sum += std::sqrt(mesh.edgeLengthSquared(h));
-    ++n;
-  });
-  return n == 0 ? 0.0f : sum / static_cast<float>(n);
-}
-
 Vec3
 triangleNormal(const Vec3& a, const Vec3& b, const Vec3& c)
 {
@@ -212,7 +200,7 @@ addLongSide(NeuralMesh& mesh, VertexId cb, VertexId q, const SupportTest& suppor
   }
   std::sort(options.begin(), options.end(),
             [](const Bridge& x, const Bridge& y) { return x.spread < y.spread; });
-  const float max_length = kZipMaxEdges * meanEdgeLength(mesh, cb);
+  const float max_length = kZipMaxEdges * mesh.meanEdgeLength(cb);
   for (const Bridge& b : options)
     if (addBridge(mesh, b, supported)) {
       // The quad's sides x1-y0 and y1-x0 now end the two pinched gaps.
@@ -326,7 +314,7 @@ isCoalescingCandidate(const NeuralMesh& mesh, VertexId cb, VertexId q)
     return false;
   const BoundaryLinks b = boundaryLinks(mesh, cb);
   const Vec3 c = 0.5f * (mesh.position(b.prev) + mesh.position(b.next));
-  const float r = meanEdgeLength(mesh, cb);
+  const float r = mesh.meanEdgeLength(cb);
   return (mesh.position(q) - (c + r * n_cb)).squaredNorm() < r * r;
 }
 
@@ -415,7 +403,7 @@ coalesceBoundaries(NeuralMesh& mesh,
     return 0;
   float sum = 0.0f;
   for (const VertexId v : boundary)
-    sum += meanEdgeLength(mesh, v);
+    sum += mesh.meanEdgeLength(v);
   const float cell = 2.0f * sum / static_cast<float>(boundary.size());
   if (!(cell > 0.0f))
     return 0;

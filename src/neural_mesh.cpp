@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace pcl {
@@ -44,6 +45,18 @@ NeuralMesh::valence(VertexId v) const
   unsigned n = 0;
   forEachOutgoing(v, [&n](HalfedgeId) { ++n; });
   return n;
+}
+
+float
+NeuralMesh::meanEdgeLength(VertexId v) const
+{
+  float sum = 0.0f;
+  unsigned n = 0;
+  forEachOutgoing(v, [&](HalfedgeId h) {
+    sum += std::sqrt(edgeLengthSquared(h));
+    ++n;
+  });
+  return n == 0 ? 0.0f : sum / static_cast<float>(n);
 }
 
 unsigned

@@ -40,7 +40,7 @@ constexpr Reach kGrowthReach{2.0f, 4.0f};
 constexpr Reach kFinalReach{1.0f, 4.0f};
 // The centroid of a face added by coalescing.
 constexpr Reach kNewFaceReach{1.0f, 2.0f};
-constexpr int kPruneRounds = 3; // a coalescing face's centroid: half the vertex reach
+constexpr int kPruneRounds = 3; // final prune rounds (each can expose new flap vertices)
 constexpr std::size_t kSpacingStride = 16; // samples per local-spacing block
 constexpr float kMaxSpacingRatio = 2.0f;    // local spacing at most this many mean spacings
 constexpr double kUnsupportedCutShare = 0.1; // share of the target before support cut-outs
@@ -531,13 +531,7 @@ Trainer::fitToSamples(Statistics& s)
         continue;
       normals[i] = vertexNormal(v).normalized();
       numerator[i] = denominator[i] = 0.0f;
-      float len = 0.0f;
-      unsigned n = 0;
-      mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
-        len += std::sqrt(mesh_.edgeLengthSquared(h));
-        ++n;
-      });
-      reach[i] = kFitMaxMove * len / static_cast<float>(std::max(n, 1u));
+      reach[i] = kFitMaxMove * mesh_.meanEdgeLength(v);
     }
     for (std::uint32_t si = 0; si < samples_.size(); si += stride)
       accumulateFit(si, normals, numerator, denominator);
@@ -827,15 +821,9 @@ Trainer::prepareTopologyLearning()
 bool
 Trainer::isUnsupported(VertexId v, const Reach& reach) const
 {
-  float len = 0.0f;
-  unsigned n = 0;
-  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
-    len += std::sqrt(mesh_.edgeLengthSquared(h));
-    ++n;
-  });
-  if (n == 0)
+  if (mesh_.isIsolated(v))
     return false;
-  return !isSupported(mesh_.position(v), len / static_cast<float>(n), reach);
+  return !isSupported(mesh_.position(v), mesh_.meanEdgeLength(v), reach);
 }
 
 bool

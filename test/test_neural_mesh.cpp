@@ -36,6 +36,19 @@ TEST(NeuralMesh, BuildsAClosedIcosphere)
     EXPECT_FALSE(mesh.isBoundary(VertexId(v)));
 }
 
+TEST(NeuralMesh, MeanEdgeLengthAveragesTheEdgesAtAVertex)
+{
+  NeuralMesh mesh;
+  const VertexId a = mesh.addVertex({0, 0, 0});
+  const VertexId b = mesh.addVertex({3, 0, 0});
+  const VertexId c = mesh.addVertex({0, 4, 0});
+  const VertexId lone = mesh.addVertex({1, 1, 1});
+  ASSERT_TRUE(mesh.addTriangle(a, b, c).valid());
+  EXPECT_FLOAT_EQ(mesh.meanEdgeLength(a), 3.5f);
+  EXPECT_FLOAT_EQ(mesh.meanEdgeLength(b), 4.0f);
+  EXPECT_FLOAT_EQ(mesh.meanEdgeLength(lone), 0.0f);
+}
+
 TEST(NeuralMesh, AddTriangleRefusesNonManifoldFaces)
 {
   NeuralMesh mesh;

@@ -249,6 +249,9 @@ public:
   {
     return (position(toVertex(h)) - position(fromVertex(h))).squaredNorm();
   }
+  /** \brief Mean length of the edges at v; 0 for an isolated vertex. */
+  float
+  meanEdgeLength(VertexId v) const;
   ///@}
 
   /// \name Construction and topological operators
