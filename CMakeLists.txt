@@ -35,6 +35,7 @@ add_library(pcl_sgc
   src/sample_index.cpp
   src/cut_out.cpp
   src/coalescing.cpp
+  src/seed_surface.cpp
   src/trainer.cpp
   src/engine.cpp
   src/mesh_metrics.cpp

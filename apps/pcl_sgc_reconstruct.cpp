@@ -95,7 +95,9 @@ printHelp(const char* program)
              d.granularity_adaption ? 1 : 0);
   print_info("  -granularity_strength X its strength, [0, 100] (default %g)\n",
              d.granularity_strength);
-  print_info("  -topology 0|1           topology learning, experimental (default %d)\n",
+  print_info("  -surface auto|closed|sheet  initial surface; auto = a sheet for depth images and\n"
+             "                          one-layer clouds, else closed (default auto)\n");
+  print_info("  -topology 0|1           topology learning (default %d)\n",
              d.topology_learning ? 1 : 0);
   print_info("  -epsilon_acute X        acute-triangle threshold, (0, 1) (default %g)\n",
              d.epsilon_acute);
@@ -132,6 +134,7 @@ optionArity()
                                                 {"-flip_interval", 1},
                                                 {"-target_error", 1},
                                                 {"-topology", 1},
+                                                {"-surface", 1},
                                                 {"-granularity", 1},
                                                 {"-granularity_strength", 1},
                                                 {"-epsilon_acute", 1},
@@ -313,6 +316,26 @@ private:
 };
 
 bool
+readSurface(const Options& options, pcl::sgc::InitialSurface& surface, std::string& error)
+{
+  const auto it = options.values.find("-surface");
+  if (it == options.values.end())
+    return true;
+  const std::string& text = it->second.front();
+  if (text == "auto")
+    surface = pcl::sgc::InitialSurface::automatic;
+  else if (text == "closed")
+    surface = pcl::sgc::InitialSurface::closed;
+  else if (text == "sheet")
+    surface = pcl::sgc::InitialSurface::sheet;
+  else {
+    error = "invalid value '" + text + "' for -surface (use auto, closed or sheet)";
+    return false;
+  }
+  return true;
+}
+
+bool
 buildParameters(const Options& options, pcl::sgc::Parameters& p, std::string& error)
 {
   return readNumber(options, "-vertices", p.target_vertices, error) &&
@@ -337,7 +360,8 @@ buildParameters(const Options& options, pcl::sgc::Parameters& p, std::string& er
          readNumber(options, "-degenerate_acute", p.degenerate_acute, error) &&
          readNumber(options, "-degenerate_neighbours", p.degenerate_neighbours, error) &&
          readNumber(options, "-nasty_acute", p.nasty_acute, error) &&
-         readNumber(options, "-nasty_valence", p.nasty_valence, error);
+         readNumber(options, "-nasty_valence", p.nasty_valence, error) &&
+         readSurface(options, p.initial_surface, error);
 }
 
 /** Statistical outlier removal and voxel grid, as requested. */
@@ -489,6 +513,10 @@ main(int argc, char** argv)
     print_error("Error: %s has no x, y and z fields\n", input_path.c_str());
     return 1;
   }
+  // An organized cloud is a depth image (one sheet); removing its invalid
+  // pixels below loses the organization, so it is noted here.
+  if (blob.height > 1 && parameters.initial_surface == pcl::sgc::InitialSurface::automatic)
+    parameters.initial_surface = pcl::sgc::InitialSurface::sheet;
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::fromPCLPointCloud2(blob, *cloud);
   const std::size_t input_points = cloud->size();

@@ -112,7 +112,7 @@ defaultTarget(std::size_t n)
 }
 
 void
-exportMesh(const NeuralMesh& mesh, const Frame& frame, TriangleMesh& out)
+exportMesh(const NeuralMesh& mesh, const Frame& frame, bool keep_orientation, TriangleMesh& out)
 {
   const std::vector<std::uint32_t> index = mesh.compactVertexIndex();
   out = TriangleMesh();
@@ -136,8 +136,9 @@ exportMesh(const NeuralMesh& mesh, const Frame& frame, TriangleMesh& out)
     volume += mesh.position(v[0]).cast<double>().dot(n);
   }
   // Growth from an outward tetrahedron keeps the orientation outward; a mesh
-  // that turned inside out anyway (negative volume) is flipped back.
-  const double sign = volume < 0.0 ? -1.0 : 1.0;
+  // that turned inside out anyway (negative volume) is flipped back. A sheet
+  // keeps the side its seed faced.
+  const double sign = volume < 0.0 && !keep_orientation ? -1.0 : 1.0;
   if (sign < 0.0)
     for (Triangle& t : out.triangles)
       std::swap(t[1], t[2]);
@@ -201,6 +202,7 @@ Engine::run(TriangleMesh& out, std::string& error)
     frame_ = std::make_unique<Frame>(frame);
   }
   trainer_->setParameters(parameters_);
+  trainer_->setViewpoint(frame_->toLocal(viewpoint_));
   std::vector<Eigen::Vector3f> local;
   local.reserve(samples_.size());
   for (const auto& p : samples_)
@@ -212,7 +214,7 @@ Engine::run(TriangleMesh& out, std::string& error)
                                                                : defaultTarget(samples_.size());
   statistics_.samples = samples_.size();
   trainer_->train(target, callback_, callback_interval_, winner_check_interval_, statistics_);
-  exportMesh(trainer_->mesh(), *frame_, out);
+  exportMesh(trainer_->mesh(), *frame_, trainer_->seededSheet(), out);
   statistics_.winner_error_rms /= frame_->scale;
   statistics_.vertices = out.vertices.size();
   statistics_.faces = out.triangles.size();

@@ -24,6 +24,13 @@ namespace sgc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr float kPi = 3.14159265f;
+constexpr float kSeedRadius = 0.05f; // initial tetrahedron or hexagon, in bounding-box units
+constexpr float kLayerCell = 3.0f;   // layer test: cell side, in mean sample spacings
+constexpr float kLayerGap = 4.0f;    // layer test: height gap between two layers, in spacings
+constexpr double kMaxLayeredShare = 0.25; // below this share of layered cells: one sheet
+constexpr float kMaxViewpointDistance = 100.0f; // farther viewpoints (bounding boxes) are ignored
+constexpr float kViewpointTolerance = 1e-3f;    // cosine below which a viewpoint is in the plane
 constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
 constexpr unsigned kMaxRing = 64;           // ring scratch size; larger rings are skipped
 constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (2 edges)^2
@@ -112,6 +119,7 @@ void
 Trainer::setSamples(std::vector<Vec3> samples)
 {
   next_sample_ = 0;
+  samples_indexed_ = false;
   samples_.clear();
   samples_.reserve(samples.size());
   adviseHugePages(samples_.data(), samples_.capacity() * sizeof(Sample));
@@ -131,19 +139,54 @@ Trainer::registerVertex(VertexId v, double counter)
   counters_.insert(v, counter);
 }
 
+std::vector<Trainer::Vec3>
+Trainer::samplePositions() const
+{
+  std::vector<Vec3> points(samples_.size());
+  for (std::size_t i = 0; i < samples_.size(); ++i)
+    points[i] = samples_[i].position;
+  return points;
+}
+
 void
 Trainer::initialize()
 {
-  Vec3 centroid = Vec3::Zero();
-  for (const Sample& s : samples_)
-    centroid += s.position;
-  centroid /= static_cast<float>(samples_.size());
-  const float r = 0.05f;
+  const std::vector<Vec3> points = samplePositions();
+  const PrincipalPlane plane = principalPlane(points);
+  seeded_sheet_ = startsAsSheet(points, plane);
+  if (seeded_sheet_)
+    initializeSheet(plane);
+  else
+    initializeTetrahedron(plane.centre);
+  index_.rebuild(mesh_);
+}
+
+bool
+Trainer::startsAsSheet(const std::vector<Vec3>& points, const PrincipalPlane& plane) const
+{
+  switch (params_.initial_surface) {
+  case InitialSurface::closed:
+    return false;
+  case InitialSurface::sheet:
+    return true;
+  case InitialSurface::automatic:
+    break;
+  }
+  if (!(mean_spacing_ > 0.0f))
+    return false;
+  return layeredShare(points, plane, kLayerCell * mean_spacing_, kLayerGap * mean_spacing_) <
+         kMaxLayeredShare;
+}
+
+void
+Trainer::initializeTetrahedron(const Vec3& centre)
+{
+  const float r = kSeedRadius;
   const std::array<Vec3, 4> corners{Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1),
                                     Vec3(-1, -1, 1)};
   std::array<VertexId, 4> v;
   for (int i = 0; i < 4; ++i) {
-    v[i] = mesh_.addVertex(centroid + r * corners[i]);
+    v[i] = mesh_.addVertex(centre + r * corners[i]);
     registerVertex(v[i], 1.0);
   }
   const std::array<std::array<int, 3>, 4> faces{{{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}};
@@ -156,7 +199,40 @@ Trainer::initialize()
       mesh_.addTriangle(v[f[0]], v[f[2]], v[f[1]]);
   }
   PCL_SGC_ASSERT(mesh_.numFaces() == 4);
-  index_.rebuild(mesh_);
+}
+
+void
+Trainer::initializeSheet(const PrincipalPlane& plane)
+{
+  // A regular hexagon in the best-fit plane, its faces towards the viewpoint;
+  // boundary vertices pulled by samples beyond them spread it over the sheet.
+  const Vec3 n = facesAway(plane.normal, plane.centre) ? Vec3(-plane.normal) : plane.normal;
+  const Vec3& u = plane.u;
+  const Vec3 v = n.cross(u); // u x v = n: the faces below face along n
+  const VertexId centre = mesh_.addVertex(plane.centre);
+  registerVertex(centre, 1.0);
+  std::array<VertexId, 6> ring;
+  for (int k = 0; k < 6; ++k) {
+    const float a = static_cast<float>(k) * kPi / 3.0f;
+    ring[k] = mesh_.addVertex(plane.centre + kSeedRadius * (std::cos(a) * u + std::sin(a) * v));
+    registerVertex(ring[k], 1.0);
+  }
+  for (int k = 0; k < 6; ++k)
+    mesh_.addTriangle(centre, ring[k], ring[(k + 1) % 6]);
+  boundary_.assign(ring.begin(), ring.end());
+  PCL_SGC_ASSERT(mesh_.numFaces() == 6);
+}
+
+bool
+Trainer::facesAway(const Vec3& normal, const Vec3& centre) const
+{
+  // Towards a viewpoint near the data (a depth camera); else upwards (an
+  // aerial scan, or a viewpoint in the sheet's plane).
+  const Vec3 to_view = viewpoint_ - centre;
+  const float along = normal.dot(to_view);
+  if (to_view.norm() < kMaxViewpointDistance && std::abs(along) > kViewpointTolerance * to_view.norm())
+    return along < 0.0f;
+  return normal.z() < 0.0f;
 }
 
 void
@@ -167,12 +243,12 @@ Trainer::train(std::size_t target_vertices,
                Statistics& stats)
 {
   PCL_SGC_ASSERT(!samples_.empty());
+  indexSamples();
   if (mesh_.numVertices() == 0) {
     mesh_.reserve(target_vertices, adviseHugePages);
     initialize();
   }
   if (params_.topology_learning) {
-    prepareTopologyLearning();
     // A coarse mesh spans concavities it will later fit: it is not cut for
     // lack of support before it has a tenth of its vertices.
     unsupported_cut_vertices_ = static_cast<std::size_t>(
@@ -192,6 +268,7 @@ Trainer::train(std::size_t target_vertices,
     fitToSamples(stats);
   }
   stats.steps += steps_ - steps_before;
+  stats.sheet_seed = seeded_sheet_;
   stats.cancelled = cancelled_;
   stats.index_rebuilds = index_.rebuilds();
   stats.winner_error_rms = std::sqrt(error_ms_);
@@ -281,9 +358,9 @@ Trainer::isStalled(std::size_t window_start_vertices) const
 void
 Trainer::reactToStall(Statistics& s)
 {
-  // On an open surface sampled from one side (a depth image) topology
-  // learning can shatter the network into small closed pieces that never
-  // grow: it is given up and training starts again. Otherwise (few dense
+  // On a closed network over a one-sided scan, or on noise larger than the
+  // edges, topology learning can shatter the network into small pieces that
+  // never grow: it is given up and training starts again. Otherwise (few dense
   // patches among far outliers, or vertices approaching the number of
   // samples) collapses are capped from now on.
   if (params_.topology_learning && mesh_.numVertices() * kStallSamplesPerVertex < samples_.size()) {
@@ -793,13 +870,11 @@ Trainer::cutOut(VertexId v, Statistics& s)
 }
 
 void
-Trainer::prepareTopologyLearning()
+Trainer::indexSamples()
 {
-  if (!sample_index_.empty())
+  if (samples_indexed_)
     return;
-  std::vector<Vec3> points(samples_.size());
-  for (std::size_t i = 0; i < samples_.size(); ++i)
-    points[i] = samples_[i].position;
+  const std::vector<Vec3> points = samplePositions();
   sample_index_.build(points);
   // Local spacing per block of kSpacingStride samples along the Morton order.
   const std::vector<float> raw = sample_index_.spacings(points, kSpacingStride);
@@ -810,12 +885,13 @@ Trainer::prepareTopologyLearning()
       sum += x;
       ++positive;
     }
-  const float fallback = positive == 0 ? 0.0f : static_cast<float>(sum / static_cast<double>(positive));
+  mean_spacing_ = positive == 0 ? 0.0f : static_cast<float>(sum / static_cast<double>(positive));
   // Between the mean and twice the mean: sparser than average regions get
   // more reach, a single isolated sample does not make a block sparse.
   local_spacing_.resize(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i)
-    local_spacing_[i] = std::clamp(raw[i], fallback, kMaxSpacingRatio * fallback);
+    local_spacing_[i] = std::clamp(raw[i], mean_spacing_, kMaxSpacingRatio * mean_spacing_);
+  samples_indexed_ = true;
 }
 
 bool

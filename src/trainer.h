@@ -6,6 +6,7 @@
 
 #include "random.h"
 #include "sample_index.h"
+#include "seed_surface.h"
 #include "signal_counters.h"
 #include "winner_index.h"
 
@@ -69,10 +70,37 @@ public:
   {
     params_ = parameters;
   }
+  /** \brief Where a sheet-shaped seed faces (normalised frame): a depth
+   * camera's position. Ignored when farther than 100 units; the seed then
+   * faces +z. */
+  void
+  setViewpoint(const Vec3& viewpoint)
+  {
+    viewpoint_ = viewpoint;
+  }
+  /** \brief True when the network started as a flat sheet (an open surface
+   * sampled as one layer) rather than a closed tetrahedron. */
+  bool
+  seededSheet() const
+  {
+    return seeded_sheet_;
+  }
 
 private:
+  std::vector<Vec3>
+  samplePositions() const;
+  void
+  indexSamples();
   void
   initialize();
+  bool
+  startsAsSheet(const std::vector<Vec3>& points, const PrincipalPlane& plane) const;
+  void
+  initializeTetrahedron(const Vec3& centre);
+  void
+  initializeSheet(const PrincipalPlane& plane);
+  bool
+  facesAway(const Vec3& normal, const Vec3& centre) const;
   bool
   grow(std::size_t target, const ProgressCallback& cb, Statistics& s);
   bool
@@ -127,8 +155,6 @@ private:
   bool
   isSupported(const Vec3& p, float local_edge, const Reach& reach) const;
   void
-  prepareTopologyLearning();
-  void
   coalesce(Statistics& s);
   void
   pruneUnsupported(Statistics& s);
@@ -181,8 +207,12 @@ private:
   std::uint32_t next_sample_ = 0; // drawn one step ahead, for prefetching
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
   std::vector<Vec3> normals_;             // per vertex: unit normal at its last update
-  SampleIndex sample_index_;              // nearest-sample queries (topology learning)
+  SampleIndex sample_index_;              // nearest-sample queries
+  bool samples_indexed_ = false;          // sample_index_ and spacings describe samples_
   std::vector<float> local_spacing_;      // nearest-neighbour distance per block of samples
+  float mean_spacing_ = 0.0f;             // mean of the positive block spacings
+  Vec3 viewpoint_ = Vec3::Zero();         // a sheet seed faces this point
+  bool seeded_sheet_ = false;             // the network started as a flat sheet
   float mean_edge_length_ = 0.0f;         // over all edges, at the last valence sweep
   std::vector<VertexId> boundary_;        // boundary vertices, rebuilt when dirty
   bool boundary_dirty_ = false;           // boundary_ must be rebuilt from scratch

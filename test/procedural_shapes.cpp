@@ -221,6 +221,37 @@ samplePlanarPatch(std::size_t n, double size, std::uint64_t seed)
   return points;
 }
 
+std::vector<PatchHole>
+holedPatchHoles()
+{
+  return {{-0.4, -0.3, 0.18}, {0.35, -0.2, 0.15}, {0.0, 0.45, 0.2}};
+}
+
+double
+wavyHeight(double x, double y)
+{
+  return 0.1 * std::sin(3.0 * x) * std::cos(2.0 * y);
+}
+
+Points
+sampleHoledPatch(std::size_t n, std::uint64_t seed)
+{
+  SplitMix64 rng(seed);
+  const std::vector<PatchHole> holes = holedPatchHoles();
+  Points points;
+  points.reserve(n);
+  while (points.size() < n) {
+    const double x = rng.uniform(-1.0, 1.0);
+    const double y = rng.uniform(-1.0, 1.0);
+    const bool in_hole = std::any_of(holes.begin(), holes.end(), [&](const PatchHole& h) {
+      return std::hypot(x - h.x, y - h.y) < h.radius;
+    });
+    if (!in_hole)
+      points.emplace_back(x, y, wavyHeight(x, y));
+  }
+  return points;
+}
+
 double
 blobRadius(const Eigen::Vector3d& direction, double radius)
 {

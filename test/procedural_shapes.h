@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 /** \file procedural_shapes.h
  * Deterministic point samplers and mesh builders with known geometry and topology, for
@@ -75,6 +76,27 @@ sampleCube(std::size_t n, double edge, std::uint64_t seed);
 /** \brief n points uniform on the square [-size/2, size/2]^2 in the plane z = 0. */
 Points
 samplePlanarPatch(std::size_t n, double size, std::uint64_t seed);
+
+/** \brief A circular hole of sampleHoledPatch(), in its x-y coordinates. */
+struct PatchHole {
+  double x;
+  double y;
+  double radius;
+};
+
+/** \brief The three holes of sampleHoledPatch(), disjoint and inside the square. */
+std::vector<PatchHole>
+holedPatchHoles();
+
+/** \brief Height of the wavy patch over (x, y): 0.1 sin(3x) cos(2y). */
+double
+wavyHeight(double x, double y);
+
+/** \brief n points of an open wavy surface: (x, y) uniform on [-1, 1]^2 minus the
+ * holes of holedPatchHoles(), z = wavyHeight(x, y). One component of genus 0 with
+ * 4 boundary loops (the square's and the three holes'). */
+Points
+sampleHoledPatch(std::size_t n, std::uint64_t seed);
 
 /** \brief Radius of the blob in the unit direction d: radius * (1 + low-order harmonics),
  * always within [0.6, 1.4] * radius, so the blob is star-shaped and closed (genus 0). */

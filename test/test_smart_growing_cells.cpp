@@ -155,6 +155,7 @@ TEST(SmartGrowingCells, SettersAndGettersRoundTrip)
   sgc.setFlipInterval(2);
   sgc.setFitIterations(3);
   sgc.setSeed(99);
+  sgc.setInitialSurface(pcl::sgc::InitialSurface::sheet);
   EXPECT_EQ(sgc.getTargetVertices(), 1234u);
   EXPECT_EQ(sgc.getTargetError(), 0.01);
   EXPECT_EQ(sgc.getEpsilonWinner(), 0.2);
@@ -169,6 +170,7 @@ TEST(SmartGrowingCells, SettersAndGettersRoundTrip)
   EXPECT_EQ(sgc.getFlipInterval(), 2u);
   EXPECT_EQ(sgc.getFitIterations(), 3u);
   EXPECT_EQ(sgc.getSeed(), 99u);
+  EXPECT_EQ(sgc.getInitialSurface(), pcl::sgc::InitialSurface::sheet);
   EXPECT_EQ(sgc.getParameters().steps_per_split, 50u);
   pcl::sgc::Parameters p;
   p.target_vertices = 77;
@@ -533,4 +535,66 @@ TEST(SmartGrowingCells, CancelGivesAValidMesh)
   EXPECT_EQ(topo.non_manifold_edges, 0u);
   EXPECT_EQ(topo.non_manifold_vertices, 0u);
   EXPECT_EQ(topo.unreferenced_vertices, 0u);
+}
+
+TEST(SmartGrowingCells, OrganizedCloudStartsAsASheet)
+{
+  // An organized cloud is taken for a depth image, whatever its points.
+  const auto cloud = sphereCloud<pcl::PointXYZ>();
+  const auto startsAsSheet = [&cloud](pcl::sgc::InitialSurface surface) {
+    pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+    configure(sgc);
+    sgc.setInitialSurface(surface);
+    sgc.setInputCloud(cloud);
+    pcl::PolygonMesh mesh;
+    sgc.reconstruct(mesh);
+    EXPECT_FALSE(mesh.polygons.empty());
+    return sgc.getStatistics().sheet_seed;
+  };
+  EXPECT_FALSE(startsAsSheet(pcl::sgc::InitialSurface::automatic));
+  cloud->width = 50;
+  cloud->height = static_cast<std::uint32_t>(kSamples / 50);
+  EXPECT_TRUE(startsAsSheet(pcl::sgc::InitialSurface::automatic));
+  EXPECT_FALSE(startsAsSheet(pcl::sgc::InitialSurface::closed));
+}
+
+TEST(SmartGrowingCells, DepthImageFacesTheSensor)
+{
+  // A 100 x 80 pinhole depth image of the plane z = 2 + 0.2 x seen from the
+  // sensor at (0.5, 0, -1), its first rows invalid (no return).
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>(100, 80));
+  const Eigen::Vector3f sensor(0.5f, 0.0f, -1.0f);
+  for (std::uint32_t row = 0; row < cloud->height; ++row)
+    for (std::uint32_t col = 0; col < cloud->width; ++col) {
+      pcl::PointXYZ& p = cloud->at(col, row);
+      if (row < 5) {
+        p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+        continue;
+      }
+      const Eigen::Vector3f ray((col - 50.0f) / 80.0f, (row - 40.0f) / 80.0f, 1.0f);
+      // sensor + t ray on z = 2 + 0.2 x
+      const float t = (2.0f + 0.2f * sensor.x() - sensor.z()) / (ray.z() - 0.2f * ray.x());
+      const Eigen::Vector3f q = sensor + t * ray;
+      p.x = q.x();
+      p.y = q.y();
+      p.z = q.z();
+    }
+  cloud->is_dense = false;
+  cloud->sensor_origin_ = Eigen::Vector4f(sensor.x(), sensor.y(), sensor.z(), 0.0f);
+  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+  configure(sgc);
+  sgc.setInputCloud(cloud);
+  pcl::PolygonMesh mesh;
+  sgc.reconstruct(mesh);
+  EXPECT_TRUE(sgc.getStatistics().sheet_seed);
+  const pcl::sgc::TriangleMesh tm = toMesh(mesh);
+  const pcl::sgc::TopologyReport topo = pcl::sgc::computeTopology(tm);
+  EXPECT_EQ(topo.components, 1u);
+  EXPECT_EQ(topo.boundary_loops, 1u);
+  EXPECT_TRUE(topo.oriented);
+  for (const pcl::sgc::Triangle& t : tm.triangles) {
+    const Eigen::Vector3d& a = tm.vertices[t[0]];
+    const Eigen::Vector3d n = (tm.vertices[t[1]] - a).cross(tm.vertices[t[2]] - a);
+    EXPECT_GT(n.dot(sensor.cast<double>() - a), 0.0);
+  }
 }

@@ -28,9 +28,12 @@ struct Statistics {
   std::uint64_t restarts = 0;     ///< times curing left no mesh and growth restarted
   std::uint64_t coalescings = 0;  ///< boundary joins (corner, long side, triangular hole)
   /** \brief True when growth stalled under topology learning (cut-outs and collapses
-   * undoing the splits, as on an open surface sampled from one side) and training
-   * restarted without it: the mesh is then one closed genus-0 surface. */
+   * undoing the splits, as on very noisy scans) and training restarted without it:
+   * the mesh then has the topology of its seed (a closed genus-0 surface or a disc). */
   bool topology_abandoned = false;
+  /** \brief True when training started from a flat sheet (the samples form one
+   * layer over their best-fit plane, or Parameters::initial_surface says so). */
+  bool sheet_seed = false;
   std::uint64_t index_rebuilds = 0; ///< kd-tree snapshot rebuilds
   std::size_t samples = 0;        ///< valid samples trained on
   std::size_t vertices = 0;       ///< vertices of the output mesh
@@ -98,6 +101,15 @@ public:
   /** \brief Sets the training samples; non-finite points are skipped. */
   void
   setSamples(const Points& samples);
+  /** \brief Where the samples were seen from (input units), e.g. a depth
+   * camera's position; default the origin. An open sheet's triangles face it
+   * when it lies within 100 bounding boxes of the samples, else they face +z.
+   * Closed surfaces always face outwards. */
+  void
+  setViewpoint(const Eigen::Vector3d& viewpoint)
+  {
+    viewpoint_ = viewpoint;
+  }
   /** \brief Forgets the network: the next run starts from scratch. */
   void
   reset();
@@ -123,6 +135,7 @@ public:
 private:
   Parameters parameters_;
   Points samples_;
+  Eigen::Vector3d viewpoint_ = Eigen::Vector3d::Zero();
   std::unique_ptr<Trainer> trainer_;
   std::unique_ptr<Frame> frame_;
   ProgressCallback callback_;

@@ -10,6 +10,20 @@
 namespace pcl {
 namespace sgc {
 
+/** \brief The surface the network grows from. */
+enum class InitialSurface {
+  /** A sheet when the samples form one layer over their best-fit plane (a
+   * depth image, a terrain, an open patch), else a closed tetrahedron. */
+  automatic,
+  /** Always the paper's tetrahedron: open surfaces must then be cut open by
+   * topology learning. */
+  closed,
+  /** Always a flat hexagon in the samples' best-fit plane, which grows
+   * outwards over the samples: for surfaces seen from one side. A closed
+   * object seeded so is covered by one folded sheet. */
+  sheet
+};
+
 /** \brief Every knob of the Smart Growing Cells engine, with working defaults.
  *
  * All lengths are relative to the size of the input (the longest edge of its
@@ -95,6 +109,17 @@ struct Parameters {
    * surface (a membrane spans every opening). Costs about 10 % of the time
    * and a kd-tree over the samples (about 60 bytes per sample). */
   bool topology_learning = true;
+
+  /** \brief The surface training starts from. Default automatic: a flat sheet
+   * when, over a grid of cells three sample spacings wide on the samples'
+   * best-fit plane, fewer than 25 % of the cells hold samples at two heights
+   * more than four spacings apart (one layer: a depth image, a terrain, an
+   * open patch), else the paper's closed tetrahedron. A closed net on a
+   * one-sided scan first becomes a flat double sheet that topology learning
+   * must cut apart; a sheet grows straight into the open surface with its
+   * real boundary. pcl::SmartGrowingCells also starts organized clouds
+   * (depth images) as a sheet. See InitialSurface. */
+  InitialSurface initial_surface = InitialSurface::automatic;
 
   /** \brief ε_acute: a triangle whose area is below this fraction of the
    * area of the equilateral triangle on its longest edge is acute-angled.

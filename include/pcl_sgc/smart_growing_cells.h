@@ -311,7 +311,7 @@ public:
     return parameters_.granularity_strength;
   }
 
-  /** \brief Topology learning (cut-out and curing; experimental, default off). */
+  /** \brief Topology learning: cut-out, curing and coalescing (default on). */
   void
   setTopologyLearning(bool on)
   {
@@ -321,6 +321,22 @@ public:
   getTopologyLearning() const
   {
     return parameters_.topology_learning;
+  }
+
+  /** \brief The surface training starts from (default automatic: a sheet
+   * for an organized cloud, a depth image, and for samples that form one
+   * layer over their best-fit plane; else closed). An
+   * open sheet faces the input cloud's sensor_origin_ when that lies near
+   * the samples, else +z. */
+  void
+  setInitialSurface(sgc::InitialSurface surface)
+  {
+    parameters_.initial_surface = surface;
+  }
+  sgc::InitialSurface
+  getInitialSurface() const
+  {
+    return parameters_.initial_surface;
   }
 
   /** \brief epsilon_acute of the acute-triangle test, (0, 1). */

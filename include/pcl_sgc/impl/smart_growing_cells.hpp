@@ -67,7 +67,12 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     samples.emplace_back(p.x, p.y, p.z);
     sample_indices.push_back(i);
   }
-  engine_.setParameters(parameters_);
+  // An organized cloud is a depth image: one sheet seen from the sensor.
+  sgc::Parameters parameters = parameters_;
+  if (parameters.initial_surface == sgc::InitialSurface::automatic && input_->isOrganized())
+    parameters.initial_surface = sgc::InitialSurface::sheet;
+  engine_.setParameters(parameters);
+  engine_.setViewpoint(input_->sensor_origin_.template head<3>().template cast<double>());
   engine_.setSamples(samples);
   std::string error;
   if (!engine_.run(mesh_, error)) {
@@ -81,9 +86,8 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     return false;
   }
   if (engine_.getStatistics().topology_abandoned)
-    PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth (an open "
-             "surface sampled from one side?) and was switched off: the mesh is one closed "
-             "surface.\n",
+    PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth and was "
+             "switched off: holes, handles and separate parts were not learnt.\n",
              getClassName().c_str());
   return true;
 }

@@ -1,0 +1,44 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace pcl {
+namespace sgc {
+
+/** \brief The best-fit plane of a point set: its centroid, two in-plane axes
+ * and the normal (the direction of least variance), right-handed. */
+struct PrincipalPlane {
+  Eigen::Vector3f centre;
+  Eigen::Vector3f u;
+  Eigen::Vector3f v;
+  Eigen::Vector3f normal;
+};
+
+/** \brief Principal plane of points (at least one). */
+PrincipalPlane
+principalPlane(const std::vector<Eigen::Vector3f>& points);
+
+/** \brief How much of the point set lies in two or more layers above its
+ * principal plane: the share of the square cells of side `cell` over the
+ * plane, among those holding at least four points, whose points' heights
+ * above the plane leave a gap wider than `gap` when sorted.
+ *
+ * About 0 for a height field over the plane (a depth image, a terrain, an
+ * open wavy patch: one sheet of surface), close to 1 for a closed surface
+ * (every cell sees a near and a far side); 1 when fewer than 16 cells hold
+ * four points (too few to tell). cell and gap are in the points' units,
+ * cell > 0. */
+double
+layeredShare(const std::vector<Eigen::Vector3f>& points,
+             const PrincipalPlane& plane,
+             float cell,
+             float gap);
+
+} // namespace sgc
+} // namespace pcl
