@@ -86,7 +86,7 @@ printHelp(const char* program)
              d.settle_smoothing);
   print_info("  -settle_decay X         learning-rate decay over settling, (0, 1] (default %g)\n",
              d.settle_decay);
-  print_info("  -fit_iterations N       sweeps of the final fit, [0, 100] (default %u)\n",
+  print_info("  -fit_iterations N       rounds of the final fit, [0, 100] (default %u)\n",
              d.fit_iterations);
   print_info("  -flip_interval N        steps between Delaunay flip checks, 0 = off "
              "(default %u)\n",

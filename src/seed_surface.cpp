@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 
 namespace pcl {
@@ -17,15 +18,19 @@ namespace {
 
 constexpr std::size_t kMinCellPoints = 4;
 constexpr std::size_t kMinCells = 16; // fewer cells of kMinCellPoints tell nothing
+constexpr double kMaxIndex = 1 << 30;  // cell indices are clamped to +-2^30
 
 /** Cell key of in-plane coordinates: two 32-bit cell indices, offset so
- * that negative indices sort before positive ones. */
+ * that negative indices sort before positive ones, clamped to 2^30 cells on
+ * either side of the centre. */
 std::uint64_t
 cellKey(float a, float b, float cell)
 {
-  const auto ia = static_cast<std::int64_t>(std::floor(a / cell)) + (std::int64_t{1} << 31);
-  const auto ib = static_cast<std::int64_t>(std::floor(b / cell)) + (std::int64_t{1} << 31);
-  return (static_cast<std::uint64_t>(ia) << 32) | (static_cast<std::uint64_t>(ib) & 0xffffffffu);
+  const auto index = [cell](float x) {
+    const double i = std::clamp(std::floor(static_cast<double>(x) / cell), -kMaxIndex, kMaxIndex);
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(i) + (std::int64_t{1} << 31));
+  };
+  return (index(a) << 32) | index(b);
 }
 
 /** True when sorted heights leave a gap wider than `gap`. */
@@ -94,6 +99,8 @@ layeredShare(const std::vector<Eigen::Vector3f>& points,
              float cell,
              float gap)
 {
+  if (!(cell >= std::numeric_limits<float>::min()) || !std::isfinite(cell))
+    return 1.0;
   std::vector<std::pair<std::uint64_t, float>> keyed;
   keyed.reserve(points.size());
   for (const auto& p : points) {

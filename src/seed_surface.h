@@ -32,8 +32,8 @@ principalPlane(const std::vector<Eigen::Vector3f>& points);
  * About 0 for a height field over the plane (a depth image, a terrain, an
  * open wavy patch: one sheet of surface), close to 1 for a closed surface
  * (every cell sees a near and a far side); 1 when fewer than 16 cells hold
- * four points (too few to tell). cell and gap are in the points' units,
- * cell > 0. */
+ * four points (too few to tell) or when cell is not a positive normal
+ * float. cell and gap are in the points' units. */
 double
 layeredShare(const std::vector<Eigen::Vector3f>& points,
              const PrincipalPlane& plane,

@@ -37,8 +37,10 @@ constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (
 constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
 constexpr double kCurvatureMemory = 1e-4;   // weight of one step in the curvature statistics
 constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
-constexpr float kFitDamping = 0.7f;  // fraction of the least-squares normal move taken per sweep
-constexpr float kFitMaxMove = 0.25f; // largest normal move per sweep, in mean edge lengths
+constexpr unsigned kFitSweepsPerRound = 4; // Gauss-Seidel sweeps per assignment of the samples
+constexpr float kFitMaxMove = 0.25f; // largest normal move per fit round, in mean edge lengths
+constexpr float kFitTangentialShare = 0.5f; // share of the tangential least-squares step taken
+constexpr float kFitMinFaceCosine = 0.5f;    // fit moves keep faces within 60 degrees of the normal
 constexpr std::size_t kFitSamplesPerVertex = 4;
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
 // During growth, a vertex beyond this reach spans empty space (a membrane).
@@ -589,53 +591,49 @@ Trainer::smoothVertex(VertexId v, float eps)
 void
 Trainer::fitToSamples(Statistics& s)
 {
-  // Gauss-Newton-like sweeps on the sample-to-mesh distances: each sample
-  // finds its closest point on the faces around its winner, and each vertex
-  // moves along its normal by the barycentric-weighted mean of the signed
-  // offsets it is responsible for.
+  // Least squares on the sample-to-mesh distances. Each round finds every sample's closest point on the
+  // faces around its winner (its foot: a face and barycentric weights) and
+  // then runs Gauss-Seidel sweeps with the feet fixed: each vertex takes the
+  // move that best cancels the offsets of the samples whose faces it spans,
+  // weighted by its barycentric weight (fitSweep()).
   const auto t0 = Clock::now();
   const std::size_t cap = mesh_.vertexCapacity();
   std::vector<Vec3> normals(cap, Vec3::Zero());
-  std::vector<float> numerator(cap), denominator(cap), reach(cap);
+  std::vector<float> reach(cap, 0.0f);
   // Dense inputs are thinned to about kFitSamplesPerVertex samples per vertex
   // (every stride-th sample along the Morton curve).
   const auto stride = static_cast<std::uint32_t>(std::max<std::size_t>(
       1, samples_.size() / (kFitSamplesPerVertex * std::max<std::size_t>(mesh_.numVertices(), 1))));
-  for (std::uint32_t it = 0; it < params_.fit_iterations; ++it) {
+  for (std::uint32_t round = 0; round < params_.fit_iterations; ++round) {
     for (std::uint32_t i = 0; i < cap; ++i) {
       const VertexId v(i);
       if (mesh_.isDeleted(v) || mesh_.isIsolated(v))
         continue;
       normals[i] = vertexNormal(v).normalized();
-      numerator[i] = denominator[i] = 0.0f;
       reach[i] = kFitMaxMove * mesh_.meanEdgeLength(v);
     }
+    std::vector<FitFoot> feet;
+    feet.reserve(samples_.size() / stride + 1);
+    FitFoot foot;
     for (std::uint32_t si = 0; si < samples_.size(); si += stride)
-      accumulateFit(si, normals, numerator, denominator);
-    for (std::uint32_t i = 0; i < cap; ++i) {
-      if (mesh_.isDeleted(VertexId(i)) || !(denominator[i] > 0.0f))
-        continue;
-      const float move = std::clamp(numerator[i] / denominator[i], -reach[i], reach[i]);
-      mesh_.position(VertexId(i)) += kFitDamping * move * normals[i];
-    }
+      if (findFoot(si, foot))
+        feet.push_back(foot);
+    const FitIncidence incidence = fitIncidence(feet, cap);
+    std::vector<float> moved(cap, 0.0f);
+    for (unsigned sweep = 0; sweep < kFitSweepsPerRound; ++sweep)
+      fitSweep(feet, incidence, normals, reach, moved);
   }
   s.seconds_fit += seconds(t0, Clock::now());
 }
 
-void
-Trainer::accumulateFit(std::uint32_t sample_index,
-                       const std::vector<Vec3>& normals,
-                       std::vector<float>& numerator,
-                       std::vector<float>& denominator)
+bool
+Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot)
 {
   const Vec3& p = samples_[sample_index].position;
   const VertexId w = findWinner(p, sample_index);
   samples_[sample_index].memory = memoryKey(w);
   float best = std::numeric_limits<float>::infinity();
-  std::array<VertexId, 3> corners{};
-  Vec3 weights = Vec3::Zero();
-  Vec3 offset = Vec3::Zero();
-  mesh_.forEachOutgoing(w, [&](HalfedgeId h) {
+  auto visit = [&](HalfedgeId h) {
     if (mesh_.isBoundary(h))
       return;
     const auto f = mesh_.faceVertices(mesh_.face(h));
@@ -643,21 +641,94 @@ Trainer::accumulateFit(std::uint32_t sample_index,
     const Vec3& b = mesh_.position(f[1]);
     const Vec3& c = mesh_.position(f[2]);
     const Vec3 bary = closestPointBarycentric(p, a, b, c);
-    const Vec3 r = p - (bary.x() * a + bary.y() * b + bary.z() * c);
-    if (r.squaredNorm() < best) {
-      best = r.squaredNorm();
-      corners = f;
-      weights = bary;
-      offset = r;
+    const float d2 = (p - (bary.x() * a + bary.y() * b + bary.z() * c)).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      foot.corners = f;
+      foot.weights = bary;
     }
-  });
-  if (!std::isfinite(best))
-    return;
-  for (int k = 0; k < 3; ++k) {
-    const std::uint32_t v = corners[k].idx;
-    numerator[v] += weights[k] * offset.dot(normals[v]);
-    denominator[v] += weights[k] * weights[k];
+  };
+  mesh_.forEachOutgoing(w, visit);
+  foot.sample = sample_index;
+  return std::isfinite(best);
+}
+
+Trainer::FitIncidence
+Trainer::fitIncidence(const std::vector<FitFoot>& feet, std::size_t vertex_capacity)
+{
+  // Compressed rows: the feet (times 3, plus the corner) each vertex spans.
+  FitIncidence incidence;
+  incidence.offsets.assign(vertex_capacity + 1, 0);
+  for (const FitFoot& f : feet)
+    for (const VertexId v : f.corners)
+      ++incidence.offsets[v.idx + 1];
+  for (std::size_t i = 0; i < vertex_capacity; ++i)
+    incidence.offsets[i + 1] += incidence.offsets[i];
+  incidence.entries.resize(incidence.offsets.back());
+  std::vector<std::uint32_t> fill(incidence.offsets.begin(), incidence.offsets.end() - 1);
+  for (std::uint32_t k = 0; k < feet.size(); ++k)
+    for (std::uint32_t c = 0; c < 3; ++c)
+      incidence.entries[fill[feet[k].corners[c].idx]++] = 3 * k + c;
+  return incidence;
+}
+
+void
+Trainer::fitSweep(const std::vector<FitFoot>& feet,
+                  const FitIncidence& incidence,
+                  const std::vector<Vec3>& normals,
+                  const std::vector<float>& reach,
+                  std::vector<float>& moved)
+{
+  for (std::size_t i = 0; i + 1 < incidence.offsets.size(); ++i) {
+    Vec3 weighted = Vec3::Zero();
+    float weight = 0.0f;
+    for (std::uint32_t e = incidence.offsets[i]; e < incidence.offsets[i + 1]; ++e) {
+      const FitFoot& f = feet[incidence.entries[e] / 3];
+      const float w = f.weights[static_cast<int>(incidence.entries[e] % 3)];
+      const Vec3 closest = f.weights.x() * mesh_.position(f.corners[0]) +
+                           f.weights.y() * mesh_.position(f.corners[1]) +
+                           f.weights.z() * mesh_.position(f.corners[2]);
+      weighted += w * (samples_[f.sample].position - closest);
+      weight += w * w;
+    }
+    if (!(weight > 0.0f))
+      continue;
+    const Vec3 step = weighted / weight; // the least-squares move of this vertex alone
+    const Vec3& n = normals[i];
+    // Along the normal, the round's total move stays within reach of where it
+    // started; across, a share of the step, within reach: it slides vertices
+    // towards samples whose closest point is on an edge (creases, rims).
+    const float along = std::clamp(moved[i] + step.dot(n), -reach[i], reach[i]) - moved[i];
+    moved[i] += along;
+    Vec3 across = kFitTangentialShare * (step - step.dot(n) * n);
+    const float across_length = across.norm();
+    if (across_length > reach[i])
+      across *= reach[i] / across_length;
+    const VertexId v(static_cast<std::uint32_t>(i));
+    const Vec3 p = mesh_.position(v);
+    if (keepsFaceOrientation(v, p + along * n + across, n))
+      mesh_.position(v) = p + along * n + across;
+    else if (keepsFaceOrientation(v, p + along * n, n))
+      mesh_.position(v) = p + along * n;
+    else
+      moved[i] -= along;
   }
+}
+
+bool
+Trainer::keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal) const
+{
+  // With v at target, every face of v stays within 60 degrees of v's normal:
+  // the fit cannot fold faces over, not even bit by bit over many sweeps.
+  bool ok = true;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    if (!ok || mesh_.isBoundary(h))
+      return;
+    const Vec3 face = (mesh_.position(mesh_.toVertex(h)) - target)
+                          .cross(mesh_.position(mesh_.toVertex(mesh_.next(h))) - target);
+    ok = face.dot(normal) > kFitMinFaceCosine * face.norm();
+  });
+  return ok;
 }
 
 bool

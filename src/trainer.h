@@ -14,6 +14,7 @@
 #include <pcl_sgc/neural_mesh.h>
 #include <pcl_sgc/parameters.h>
 
+#include <array>
 #include <vector>
 
 namespace pcl {
@@ -129,11 +130,29 @@ private:
   flipAround(VertexId v, Statistics& s);
   void
   fitToSamples(Statistics& s);
+  /** A sample's closest point on the mesh: a face's corners and barycentric weights. */
+  struct FitFoot {
+    std::uint32_t sample;
+    std::array<VertexId, 3> corners;
+    Vec3 weights;
+  };
+  /** Per vertex (compressed rows), the feet it spans: 3 * foot + corner. */
+  struct FitIncidence {
+    std::vector<std::uint32_t> offsets;
+    std::vector<std::uint32_t> entries;
+  };
+  bool
+  findFoot(std::uint32_t sample_index, FitFoot& foot);
+  static FitIncidence
+  fitIncidence(const std::vector<FitFoot>& feet, std::size_t vertex_capacity);
   void
-  accumulateFit(std::uint32_t sample_index,
-                const std::vector<Vec3>& normals,
-                std::vector<float>& numerator,
-                std::vector<float>& denominator);
+  fitSweep(const std::vector<FitFoot>& feet,
+           const FitIncidence& incidence,
+           const std::vector<Vec3>& normals,
+           const std::vector<float>& reach,
+           std::vector<float>& moved);
+  bool
+  keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal) const;
   bool
   flipIfNotDelaunay(EdgeId e);
   bool

@@ -278,6 +278,25 @@ TEST(Reliability, TopologyLearningOnFiveExtremePointsDoesNotCrash)
     EXPECT_FALSE(r.error.empty());
 }
 
+// Regression (found by fuzz_reconstruct): one point 1e19 away from a cluster of points
+// a few 1e-41 apart made the layer test's grid cells so small that a cell index
+// overflowed its integer (undefined behaviour, caught by UBSan). The far point must not
+// make the run crash.
+TEST(Reliability, DenormalClusterWithAFarPointDoesNotCrash)
+{
+  Points points;
+  for (int i = 0; i < 40; ++i)
+    points.emplace_back(0.0, (i % 7) * 2.2e-41, (i / 7) * 2.3e-41);
+  for (int i = 0; i < 8; ++i)
+    points.emplace_back(0.125 * i, 0.125 * (i % 3), 0.0);
+  points.emplace_back(0.0, 8.7e-44, 3.7e19);
+  const EngineResult r = runEngine(points, smallParameters(44));
+  if (r.ok)
+    expectValidManifold(r.mesh);
+  else
+    EXPECT_FALSE(r.error.empty());
+}
+
 TEST(Reliability, IdenticalPointsAreRefused)
 {
   QuietPcl quiet;

@@ -146,10 +146,13 @@ struct Parameters {
    * nasty_acute acute triangles is nasty. Range >= 2, default 3 (paper). */
   std::uint32_t nasty_valence = 3;
 
-  /** \brief Sweeps of the final fit, which moves every vertex along its
-   * normal to minimise the squared distances from the samples to the mesh.
-   * Range [0, 100], default 6; 0 = off. Each sweep costs about one pass over
-   * the samples. */
+  /** \brief Rounds of the final fit, which moves the vertices to minimise the
+   * squared distances from the samples to the mesh: each round finds every
+   * sample's closest point on the mesh, then runs four Gauss-Seidel sweeps
+   * moving each vertex along its normal (at most a quarter of an edge per
+   * round) and by half its least-squares step across it. Range [0, 100],
+   * default 6; 0 = off. Each round costs about one pass over the samples
+   * (thinned to 4 per vertex). */
   std::uint32_t fit_iterations = 6;
 
   /** \brief Steps between two checks of the local Delaunay condition at the

@@ -12,7 +12,10 @@
  * bounding box of the samples has a longest edge of 1):
  *
  * \code
- * initialize:  a tetrahedron of 4 vertices around the samples
+ * initialize:  a tetrahedron of 4 vertices around the samples, or, when
+ *              startsAsSheet (an organized cloud, or layeredShare: the samples
+ *              form one layer over their best-fit plane), initializeSheet: a
+ *              flat hexagon in that plane facing the viewpoint
  * step:        (one training step, repeated)
  *   x      <- draw a random sample
  *   w      <- findWinner(x)          // nearest vertex: KdTreeFLANN snapshot of the
@@ -49,8 +52,10 @@
  * topology:    pruneUnsupported (stricter reach), closeRemainingHoles
  *              (coalescing sweeps, fillSampledHoles: small holes with samples
  *              inside), removeShadowComponents (small pieces hugging a large one)
- * fit:         fit_iterations sweeps moving each vertex along its normal to
- *              minimise the squared sample-to-mesh distances
+ * fit:         fitToSamples: fit_iterations rounds of findFoot (each sample's
+ *              closest point on the faces around its winner), then fitSweep
+ *              Gauss-Seidel sweeps minimising the squared sample-to-mesh
+ *              distances (along the normal, and half the step across it)
  * export:      the neural mesh mapped back to input units, outward-oriented, with
  *              area-weighted vertex normals
  * \endcode
@@ -275,7 +280,7 @@ public:
     return parameters_.settle_decay;
   }
 
-  /** \brief Sweeps of the final fit of the vertices to the samples, [0, 100]; 0 = off. */
+  /** \brief Rounds of the final fit of the vertices to the samples, [0, 100]; 0 = off. */
   void
   setFitIterations(std::uint32_t n)
   {
