@@ -42,6 +42,7 @@ printUsage(const char* program)
       "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
       "  -granularity 0|1 curvature-driven granularity adaption (default 0)\n"
       "  -topology 0|1   topology learning (default: the library's)\n"
+      "  -equalize_density 0|1  resolution independent of sample density (default: the library's)\n"
       "  -granularity_strength X  its strength (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
       "  -report FILE     append a Markdown table row to FILE\n"
@@ -98,7 +99,8 @@ main(int argc, char** argv)
     return argc < 2 ? 1 : 0;
   }
   std::string points_file, conf_file, label, report, save_samples;
-  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0, topology = -1;
+  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0, topology = -1,
+      equalize = -1;
   double strength = -1.0;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);
@@ -108,6 +110,7 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-flip_interval", flip_interval);
   pcl::console::parse_argument(argc, argv, "-granularity", granularity);
   pcl::console::parse_argument(argc, argv, "-topology", topology);
+  pcl::console::parse_argument(argc, argv, "-equalize_density", equalize);
   pcl::console::parse_argument(argc, argv, "-granularity_strength", strength);
   pcl::console::parse_argument(argc, argv, "-label", label);
   pcl::console::parse_argument(argc, argv, "-report", report);
@@ -141,6 +144,8 @@ main(int argc, char** argv)
   parameters.granularity_adaption = granularity != 0;
   if (topology >= 0)
     parameters.topology_learning = topology != 0;
+  if (equalize >= 0)
+    parameters.equalize_density = equalize != 0;
   if (strength >= 0.0)
     parameters.granularity_strength = strength;
   if (flip_interval >= 0)

@@ -97,6 +97,8 @@ printHelp(const char* program)
              d.granularity_strength);
   print_info("  -surface auto|closed|sheet  initial surface; auto = a sheet for depth images and\n"
              "                          one-layer clouds, else closed (default auto)\n");
+  print_info("  -equalize_density 0|1   resolution independent of the sample density (default %d)\n",
+             d.equalize_density ? 1 : 0);
   print_info("  -topology 0|1           topology learning (default %d)\n",
              d.topology_learning ? 1 : 0);
   print_info("  -epsilon_acute X        acute-triangle threshold, (0, 1) (default %g)\n",
@@ -136,6 +138,7 @@ optionArity()
                                                 {"-topology", 1},
                                                 {"-surface", 1},
                                                 {"-granularity", 1},
+                                                {"-equalize_density", 1},
                                                 {"-granularity_strength", 1},
                                                 {"-epsilon_acute", 1},
                                                 {"-degenerate_valence", 1},
@@ -354,6 +357,7 @@ buildParameters(const Options& options, pcl::sgc::Parameters& p, std::string& er
          readNumber(options, "-target_error", p.target_error, error) &&
          readNumber(options, "-topology", p.topology_learning, error) &&
          readNumber(options, "-granularity", p.granularity_adaption, error) &&
+         readNumber(options, "-equalize_density", p.equalize_density, error) &&
          readNumber(options, "-granularity_strength", p.granularity_strength, error) &&
          readNumber(options, "-epsilon_acute", p.epsilon_acute, error) &&
          readNumber(options, "-degenerate_valence", p.degenerate_valence, error) &&

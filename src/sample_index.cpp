@@ -81,5 +81,23 @@ SampleIndex::spacings(const std::vector<Eigen::Vector3f>& points, std::size_t st
   return out;
 }
 
+std::vector<float>
+SampleIndex::neighbourRadii(const std::vector<Eigen::Vector3f>& points,
+                            std::size_t stride,
+                            int k) const
+{
+  std::vector<float> out;
+  if (!impl_->built || stride == 0 || k < 1)
+    return out;
+  out.reserve(points.size() / stride + 1);
+  for (std::size_t i = 0; i < points.size(); i += stride) {
+    const Eigen::Vector3f& p = points[i];
+    const int found = impl_->tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), k,
+                                                 impl_->idx, impl_->dist);
+    out.push_back(found > 0 ? std::sqrt(impl_->dist[found - 1]) : 0.0f);
+  }
+  return out;
+}
+
 } // namespace sgc
 } // namespace pcl

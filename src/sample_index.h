@@ -42,6 +42,12 @@ public:
   std::vector<float>
   spacings(const std::vector<Eigen::Vector3f>& points, std::size_t stride) const;
 
+  /** \brief Distance from a point to its k-th nearest indexed point (itself
+   * counted, duplicates too), for every stride-th indexed point, grouped like
+   * spacings(). k >= 1. */
+  std::vector<float>
+  neighbourRadii(const std::vector<Eigen::Vector3f>& points, std::size_t stride, int k) const;
+
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

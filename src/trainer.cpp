@@ -38,10 +38,11 @@ constexpr double kErrorMemory = 1e-4;       // weight of one step in the running
 constexpr double kCurvatureMemory = 1e-4;   // weight of one step in the curvature statistics
 constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
 constexpr unsigned kFitSweepsPerRound = 4; // Gauss-Seidel sweeps per assignment of the samples
+constexpr double kFitMinGain = 0.02;       // fit rounds stop below this relative gain
 constexpr float kFitMaxMove = 0.25f; // largest normal move per fit round, in mean edge lengths
 constexpr float kFitTangentialShare = 0.5f; // share of the tangential least-squares step taken
 constexpr float kFitMinFaceCosine = 0.5f;    // fit moves keep faces within 60 degrees of the normal
-constexpr std::size_t kFitSamplesPerVertex = 4;
+constexpr double kFitSamplesPerVertex = 3.0; // the fit uses at most this many samples per vertex
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
 // During growth, a vertex beyond this reach spans empty space (a membrane).
 constexpr Reach kGrowthReach{2.0f, 4.0f};
@@ -51,6 +52,8 @@ constexpr Reach kFinalReach{1.0f, 4.0f};
 constexpr Reach kNewFaceReach{1.0f, 2.0f};
 constexpr int kPruneRounds = 3; // final prune rounds (each can expose new flap vertices)
 constexpr std::size_t kSpacingStride = 16; // samples per local-spacing block
+constexpr int kAreaNeighbours = 8;         // area weight: radius of the 8 nearest samples
+constexpr float kMaxAreaWeight = 32.0f;    // area weights within [1/32, 32] of the median
 constexpr float kMaxSpacingRatio = 2.0f;    // local spacing at most this many mean spacings
 constexpr double kUnsupportedCutShare = 0.1; // share of the target before support cut-outs
 // Growth check: over every window of kStallWindowSplits splits the mesh must
@@ -62,7 +65,7 @@ constexpr std::size_t kSmallHoleEdges = 3; // supported holes up to this size ar
 constexpr int kFinalCoalescingSweeps = 8;
 constexpr std::size_t kFinalHoleEdges = 12; // largest sampled hole filled at the end
 constexpr std::uint64_t kCoalescingRounds = 4; // coalescing sweep at most every 4th collapse round
-constexpr std::size_t kBoundaryPerRound = 64;  // and at most this many boundary vertices per round
+constexpr std::size_t kBoundaryPerRound = 16;  // and at most this many boundary vertices per round
 constexpr std::uint64_t kSettleCoalescingChunks = 8;
 constexpr double kShadowComponentShare = 0.1; // components below this share of the vertices are "small"
 constexpr float kShadowEdges = 2.0f;          // "hugging": within this many mean edge lengths
@@ -268,6 +271,7 @@ Trainer::train(std::size_t target_vertices,
       removeShadowComponents(stats);
     }
     fitToSamples(stats);
+    restoreDelaunay(stats);
   }
   stats.steps += steps_ - steps_before;
   stats.sheet_seed = seeded_sheet_;
@@ -429,7 +433,10 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
     t2 = Clock::now();
   const double n = static_cast<double>(mesh_.numVertices());
   counters_.decayAll(1.0 - 1.0 / (params_.counter_memory * n));
-  counters_.add(w, params_.granularity_adaption ? resourceIncrement(w) : 1.0);
+  double gain = params_.granularity_adaption ? resourceIncrement(w) : 1.0;
+  if (params_.equalize_density)
+    gain *= area_weight_[si / kSpacingStride];
+  counters_.add(w, gain);
   samples_[si].memory = memoryKey(w);
   if (timed)
     t3 = Clock::now();
@@ -591,19 +598,24 @@ Trainer::smoothVertex(VertexId v, float eps)
 void
 Trainer::fitToSamples(Statistics& s)
 {
-  // Least squares on the sample-to-mesh distances. Each round finds every sample's closest point on the
-  // faces around its winner (its foot: a face and barycentric weights) and
-  // then runs Gauss-Seidel sweeps with the feet fixed: each vertex takes the
-  // move that best cancels the offsets of the samples whose faces it spans,
-  // weighted by its barycentric weight (fitSweep()).
+  // Least squares on the sample-to-mesh distances. Each round finds every
+  // sample's closest point on the faces around its winner (its foot: a face
+  // and barycentric weights) and then runs Gauss-Seidel sweeps with the feet
+  // fixed: each vertex takes the move that best cancels the offsets of the
+  // samples whose faces it spans, weighted by its barycentric weight
+  // (fitSweep()). Rounds stop early once one gains less than kFitMinGain.
   const auto t0 = Clock::now();
   const std::size_t cap = mesh_.vertexCapacity();
   std::vector<Vec3> normals(cap, Vec3::Zero());
   std::vector<float> reach(cap, 0.0f);
-  // Dense inputs are thinned to about kFitSamplesPerVertex samples per vertex
-  // (every stride-th sample along the Morton curve).
-  const auto stride = static_cast<std::uint32_t>(std::max<std::size_t>(
-      1, samples_.size() / (kFitSamplesPerVertex * std::max<std::size_t>(mesh_.numVertices(), 1))));
+  // Dense inputs are thinned to about kFitSamplesPerVertex samples per vertex,
+  // evenly along the Morton curve.
+  const double stride = std::max(
+      1.0, static_cast<double>(samples_.size()) /
+               (kFitSamplesPerVertex * static_cast<double>(std::max<std::size_t>(mesh_.numVertices(), 1))));
+  const auto fitted = static_cast<std::uint32_t>(static_cast<double>(samples_.size()) / stride);
+  double previous = std::numeric_limits<double>::infinity();
+  std::vector<FitFoot> feet;
   for (std::uint32_t round = 0; round < params_.fit_iterations; ++round) {
     for (std::uint32_t i = 0; i < cap; ++i) {
       const VertexId v(i);
@@ -612,12 +624,10 @@ Trainer::fitToSamples(Statistics& s)
       normals[i] = vertexNormal(v).normalized();
       reach[i] = kFitMaxMove * mesh_.meanEdgeLength(v);
     }
-    std::vector<FitFoot> feet;
-    feet.reserve(samples_.size() / stride + 1);
-    FitFoot foot;
-    for (std::uint32_t si = 0; si < samples_.size(); si += stride)
-      if (findFoot(si, foot))
-        feet.push_back(foot);
+    const double squared = findFeet(stride, fitted, feet);
+    if (squared > (1.0 - kFitMinGain) * previous)
+      break;
+    previous = squared;
     const FitIncidence incidence = fitIncidence(feet, cap);
     std::vector<float> moved(cap, 0.0f);
     for (unsigned sweep = 0; sweep < kFitSweepsPerRound; ++sweep)
@@ -626,8 +636,33 @@ Trainer::fitToSamples(Statistics& s)
   s.seconds_fit += seconds(t0, Clock::now());
 }
 
+void
+Trainer::restoreDelaunay(Statistics& s)
+{
+  // The fit's moves across the surface can leave a few edges non-Delaunay.
+  for (std::uint32_t e = 0; e < mesh_.halfedgeCapacity() / 2; ++e)
+    if (flipIfNotDelaunay(EdgeId(e)))
+      ++s.flips;
+}
+
+double
+Trainer::findFeet(double stride, std::uint32_t count, std::vector<FitFoot>& feet)
+{
+  feet.clear();
+  feet.reserve(count);
+  double squared = 0.0;
+  FitFoot foot;
+  float d2 = 0.0f;
+  for (std::uint32_t k = 0; k < count; ++k)
+    if (findFoot(static_cast<std::uint32_t>(static_cast<double>(k) * stride), foot, d2)) {
+      feet.push_back(foot);
+      squared += d2;
+    }
+  return squared;
+}
+
 bool
-Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot)
+Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot, float& squared_distance)
 {
   const Vec3& p = samples_[sample_index].position;
   const VertexId w = findWinner(p, sample_index);
@@ -650,6 +685,7 @@ Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot)
   };
   mesh_.forEachOutgoing(w, visit);
   foot.sample = sample_index;
+  squared_distance = best;
   return std::isfinite(best);
 }
 
@@ -940,6 +976,22 @@ Trainer::cutOut(VertexId v, Statistics& s)
   ++s.cut_outs;
 }
 
+std::vector<float>
+Trainer::areaWeights(std::vector<float> radii)
+{
+  // The surface area a sample stands for grows with the square of the
+  // radius holding its k nearest samples; relative to the median.
+  std::vector<float> sorted(radii);
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
+  const float median = sorted.empty() ? 0.0f : sorted[sorted.size() / 2];
+  for (float& r : radii) {
+    const float ratio = median > 0.0f ? r / median : 1.0f;
+    r = std::clamp(ratio * ratio, 1.0f / kMaxAreaWeight, kMaxAreaWeight);
+  }
+  return radii;
+}
+
 void
 Trainer::indexSamples()
 {
@@ -962,6 +1014,7 @@ Trainer::indexSamples()
   local_spacing_.resize(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i)
     local_spacing_[i] = std::clamp(raw[i], mean_spacing_, kMaxSpacingRatio * mean_spacing_);
+  area_weight_ = areaWeights(sample_index_.neighbourRadii(points, kSpacingStride, kAreaNeighbours));
   samples_indexed_ = true;
 }
 

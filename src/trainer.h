@@ -90,6 +90,8 @@ public:
 private:
   std::vector<Vec3>
   samplePositions() const;
+  static std::vector<float>
+  areaWeights(std::vector<float> radii);
   void
   indexSamples();
   void
@@ -130,6 +132,8 @@ private:
   flipAround(VertexId v, Statistics& s);
   void
   fitToSamples(Statistics& s);
+  void
+  restoreDelaunay(Statistics& s);
   /** A sample's closest point on the mesh: a face's corners and barycentric weights. */
   struct FitFoot {
     std::uint32_t sample;
@@ -141,8 +145,10 @@ private:
     std::vector<std::uint32_t> offsets;
     std::vector<std::uint32_t> entries;
   };
+  double
+  findFeet(double stride, std::uint32_t count, std::vector<FitFoot>& feet);
   bool
-  findFoot(std::uint32_t sample_index, FitFoot& foot);
+  findFoot(std::uint32_t sample_index, FitFoot& foot, float& squared_distance);
   static FitIncidence
   fitIncidence(const std::vector<FitFoot>& feet, std::size_t vertex_capacity);
   void
@@ -230,6 +236,7 @@ private:
   bool samples_indexed_ = false;          // sample_index_ and spacings describe samples_
   std::vector<float> local_spacing_;      // nearest-neighbour distance per block of samples
   float mean_spacing_ = 0.0f;             // mean of the positive block spacings
+  std::vector<float> area_weight_;        // per block of samples: the area one sample stands for
   Vec3 viewpoint_ = Vec3::Zero();         // a sheet seed faces this point
   bool seeded_sheet_ = false;             // the network started as a flat sheet
   float mean_edge_length_ = 0.0f;         // over all edges, at the last valence sweep

@@ -221,6 +221,20 @@ samplePlanarPatch(std::size_t n, double size, std::uint64_t seed)
   return points;
 }
 
+Points
+sampleLopsidedSphere(std::size_t n, double ratio, std::uint64_t seed)
+{
+  SplitMix64 rng(seed);
+  Points points;
+  points.reserve(n);
+  while (points.size() < n) {
+    const Eigen::Vector3d d = uniformDirection(rng);
+    if (d.x() >= 0.0 || rng.uniform(0.0, ratio) < 1.0)
+      points.push_back(d);
+  }
+  return points;
+}
+
 std::vector<PatchHole>
 holedPatchHoles()
 {

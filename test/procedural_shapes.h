@@ -77,6 +77,12 @@ sampleCube(std::size_t n, double edge, std::uint64_t seed);
 Points
 samplePlanarPatch(std::size_t n, double size, std::uint64_t seed);
 
+/** \brief Points on the unit sphere at the origin, `ratio` times as dense on the
+ * side x > 0 as on the side x < 0: uniform points, those with x < 0 kept with
+ * probability 1 / ratio, until n are kept. */
+Points
+sampleLopsidedSphere(std::size_t n, double ratio, std::uint64_t seed);
+
 /** \brief A circular hole of sampleHoledPatch(), in its x-y coordinates. */
 struct PatchHole {
   double x;

@@ -93,6 +93,14 @@ struct Parameters {
    * density effect at strength 1 is small (bench/RESULTS.md). */
   bool granularity_adaption = false;
 
+  /** \brief The mesh resolution follows the surface, not the sampling: a
+   * win counts in proportion to the surface area its sample stands for (the
+   * squared radius of its 8 nearest samples, relative to the median, within
+   * [1/32, 32]), so a region sampled 20 times as densely does not get 20
+   * times as many vertices. Off = vertex density follows sample density (the
+   * paper). Default on. */
+  bool equalize_density = true;
+
   /** \brief Scales the extra counter gain of curved winners: the paper's
    * increment Δr becomes 1 + strength (Δr - 1). Range [0, 100], default 1
    * (the paper's formula). Larger = denser meshes in curved regions. */

@@ -292,6 +292,19 @@ public:
     return parameters_.fit_iterations;
   }
 
+  /** \brief Resolution independent of the sample density (a win counts by the
+   * area its sample stands for), default on. */
+  void
+  setEqualizeDensity(bool on)
+  {
+    parameters_.equalize_density = on;
+  }
+  bool
+  getEqualizeDensity() const
+  {
+    return parameters_.equalize_density;
+  }
+
   /** \brief Curvature-driven granularity adaption (§2.2.4), default off. */
   void
   setGranularityAdaption(bool on)
