@@ -36,6 +36,7 @@ add_library(pcl_sgc
   src/cut_out.cpp
   src/coalescing.cpp
   src/seed_surface.cpp
+  src/creases.cpp
   src/trainer.cpp
   src/engine.cpp
   src/mesh_metrics.cpp

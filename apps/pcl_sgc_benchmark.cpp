@@ -43,10 +43,12 @@ printUsage(const char* program)
       "  -granularity 0|1 curvature-driven granularity adaption (default 0)\n"
       "  -topology 0|1   topology learning (default: the library's)\n"
       "  -equalize_density 0|1  resolution independent of sample density (default: the library's)\n"
+      "  -sharp_features 0|1    creases and corners kept sharp (default: the library's)\n"
       "  -granularity_strength X  its strength (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
       "  -report FILE     append a Markdown table row to FILE\n"
-      "  -save_samples F  also write the loaded samples to F (binary .pcd), e.g. the merged scans\n",
+      "  -save_samples F  also write the loaded samples to F (binary .pcd), e.g. the merged scans\n"
+      "  -save_mesh F     also write the mesh of the timed run to F (.ply, .vtk, .obj or .stl)\n",
       program);
 }
 
@@ -98,9 +100,9 @@ main(int argc, char** argv)
     printUsage(argv[0]);
     return argc < 2 ? 1 : 0;
   }
-  std::string points_file, conf_file, label, report, save_samples;
+  std::string points_file, conf_file, label, report, save_samples, save_mesh;
   int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0, topology = -1,
-      equalize = -1;
+      equalize = -1, sharp = -1;
   double strength = -1.0;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);
@@ -111,10 +113,12 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-granularity", granularity);
   pcl::console::parse_argument(argc, argv, "-topology", topology);
   pcl::console::parse_argument(argc, argv, "-equalize_density", equalize);
+  pcl::console::parse_argument(argc, argv, "-sharp_features", sharp);
   pcl::console::parse_argument(argc, argv, "-granularity_strength", strength);
   pcl::console::parse_argument(argc, argv, "-label", label);
   pcl::console::parse_argument(argc, argv, "-report", report);
   pcl::console::parse_argument(argc, argv, "-save_samples", save_samples);
+  pcl::console::parse_argument(argc, argv, "-save_mesh", save_mesh);
 
   pcl::sgc::Points samples;
   std::string error;
@@ -146,6 +150,8 @@ main(int argc, char** argv)
     parameters.topology_learning = topology != 0;
   if (equalize >= 0)
     parameters.equalize_density = equalize != 0;
+  if (sharp >= 0)
+    parameters.sharp_features = sharp != 0;
   if (strength >= 0.0)
     parameters.granularity_strength = strength;
   if (flip_interval >= 0)
@@ -163,6 +169,11 @@ main(int argc, char** argv)
     stats = engine.getStatistics();
   }
   const long peak_mb = peakRssMegabytes();
+  if (!save_mesh.empty() &&
+      !pcl::sgc::savePolygonMesh(save_mesh, pcl::sgc::toPolygonMesh(mesh), error)) {
+    pcl::console::print_error("%s\n", error.c_str());
+    return 1;
+  }
 
   // Run 2: same seed, with the winner lookup checked against brute force.
   pcl::sgc::Statistics checked;

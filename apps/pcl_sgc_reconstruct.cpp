@@ -99,6 +99,10 @@ printHelp(const char* program)
              "                          one-layer clouds, else closed (default auto)\n");
   print_info("  -equalize_density 0|1   resolution independent of the sample density (default %d)\n",
              d.equalize_density ? 1 : 0);
+  print_info("  -sharp_features 0|1     creases and corners kept sharp (default %d)\n",
+             d.sharp_features ? 1 : 0);
+  print_info("  -feature_angle DEG      smallest crease angle, (0, 180) (default %g)\n",
+             d.feature_angle);
   print_info("  -topology 0|1           topology learning (default %d)\n",
              d.topology_learning ? 1 : 0);
   print_info("  -epsilon_acute X        acute-triangle threshold, (0, 1) (default %g)\n",
@@ -139,6 +143,8 @@ optionArity()
                                                 {"-surface", 1},
                                                 {"-granularity", 1},
                                                 {"-equalize_density", 1},
+                                                {"-sharp_features", 1},
+                                                {"-feature_angle", 1},
                                                 {"-granularity_strength", 1},
                                                 {"-epsilon_acute", 1},
                                                 {"-degenerate_valence", 1},
@@ -358,6 +364,8 @@ buildParameters(const Options& options, pcl::sgc::Parameters& p, std::string& er
          readNumber(options, "-topology", p.topology_learning, error) &&
          readNumber(options, "-granularity", p.granularity_adaption, error) &&
          readNumber(options, "-equalize_density", p.equalize_density, error) &&
+         readNumber(options, "-sharp_features", p.sharp_features, error) &&
+         readNumber(options, "-feature_angle", p.feature_angle, error) &&
          readNumber(options, "-granularity_strength", p.granularity_strength, error) &&
          readNumber(options, "-epsilon_acute", p.epsilon_acute, error) &&
          readNumber(options, "-degenerate_valence", p.degenerate_valence, error) &&

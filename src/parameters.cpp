@@ -68,6 +68,8 @@ Parameters::validate() const
     return rangeError("nasty_acute", nasty_acute, ">= 1");
   if (nasty_valence < 2)
     return rangeError("nasty_valence", nasty_valence, ">= 2");
+  if (!inRange(feature_angle, 0.0, 180.0, true, true))
+    return rangeError("feature_angle", feature_angle, "(0, 180)");
   if (fit_iterations > 100)
     return rangeError("fit_iterations", fit_iterations, "[0, 100]");
   return {};

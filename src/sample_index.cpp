@@ -59,6 +59,18 @@ SampleIndex::nearest(const Eigen::Vector3f& p, float& squared_distance) const
   return static_cast<std::size_t>(impl_->idx[0]);
 }
 
+void
+SampleIndex::nearestK(const Eigen::Vector3f& p, int k, std::vector<std::size_t>& indices) const
+{
+  indices.clear();
+  if (!impl_->built || k < 1)
+    return;
+  const int found =
+      impl_->tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), k, impl_->idx, impl_->dist);
+  for (int i = 0; i < found; ++i)
+    indices.push_back(static_cast<std::size_t>(impl_->idx[i]));
+}
+
 std::vector<float>
 SampleIndex::spacings(const std::vector<Eigen::Vector3f>& points, std::size_t stride) const
 {

@@ -35,6 +35,10 @@ public:
    * squared_distance. */
   std::size_t
   nearest(const Eigen::Vector3f& p, float& squared_distance) const;
+  /** \brief Indices of the (at most) k indexed points nearest to p, nearest
+   * first. */
+  void
+  nearestK(const Eigen::Vector3f& p, int k, std::vector<std::size_t>& indices) const;
   /** \brief Distance from a point to its nearest other (distinct) point, for
    * every stride-th indexed point: entry i describes points i * stride to
    * (i + 1) * stride - 1, which in spatially coherent (Morton) order are

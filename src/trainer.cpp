@@ -6,6 +6,7 @@
 
 #include "closest_point.h"
 #include "coalescing.h"
+#include "creases.h"
 #include "cut_out.h"
 #include "huge_pages.h"
 #include "morton.h"
@@ -38,9 +39,11 @@ constexpr double kErrorMemory = 1e-4;       // weight of one step in the running
 constexpr double kCurvatureMemory = 1e-4;   // weight of one step in the curvature statistics
 constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
 constexpr unsigned kFitSweepsPerRound = 4; // Gauss-Seidel sweeps per assignment of the samples
-constexpr double kFitMinGain = 0.02;       // fit rounds stop below this relative gain
+constexpr double kFitMinGain = 0.02;      // fit rounds stop below this relative gain
 constexpr float kFitMaxMove = 0.25f; // largest normal move per fit round, in mean edge lengths
 constexpr float kFitTangentialShare = 0.5f; // share of the tangential least-squares step taken
+constexpr int kFeatureRounds = 2;            // snap and align rounds for sharp features
+constexpr int kFeatureSamples = 24;          // samples that must confirm a feature point
 constexpr float kFitMinFaceCosine = 0.5f;    // fit moves keep faces within 60 degrees of the normal
 constexpr double kFitSamplesPerVertex = 3.0; // the fit uses at most this many samples per vertex
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
@@ -270,8 +273,15 @@ Trainer::train(std::size_t target_vertices,
       closeRemainingHoles(stats);
       removeShadowComponents(stats);
     }
-    fitToSamples(stats);
-    restoreDelaunay(stats);
+    // Vertices put onto sharp features stay there during the fit.
+    std::vector<char> on_feature(mesh_.vertexCapacity(), 0);
+    if (params_.sharp_features)
+      for (const VertexId v : sharpenFeatures(stats))
+        on_feature[v.idx] = 1;
+    fitToSamples(on_feature, stats);
+    restoreDelaunay(on_feature, stats);
+    if (params_.sharp_features)
+      sharpenFeatures(stats);
   }
   stats.steps += steps_ - steps_before;
   stats.sheet_seed = seeded_sheet_;
@@ -596,7 +606,7 @@ Trainer::smoothVertex(VertexId v, float eps)
 }
 
 void
-Trainer::fitToSamples(Statistics& s)
+Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
 {
   // Least squares on the sample-to-mesh distances. Each round finds every
   // sample's closest point on the faces around its winner (its foot: a face
@@ -631,17 +641,47 @@ Trainer::fitToSamples(Statistics& s)
     const FitIncidence incidence = fitIncidence(feet, cap);
     std::vector<float> moved(cap, 0.0f);
     for (unsigned sweep = 0; sweep < kFitSweepsPerRound; ++sweep)
-      fitSweep(feet, incidence, normals, reach, moved);
+      fitSweep(feet, incidence, normals, reach, frozen, moved);
   }
   s.seconds_fit += seconds(t0, Clock::now());
 }
 
-void
-Trainer::restoreDelaunay(Statistics& s)
+std::vector<VertexId>
+Trainer::sharpenFeatures(Statistics& s)
 {
-  // The fit's moves across the surface can leave a few edges non-Delaunay.
+  // Vertices onto the creases and corners their faces outline, then edges
+  // along them; a second round catches vertices whose neighbourhood only
+  // became planar after the first.
+  std::vector<std::size_t> indices;
+  const NearSamples near = [&](const Vec3& p, std::vector<Vec3>& out) {
+    sample_index_.nearestK(p, kFeatureSamples, indices);
+    out.clear();
+    for (const std::size_t i : indices)
+      out.push_back(samples_[i].position);
+  };
+  std::vector<VertexId> all;
+  for (int round = 0; round < kFeatureRounds; ++round) {
+    const std::vector<VertexId> moved = snapToFeatures(mesh_, featureCosine(), near);
+    s.feature_vertices += moved.size();
+    s.flips += alignEdgesWithFeatures(mesh_, moved);
+    all.insert(all.end(), moved.begin(), moved.end());
+  }
+  return all;
+}
+
+float
+Trainer::featureCosine() const
+{
+  return static_cast<float>(std::cos(params_.feature_angle * kPi / 180.0));
+}
+
+void
+Trainer::restoreDelaunay(const std::vector<char>& on_feature, Statistics& s)
+{
+  // The fit's moves across the surface can leave a few edges non-Delaunay;
+  // edges along sharp features stay.
   for (std::uint32_t e = 0; e < mesh_.halfedgeCapacity() / 2; ++e)
-    if (flipIfNotDelaunay(EdgeId(e)))
+    if (!isFeatureEdge(EdgeId(e), on_feature) && flipIfNotDelaunay(EdgeId(e)))
       ++s.flips;
 }
 
@@ -713,9 +753,12 @@ Trainer::fitSweep(const std::vector<FitFoot>& feet,
                   const FitIncidence& incidence,
                   const std::vector<Vec3>& normals,
                   const std::vector<float>& reach,
+                  const std::vector<char>& frozen,
                   std::vector<float>& moved)
 {
   for (std::size_t i = 0; i + 1 < incidence.offsets.size(); ++i) {
+    if (i < frozen.size() && frozen[i])
+      continue;
     Vec3 weighted = Vec3::Zero();
     float weight = 0.0f;
     for (std::uint32_t e = incidence.offsets[i]; e < incidence.offsets[i + 1]; ++e) {
@@ -765,6 +808,16 @@ Trainer::keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal
     ok = face.dot(normal) > kFitMinFaceCosine * face.norm();
   });
   return ok;
+}
+
+bool
+Trainer::isFeatureEdge(EdgeId e, const std::vector<char>& on_feature) const
+{
+  if (mesh_.isDeleted(e))
+    return false;
+  const HalfedgeId h = NeuralMesh::halfedge(e, 0);
+  const auto on = [&](VertexId v) { return v.idx < on_feature.size() && on_feature[v.idx]; };
+  return on(mesh_.fromVertex(h)) && on(mesh_.toVertex(h));
 }
 
 bool

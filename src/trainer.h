@@ -131,9 +131,15 @@ private:
   void
   flipAround(VertexId v, Statistics& s);
   void
-  fitToSamples(Statistics& s);
+  fitToSamples(const std::vector<char>& frozen, Statistics& s);
   void
-  restoreDelaunay(Statistics& s);
+  restoreDelaunay(const std::vector<char>& on_feature, Statistics& s);
+  std::vector<VertexId>
+  sharpenFeatures(Statistics& s);
+  float
+  featureCosine() const;
+  bool
+  isFeatureEdge(EdgeId e, const std::vector<char>& on_feature) const;
   /** A sample's closest point on the mesh: a face's corners and barycentric weights. */
   struct FitFoot {
     std::uint32_t sample;
@@ -156,6 +162,7 @@ private:
            const FitIncidence& incidence,
            const std::vector<Vec3>& normals,
            const std::vector<float>& reach,
+           const std::vector<char>& frozen,
            std::vector<float>& moved);
   bool
   keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal) const;

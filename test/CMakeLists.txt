@@ -19,7 +19,7 @@ add_executable(pcl_sgc_tests
   test_incremental.cpp
   test_reliability.cpp
   test_open_surfaces.cpp
-  test_granularity.cpp
+  test_density_and_features.cpp
 )
 target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc GTest::gtest GTest::gtest_main)
 target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

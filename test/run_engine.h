@@ -15,9 +15,9 @@ namespace sgc {
 namespace test {
 
 /** \brief Runs the engine with parameters p on samples; a failed run is a test failure
- * (and gives an empty mesh). */
+ * (and gives an empty mesh). The run's statistics go to stats when given. */
 inline TriangleMesh
-runEngine(const Points& samples, const Parameters& p)
+runEngine(const Points& samples, const Parameters& p, Statistics* stats = nullptr)
 {
   Engine engine;
   engine.setParameters(p);
@@ -25,6 +25,8 @@ runEngine(const Points& samples, const Parameters& p)
   TriangleMesh mesh;
   std::string error;
   EXPECT_TRUE(engine.run(mesh, error)) << error;
+  if (stats != nullptr)
+    *stats = engine.getStatistics();
   return mesh;
 }
 

@@ -58,6 +58,10 @@ TEST(Parameters, EachOutOfRangeValueIsNamed)
             std::string::npos);
   EXPECT_NE(message([](Parameters& p) { p.fit_iterations = 1000; }).find("fit_iterations"),
             std::string::npos);
+  EXPECT_NE(message([](Parameters& p) { p.feature_angle = 0; }).find("feature_angle"),
+            std::string::npos);
+  EXPECT_NE(message([](Parameters& p) { p.feature_angle = 180; }).find("feature_angle"),
+            std::string::npos);
 }
 
 } // namespace

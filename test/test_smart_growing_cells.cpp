@@ -156,6 +156,9 @@ TEST(SmartGrowingCells, SettersAndGettersRoundTrip)
   sgc.setFitIterations(3);
   sgc.setSeed(99);
   sgc.setInitialSurface(pcl::sgc::InitialSurface::sheet);
+  sgc.setEqualizeDensity(false);
+  sgc.setSharpFeatures(false);
+  sgc.setFeatureAngle(50.0);
   EXPECT_EQ(sgc.getTargetVertices(), 1234u);
   EXPECT_EQ(sgc.getTargetError(), 0.01);
   EXPECT_EQ(sgc.getEpsilonWinner(), 0.2);
@@ -171,6 +174,9 @@ TEST(SmartGrowingCells, SettersAndGettersRoundTrip)
   EXPECT_EQ(sgc.getFitIterations(), 3u);
   EXPECT_EQ(sgc.getSeed(), 99u);
   EXPECT_EQ(sgc.getInitialSurface(), pcl::sgc::InitialSurface::sheet);
+  EXPECT_FALSE(sgc.getEqualizeDensity());
+  EXPECT_FALSE(sgc.getSharpFeatures());
+  EXPECT_EQ(sgc.getFeatureAngle(), 50.0);
   EXPECT_EQ(sgc.getParameters().steps_per_split, 50u);
   pcl::sgc::Parameters p;
   p.target_vertices = 77;

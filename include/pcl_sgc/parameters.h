@@ -169,6 +169,18 @@ struct Parameters {
    * the bunny, gives no better triangles (flips then undo the valence sweeps). */
   std::uint32_t flip_interval = 5;
 
+  /** \brief Sharp features (§2.2.5, done after training): a vertex whose
+   * two-ring faces form two or three planar groups whose normals differ by
+   * more than feature_angle moves onto their crease line or corner, and
+   * edges that cut across the crease are flipped to run along it. Off =
+   * creases are rounded over about an edge length. Default on. */
+  bool sharp_features = true;
+
+  /** \brief Smallest angle between the planes of a crease, degrees. Range
+   * (0, 180), default 35. Smaller = more creases found, and more risk of
+   * sharpening a tightly curved smooth surface. */
+  double feature_angle = 35.0;
+
   /** \brief Seed of the random sample order. The same seed and input give
    * the same mesh on every platform. */
   std::uint64_t seed = 1;

@@ -52,6 +52,10 @@
  * topology:    pruneUnsupported (stricter reach), closeRemainingHoles
  *              (coalescing sweeps, fillSampledHoles: small holes with samples
  *              inside), removeShadowComponents (small pieces hugging a large one)
+ * features:    sharpenFeatures: snapToFeatures (findFeaturePoint: two or three
+ *              planar face groups, confirmed by the samples -> crease line or
+ *              corner), alignEdgesWithFeatures (flips that lower the bending);
+ *              those vertices stay put in the fit, and again after it
  * fit:         fitToSamples: fit_iterations rounds of findFoot (each sample's
  *              closest point on the faces around its winner), then fitSweep
  *              Gauss-Seidel sweeps minimising the squared sample-to-mesh
@@ -303,6 +307,31 @@ public:
   getEqualizeDensity() const
   {
     return parameters_.equalize_density;
+  }
+
+  /** \brief Sharp features: vertices onto creases and corners confirmed by the
+   * samples, edges along them (default on). */
+  void
+  setSharpFeatures(bool on)
+  {
+    parameters_.sharp_features = on;
+  }
+  bool
+  getSharpFeatures() const
+  {
+    return parameters_.sharp_features;
+  }
+
+  /** \brief Smallest angle between the planes of a crease, degrees, (0, 180). */
+  void
+  setFeatureAngle(double degrees)
+  {
+    parameters_.feature_angle = degrees;
+  }
+  double
+  getFeatureAngle() const
+  {
+    return parameters_.feature_angle;
   }
 
   /** \brief Curvature-driven granularity adaption (§2.2.4), default off. */

@@ -1,0 +1,151 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "procedural_shapes.h"
+#include "run_engine.h"
+
+#include <pcl_sgc/engine.h>
+#include <pcl_sgc/mesh_metrics.h>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+/** Mean edge length of the faces whose centre lies beyond x = +0.3 (dense
+ * side) over that of the faces beyond x = -0.3 (sparse side), sparse / dense. */
+double
+sparseToDenseEdgeRatio(const TriangleMesh& mesh)
+{
+  double length[2] = {0.0, 0.0};
+  std::size_t count[2] = {0, 0};
+  for (const Triangle& t : mesh.triangles) {
+    const Eigen::Vector3d c = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
+    if (std::abs(c.x()) < 0.3)
+      continue;
+    const int side = c.x() > 0.0 ? 0 : 1;
+    for (int k = 0; k < 3; ++k) {
+      length[side] += (mesh.vertices[t[k]] - mesh.vertices[t[(k + 1) % 3]]).norm();
+      ++count[side];
+    }
+  }
+  return (length[1] / static_cast<double>(count[1])) / (length[0] / static_cast<double>(count[0]));
+}
+
+TEST(Density, LopsidedSphereGetsEvenEdges)
+{
+  // 20 times as many samples per area on one side as on the other: the edges
+  // follow the (constant) curvature, not the sampling.
+  const Points samples = test::sampleLopsidedSphere(60000, 20.0, 1);
+  Parameters p;
+  p.target_vertices = 2000;
+  const TriangleMesh mesh = test::runEngine(samples, p);
+  const TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  const double ratio = sparseToDenseEdgeRatio(mesh);
+  EXPECT_LT(ratio, 1.5);
+  EXPECT_GT(ratio, 1.0 / 1.5);
+  EXPECT_GT(evaluateMesh(samples, mesh).quality.delaunay_fraction, 0.95);
+
+  // Without equalization the vertex density follows the sample density.
+  p.equalize_density = false;
+  EXPECT_GT(sparseToDenseEdgeRatio(test::runEngine(samples, p)), 2.0);
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+/** Distance from p to the nearest edge line of the unit cube at the origin. */
+double
+cubeEdgeDistance(const Eigen::Vector3d& p)
+{
+  std::array<double, 3> a{std::abs(p.x()), std::abs(p.y()), std::abs(p.z())};
+  std::sort(a.begin(), a.end());
+  return std::hypot(0.5 - a[1], 0.5 - a[2]);
+}
+
+struct CreaseReport {
+  double length = 0.0;       // total length of the mesh edges lying on cube edges
+  double median_bend = 0.0;  // median angle between the face normals at them, degrees
+};
+
+/** The mesh edges whose two ends lie within a twentieth of the mean edge
+ * length of a cube edge. */
+CreaseReport
+creaseReport(const TriangleMesh& mesh, double mean_edge)
+{
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<Eigen::Vector3d>> normals;
+  for (const Triangle& t : mesh.triangles) {
+    const Eigen::Vector3d n =
+        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    for (int k = 0; k < 3; ++k)
+      normals[std::minmax(t[k], t[(k + 1) % 3])].push_back(n.normalized());
+  }
+  CreaseReport r;
+  std::vector<double> bends;
+  for (const auto& [e, n] : normals) {
+    const Eigen::Vector3d& a = mesh.vertices[e.first];
+    const Eigen::Vector3d& b = mesh.vertices[e.second];
+    if (n.size() != 2 || cubeEdgeDistance(a) > 0.05 * mean_edge ||
+        cubeEdgeDistance(b) > 0.05 * mean_edge)
+      continue;
+    r.length += (a - b).norm();
+    bends.push_back(std::acos(std::clamp(n[0].dot(n[1]), -1.0, 1.0)) * 180.0 / kPi);
+  }
+  if (!bends.empty()) {
+    std::nth_element(bends.begin(), bends.begin() + bends.size() / 2, bends.end());
+    r.median_bend = bends[bends.size() / 2];
+  }
+  return r;
+}
+
+TEST(SharpFeatures, CubeEdgesBecomeCreases)
+{
+  const Points samples = test::sampleCube(60000, 1.0, 1);
+  Parameters p;
+  p.target_vertices = 5000;
+  Statistics stats;
+  const TriangleMesh sharp = test::runEngine(samples, p, &stats);
+  EXPECT_GT(stats.feature_vertices, 0u);
+  const MeshEvaluation on = evaluateMesh(samples, sharp);
+  EXPECT_EQ(on.topology.euler_characteristic, 2);
+  EXPECT_EQ(on.topology.non_manifold_edges, 0u);
+  EXPECT_TRUE(on.topology.oriented);
+  EXPECT_GT(on.quality.delaunay_fraction, 0.95);
+  // The twelve unit edges are traced by mesh edges, bent by about 90 degrees.
+  const CreaseReport crease_on = creaseReport(sharp, on.quality.mean_edge_length);
+  EXPECT_GT(crease_on.length, 0.8 * 12.0);
+  EXPECT_NEAR(crease_on.median_bend, 90.0, 15.0);
+
+  p.sharp_features = false;
+  const TriangleMesh round = test::runEngine(samples, p);
+  const MeshEvaluation off = evaluateMesh(samples, round);
+  EXPECT_LT(creaseReport(round, off.quality.mean_edge_length).length, 0.3 * 12.0);
+  EXPECT_LT(on.distance.rms_samples_to_mesh, 0.7 * off.distance.rms_samples_to_mesh);
+}
+
+TEST(SharpFeatures, SmoothSurfacesHaveNone)
+{
+  Parameters p;
+  p.target_vertices = 3000;
+  for (const Points& samples : {test::sampleSphere(20000, 1.0, Eigen::Vector3d::Zero(), 4),
+                                test::sampleTorus(20000, 1.0, 0.35, 4),
+                                test::sampleBlob(20000, 1.0, 4)}) {
+    Statistics stats;
+    test::runEngine(samples, p, &stats);
+    EXPECT_EQ(stats.feature_vertices, 0u);
+  }
+}
+
+} // namespace
+} // namespace sgc
+} // namespace pcl
