@@ -25,8 +25,9 @@ conf="${data}/stanford_bunny/data/bun.conf"
   echo "Exact winner: steps whose winner was the brute-force nearest vertex (one step in 997 checked, separate run)."
   echo
   echo "Genus: per component, largest first. Expected topology: bunny one component of genus 0 (zipper:"
-  echo "5 holes in its base; raw scans: the unscanned openings in the base), fertility one closed component of genus 4."
-  echo "Rows marked \"topology off\" run with topology learning switched off, for comparison."
+  echo "5 holes in its base; raw scans: the unscanned openings in the base), fertility one closed component of genus 4,"
+  echo "the cube one closed component of genus 0."
+  echo "Rows marked \"topology off\" (\"sharp features off\") run with topology learning (sharp features) switched off, for comparison."
   echo
   echo "| input | samples | vertices | time [s] | peak RSS [MB] | Delaunay | angles ≥ 30° | valence 6 | valence ∉ 5–7 | RMS/size | within 0.1 s | exact winner | components | genus | boundary loops |"
   echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
@@ -36,7 +37,12 @@ run() {
   "${bench}" "$@" -report "${out}" >> "${log}" 2>/dev/null
 }
 fertility_xyz="$(mktemp --suffix=.xyz)"
-trap 'rm -f "${fertility_xyz}"' EXIT
+cube_xyz="$(mktemp --suffix=.xyz)"
+trap 'rm -f "${fertility_xyz}" "${cube_xyz}"' EXIT
+# 60,000 points uniform on the faces of the unit cube (awk's seeded generator).
+awk 'BEGIN { srand(1); for (i = 0; i < 60000; ++i) { f = int(rand() * 6); a = rand() - 0.5;
+  b = rand() - 0.5; h = (f % 2) ? 0.5 : -0.5; k = int(f / 2);
+  if (k == 0) print h, a, b; else if (k == 1) print a, h, b; else print a, b, h } }' > "${cube_xyz}"
 # OFF: header line, counts line, then one vertex per line.
 awk 'NR == 2 { n = $1 } NR > 2 && NR <= 2 + n { print $1, $2, $3 }' \
   "${data}/aimshape_fertility/fertility.off" > "${fertility_xyz}"
@@ -47,6 +53,8 @@ run -conf "${conf}" -vertices 30000 -topology 0 -label "bunny raw scans, topolog
 run -conf "${conf}" -vertices 100000 -label "bunny raw scans"
 run -points "${fertility_xyz}" -vertices 20000 -label "fertility (vertices)"
 run -points "${fertility_xyz}" -vertices 20000 -topology 0 -label "fertility, topology off"
+run -points "${cube_xyz}" -vertices 5000 -label "cube (60,000 points on its faces)"
+run -points "${cube_xyz}" -vertices 5000 -sharp_features 0 -label "cube, sharp features off"
 echo >> "${out}"
 echo "Full output of each run: \`bench/RESULTS.log\`." >> "${out}"
 cat "${out}"

@@ -258,9 +258,16 @@ private:
   GridKey
   keyOf(const Vec3& p) const
   {
-    return {static_cast<std::int64_t>(std::floor(p.x() * inv_cell_)),
-            static_cast<std::int64_t>(std::floor(p.y() * inv_cell_)),
-            static_cast<std::int64_t>(std::floor(p.z() * inv_cell_))};
+    return {cellIndex(p.x()), cellIndex(p.y()), cellIndex(p.z())};
+  }
+  /** Cell index of a coordinate, clamped to +-2^40 cells (a degenerate,
+   * tiny cell size must not overflow the integer). */
+  std::int64_t
+  cellIndex(float x) const
+  {
+    constexpr double kMaxIndex = 1099511627776.0; // 2^40
+    const double i = std::floor(static_cast<double>(x) * static_cast<double>(inv_cell_));
+    return std::isfinite(i) ? static_cast<std::int64_t>(std::clamp(i, -kMaxIndex, kMaxIndex)) : 0;
   }
 
   float inv_cell_;

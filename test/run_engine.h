@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <pcl_sgc/assert.h>
 #include <pcl_sgc/engine.h>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,14 @@
 namespace pcl {
 namespace sgc {
 namespace test {
+
+/** \brief `full`, or `checked` in a build with the expensive checks, where
+ * validate() after every operation makes large runs take minutes. */
+inline std::uint32_t
+sized(std::uint32_t full, std::uint32_t checked)
+{
+  return PCL_SGC_EXPENSIVE_CHECKS_ENABLED ? checked : full;
+}
 
 /** \brief Runs the engine with parameters p on samples; a failed run is a test failure
  * (and gives an empty mesh). The run's statistics go to stats when given. */

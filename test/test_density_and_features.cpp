@@ -45,9 +45,9 @@ TEST(Density, LopsidedSphereGetsEvenEdges)
 {
   // 20 times as many samples per area on one side as on the other: the edges
   // follow the (constant) curvature, not the sampling.
-  const Points samples = test::sampleLopsidedSphere(60000, 20.0, 1);
+  const Points samples = test::sampleLopsidedSphere(test::sized(60000, 20000), 20.0, 1);
   Parameters p;
-  p.target_vertices = 2000;
+  p.target_vertices = test::sized(2000, 800);
   const TriangleMesh mesh = test::runEngine(samples, p);
   const TopologyReport t = computeTopology(mesh);
   EXPECT_EQ(t.components, 1u);
@@ -110,9 +110,9 @@ creaseReport(const TriangleMesh& mesh, double mean_edge)
 
 TEST(SharpFeatures, CubeEdgesBecomeCreases)
 {
-  const Points samples = test::sampleCube(60000, 1.0, 1);
+  const Points samples = test::sampleCube(test::sized(60000, 20000), 1.0, 1);
   Parameters p;
-  p.target_vertices = 5000;
+  p.target_vertices = test::sized(5000, 1500);
   Statistics stats;
   const TriangleMesh sharp = test::runEngine(samples, p, &stats);
   EXPECT_GT(stats.feature_vertices, 0u);
@@ -121,25 +121,26 @@ TEST(SharpFeatures, CubeEdgesBecomeCreases)
   EXPECT_EQ(on.topology.non_manifold_edges, 0u);
   EXPECT_TRUE(on.topology.oriented);
   EXPECT_GT(on.quality.delaunay_fraction, 0.95);
-  // The twelve unit edges are traced by mesh edges, bent by about 90 degrees.
+  // The twelve unit edges are (mostly: not at the corners) traced by mesh
+  // edges, bent by about 90 degrees.
   const CreaseReport crease_on = creaseReport(sharp, on.quality.mean_edge_length);
-  EXPECT_GT(crease_on.length, 0.8 * 12.0);
+  EXPECT_GT(crease_on.length, 0.7 * 12.0);
   EXPECT_NEAR(crease_on.median_bend, 90.0, 15.0);
 
   p.sharp_features = false;
   const TriangleMesh round = test::runEngine(samples, p);
   const MeshEvaluation off = evaluateMesh(samples, round);
-  EXPECT_LT(creaseReport(round, off.quality.mean_edge_length).length, 0.3 * 12.0);
+  EXPECT_LT(creaseReport(round, off.quality.mean_edge_length).length, 0.2 * 12.0);
   EXPECT_LT(on.distance.rms_samples_to_mesh, 0.7 * off.distance.rms_samples_to_mesh);
 }
 
 TEST(SharpFeatures, SmoothSurfacesHaveNone)
 {
   Parameters p;
-  p.target_vertices = 3000;
-  for (const Points& samples : {test::sampleSphere(20000, 1.0, Eigen::Vector3d::Zero(), 4),
-                                test::sampleTorus(20000, 1.0, 0.35, 4),
-                                test::sampleBlob(20000, 1.0, 4)}) {
+  p.target_vertices = test::sized(3000, 800);
+  const std::uint32_t n = test::sized(20000, 8000);
+  for (const Points& samples : {test::sampleSphere(n, 1.0, Eigen::Vector3d::Zero(), 4),
+                                test::sampleTorus(n, 1.0, 0.35, 4), test::sampleBlob(n, 1.0, 4)}) {
     Statistics stats;
     test::runEngine(samples, p, &stats);
     EXPECT_EQ(stats.feature_vertices, 0u);

@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "procedural_shapes.h"
+#include "run_engine.h"
 
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
@@ -79,8 +80,8 @@ expectOpenSheet(const Points& samples, const TriangleMesh& mesh, std::size_t loo
 
 TEST(OpenSurfaces, CoplanarPointsGiveAFlatOpenMesh)
 {
-  const Points samples = test::samplePlanarPatch(8000, 2.0, 3);
-  const Result run = reconstruct(samples, 2000);
+  const Points samples = test::samplePlanarPatch(test::sized(8000, 4000), 2.0, 3);
+  const Result run = reconstruct(samples, test::sized(2000, 800));
   EXPECT_TRUE(run.statistics.sheet_seed);
   expectOpenSheet(samples, run.mesh, 1);
   for (const Eigen::Vector3d& v : run.mesh.vertices)
@@ -91,8 +92,8 @@ TEST(OpenSurfaces, CoplanarPointsGiveAFlatOpenMesh)
 
 TEST(OpenSurfaces, HoledPatchKeepsItsHolesOpen)
 {
-  const Points samples = test::sampleHoledPatch(20000, 5);
-  const Result run = reconstruct(samples, 5000);
+  const Points samples = test::sampleHoledPatch(test::sized(20000, 8000), 5);
+  const Result run = reconstruct(samples, test::sized(5000, 1500));
   EXPECT_TRUE(run.statistics.sheet_seed);
   expectOpenSheet(samples, run.mesh, 4);
   // No face over a hole: every face centre lies outside every hole, up to

@@ -297,6 +297,57 @@ TEST(Reliability, DenormalClusterWithAFarPointDoesNotCrash)
     EXPECT_FALSE(r.error.empty());
 }
 
+// Regression (found by fuzz_reconstruct): coordinates from 1e-41 to 1e36 made the
+// coalescing hash grid's cells so small that a cell index overflowed its integer
+// (undefined behaviour, caught by UBSan). The fuzz input, decoded.
+TEST(Reliability, ExtremeCoordinatesDoNotOverflowTheCoalescingGrid)
+{
+  const float raw[][3] = {
+      {0x1.7459c80000000p-7f, 0.0f, 0x1.f777780000000p-1f},
+      {-0x1.d789d40000000p-3f, 0x1.aff7c20000000p-3f, 0x1.e666660000000p-1f},
+      {0x1.1e3a540000000p-5f, -0x1.97ad640000000p-2f, 0x1.d555560000000p-1f},
+      {0x1.240c3a0000000p-2f, 0x1.7cecb20000000p-2f, 0x1.c444440000000p-1f},
+      {-0x1.0996fc0000000p-1f, -0x1.77d52e0000000p-4f, 0x1.b333340000000p-1f},
+      {0x1.f2a03a0000000p-2f, 0x1.8b2f5a0000000p-83f, 0x1.00017e0000000p+1f},
+      {0x1.68f47e0000000p-48f, 0x1.f6f87e0000000p+106f, 0x1.eeee7c0000000p-17f},
+      {0x1.88a87e0000000p-38f, -0x1.433f7e0000000p-98f, 0x1.ddde7c0000000p-34f},
+      {-0x1.d34a7e0000000p-54f, 0x1.68a87c0000000p-31f, 0x1.cccd7e0000000p-51f},
+      {0x1.841e7e0000000p+99f, 0x1.95967c0000000p+1f, 0x1.bbbc7e0000000p-68f},
+      {0x1.cf3c7e0000000p-24f, -0x1.08b17e0000000p+34f, 0x1.aaab7c0000000p-85f},
+      {0x1.a17a7e0000000p+34f, 0x1.42827e0000000p-16f, 0x1.999b7c0000000p-102f},
+      {-0x1.3c767e0000000p+121f, 0x1.f5f0000000000p-136f, 0.0f},
+      {0x1.f000000000000p-136f, 0x1.f000000000000p-136f, 0.0f},
+      {0x1.f400000000000p-136f, 0x1.f000000000000p-136f, 0x1.1800000000000p-135f},
+      {0x1.f600000000000p-136f, 0x1.f000000000000p-136f, 0.0f},
+      {0x1.f800000000000p-136f, 0x1.f000000000000p-136f, 0.0f},
+      {0x1.f900000000000p-136f, 0x1.f000000000000p-136f, 0.0f},
+      {0x1.fa00000000000p-136f, 0x1.f000000000000p-136f, 0.0f},
+      {0x1.fb00000000000p-136f, 0x1.f000000000000p-136f, 0.0f},
+      {0.0f, 0x1.f400000000000p-136f, 0.0f},
+      {0x1.f000000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
+      {0x1.f400000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
+      {0x1.f600000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
+      {0x1.f800000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
+      {0x1.f900000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
+      {0x1.fa00000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
+      {0x1.fb00000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
+      {0.0f, 0x1.fe79800000000p-120f, 0x1.7459c80000000p-3f},
+  };
+  Points points;
+  for (const auto& p : raw)
+    points.emplace_back(p[0], p[1], p[2]);
+  Parameters parameters = smallParameters(64, 3);
+  parameters.steps_per_split = 73;
+  parameters.topology_learning = true;
+  parameters.fit_iterations = 2;
+  parameters.settle_steps_per_vertex = 2.0;
+  const EngineResult r = runEngine(points, parameters);
+  if (r.ok)
+    expectValidManifold(r.mesh);
+  else
+    EXPECT_FALSE(r.error.empty());
+}
+
 TEST(Reliability, IdenticalPointsAreRefused)
 {
   QuietPcl quiet;

@@ -25,8 +25,9 @@
  *   adapt:    w += epsilon_winner * (x - w)
  *             each neighbour n of w is smoothed tangentially (Laplacian step of
  *             strength epsilon_neighbour, projected onto the tangent plane)
- *   signal counters: counter[w] += 1, all counters decay (O(1) global decay,
- *             time constant counter_memory x vertex count steps)
+ *   signal counters: counter[w] += the area x stands for (equalize_density;
+ *             1 without), all counters decay (O(1) global decay, time
+ *             constant counter_memory x vertex count steps)
  *   flipAround(w): flip the edges at w that violate the local Delaunay
  *             condition (every flip_interval steps)
  * growth:      while vertices < target_vertices (and the RMS winner error is
