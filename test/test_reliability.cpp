@@ -250,6 +250,31 @@ TEST(Reliability, FewDistinctSamplesAndALargerTargetTerminate)
   expectClosedGenus0(mesh);
 }
 
+/** A replayed fuzz input: the run either succeeds with a valid manifold mesh or
+ * fails with a reason. Parameters decoded like fuzz/fuzz_reconstruct.cpp. */
+template <std::size_t N>
+void
+expectFuzzInputHandled(const float (&raw)[N][3],
+                       std::uint32_t vertices,
+                       std::uint64_t seed,
+                       std::uint32_t steps_per_split,
+                       std::uint32_t fit_iterations)
+{
+  Points points;
+  for (const auto& p : raw)
+    points.emplace_back(p[0], p[1], p[2]);
+  Parameters parameters = smallParameters(vertices, seed);
+  parameters.steps_per_split = steps_per_split;
+  parameters.topology_learning = true;
+  parameters.fit_iterations = fit_iterations;
+  parameters.settle_steps_per_vertex = 2.0;
+  const EngineResult r = runEngine(points, parameters);
+  if (r.ok)
+    expectValidManifold(r.mesh);
+  else
+    EXPECT_FALSE(r.error.empty());
+}
+
 // Regression (found by fuzz/fuzz_reconstruct, fixed by restarting from a tetrahedron when
 // curing leaves no mesh): with topology learning on, these five points (the float values
 // exactly as the fuzzer produced them) crashed the engine with a segmentation fault in
@@ -263,19 +288,7 @@ TEST(Reliability, TopologyLearningOnFiveExtremePointsDoesNotCrash)
       {0x1.ccp-54f, 0x1.00c362p+89f, -0x1.ffc7c6p+94f},
       {0x1.788032p-115f, -0x1.2f9bfcp-127f, -0x1.0101p+62f},
   };
-  Points points;
-  for (const auto& p : raw)
-    points.emplace_back(p[0], p[1], p[2]);
-  Parameters parameters = smallParameters(59, 127);
-  parameters.steps_per_split = 43;
-  parameters.topology_learning = true;
-  parameters.fit_iterations = 0;
-  parameters.settle_steps_per_vertex = 2.0;
-  const EngineResult r = runEngine(points, parameters);
-  if (r.ok)
-    expectValidManifold(r.mesh);
-  else
-    EXPECT_FALSE(r.error.empty());
+  expectFuzzInputHandled(raw, 59, 127, 43, 0);
 }
 
 // Regression (found by fuzz_reconstruct): one point 1e19 away from a cluster of points
@@ -333,19 +346,7 @@ TEST(Reliability, ExtremeCoordinatesDoNotOverflowTheCoalescingGrid)
       {0x1.fb00000000000p-136f, 0x1.f400000000000p-136f, 0.0f},
       {0.0f, 0x1.fe79800000000p-120f, 0x1.7459c80000000p-3f},
   };
-  Points points;
-  for (const auto& p : raw)
-    points.emplace_back(p[0], p[1], p[2]);
-  Parameters parameters = smallParameters(64, 3);
-  parameters.steps_per_split = 73;
-  parameters.topology_learning = true;
-  parameters.fit_iterations = 2;
-  parameters.settle_steps_per_vertex = 2.0;
-  const EngineResult r = runEngine(points, parameters);
-  if (r.ok)
-    expectValidManifold(r.mesh);
-  else
-    EXPECT_FALSE(r.error.empty());
+  expectFuzzInputHandled(raw, 64, 3, 73, 2);
 }
 
 TEST(Reliability, IdenticalPointsAreRefused)
