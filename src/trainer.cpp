@@ -74,7 +74,7 @@ constexpr double kShadowComponentShare = 0.1; // components below this share of 
 constexpr float kShadowEdges = 2.0f;          // "hugging": within this many mean edge lengths
 constexpr std::uint64_t kGrowthBudget = 20; // growth steps allowed, in steps_per_split per target vertex
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
-constexpr double kReorderGrowth = 1.5;  // memory re-layout each time the mesh grew by 50 %
+constexpr double kReorderGrowth = 1.2;  // memory re-layout each time the mesh grew by 20 %
 
 inline void
 prefetch(const void* p)
