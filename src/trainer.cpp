@@ -39,7 +39,6 @@ constexpr double kErrorMemory = 1e-4;       // weight of one step in the running
 constexpr double kCurvatureMemory = 1e-4;   // weight of one step in the curvature statistics
 constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
 constexpr unsigned kFitSweepsPerRound = 4; // Gauss-Seidel sweeps per assignment of the samples
-constexpr double kFitMinGain = 0.02;      // fit rounds stop below this relative gain
 constexpr float kFitMaxMove = 0.25f; // largest normal move per fit round, in mean edge lengths
 constexpr float kFitTangentialShare = 0.5f; // share of the tangential least-squares step taken
 constexpr int kFeatureRounds = 2;            // snap and align rounds for sharp features
@@ -613,7 +612,7 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
   // and barycentric weights) and then runs Gauss-Seidel sweeps with the feet
   // fixed: each vertex takes the move that best cancels the offsets of the
   // samples whose faces it spans, weighted by its barycentric weight
-  // (fitSweep()). Rounds stop early once one gains less than kFitMinGain.
+  // (fitSweep()).
   const auto t0 = Clock::now();
   const std::size_t cap = mesh_.vertexCapacity();
   std::vector<Vec3> normals(cap, Vec3::Zero());
@@ -624,7 +623,6 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
       1.0, static_cast<double>(samples_.size()) /
                (kFitSamplesPerVertex * static_cast<double>(std::max<std::size_t>(mesh_.numVertices(), 1))));
   const auto fitted = static_cast<std::uint32_t>(static_cast<double>(samples_.size()) / stride);
-  double previous = std::numeric_limits<double>::infinity();
   std::vector<FitFoot> feet;
   for (std::uint32_t round = 0; round < params_.fit_iterations; ++round) {
     for (std::uint32_t i = 0; i < cap; ++i) {
@@ -634,10 +632,7 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
       normals[i] = vertexNormal(v).normalized();
       reach[i] = kFitMaxMove * mesh_.meanEdgeLength(v);
     }
-    const double squared = findFeet(stride, fitted, feet);
-    if (squared > (1.0 - kFitMinGain) * previous)
-      break;
-    previous = squared;
+    findFeet(stride, fitted, feet);
     const FitIncidence incidence = fitIncidence(feet, cap);
     std::vector<float> moved(cap, 0.0f);
     for (unsigned sweep = 0; sweep < kFitSweepsPerRound; ++sweep)
@@ -685,24 +680,19 @@ Trainer::restoreDelaunay(const std::vector<char>& on_feature, Statistics& s)
       ++s.flips;
 }
 
-double
+void
 Trainer::findFeet(double stride, std::uint32_t count, std::vector<FitFoot>& feet)
 {
   feet.clear();
   feet.reserve(count);
-  double squared = 0.0;
   FitFoot foot;
-  float d2 = 0.0f;
   for (std::uint32_t k = 0; k < count; ++k)
-    if (findFoot(static_cast<std::uint32_t>(static_cast<double>(k) * stride), foot, d2)) {
+    if (findFoot(static_cast<std::uint32_t>(static_cast<double>(k) * stride), foot))
       feet.push_back(foot);
-      squared += d2;
-    }
-  return squared;
 }
 
 bool
-Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot, float& squared_distance)
+Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot)
 {
   const Vec3& p = samples_[sample_index].position;
   const VertexId w = findWinner(p, sample_index);
@@ -725,7 +715,6 @@ Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot, float& squared_dist
   };
   mesh_.forEachOutgoing(w, visit);
   foot.sample = sample_index;
-  squared_distance = best;
   return std::isfinite(best);
 }
 

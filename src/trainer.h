@@ -151,10 +151,10 @@ private:
     std::vector<std::uint32_t> offsets;
     std::vector<std::uint32_t> entries;
   };
-  double
+  void
   findFeet(double stride, std::uint32_t count, std::vector<FitFoot>& feet);
   bool
-  findFoot(std::uint32_t sample_index, FitFoot& foot, float& squared_distance);
+  findFoot(std::uint32_t sample_index, FitFoot& foot);
   static FitIncidence
   fitIncidence(const std::vector<FitFoot>& feet, std::size_t vertex_capacity);
   void
