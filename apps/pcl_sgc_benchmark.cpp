@@ -21,10 +21,12 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -38,6 +40,7 @@ printUsage(const char* program)
       "                   each scan mapped by p' = R(q)^T p + t\n"
       "  -vertices N      target vertex count (default 30000)\n"
       "  -check N         compare the winner with brute force every N steps (default 997)\n"
+      "  -repeat N        timed runs; the one with the median wall time is reported (default 3)\n"
       "  -seed N          random seed (default 1)\n"
       "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
       "  -granularity 0|1 curvature-driven granularity adaption (default 0)\n"
@@ -102,7 +105,7 @@ main(int argc, char** argv)
   }
   std::string points_file, conf_file, label, report, save_samples, save_mesh;
   int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0, topology = -1,
-      equalize = -1, sharp = -1;
+      equalize = -1, sharp = -1, repeat = 3;
   double strength = -1.0;
   pcl::console::parse_argument(argc, argv, "-points", points_file);
   pcl::console::parse_argument(argc, argv, "-conf", conf_file);
@@ -114,6 +117,7 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-topology", topology);
   pcl::console::parse_argument(argc, argv, "-equalize_density", equalize);
   pcl::console::parse_argument(argc, argv, "-sharp_features", sharp);
+  pcl::console::parse_argument(argc, argv, "-repeat", repeat);
   pcl::console::parse_argument(argc, argv, "-granularity_strength", strength);
   pcl::console::parse_argument(argc, argv, "-label", label);
   pcl::console::parse_argument(argc, argv, "-report", report);
@@ -141,7 +145,6 @@ main(int argc, char** argv)
   if (label.empty())
     label = conf_file.empty() ? points_file : conf_file;
 
-  // Run 1: timing and memory, nothing else in the loop.
   pcl::sgc::Parameters parameters;
   parameters.target_vertices = static_cast<std::uint32_t>(vertices);
   parameters.seed = static_cast<std::uint64_t>(seed);
@@ -156,9 +159,12 @@ main(int argc, char** argv)
     parameters.granularity_strength = strength;
   if (flip_interval >= 0)
     parameters.flip_interval = static_cast<std::uint32_t>(flip_interval);
+  // Run 1: timing, repeated; the run with the median wall time is reported
+  // (this machine's timings vary by 10 % and more from run to run).
   pcl::sgc::TriangleMesh mesh;
   pcl::sgc::Statistics stats;
-  {
+  std::vector<pcl::sgc::Statistics> timed;
+  for (int r = 0; r < std::max(repeat, 1); ++r) {
     pcl::sgc::Engine engine;
     engine.setParameters(parameters);
     engine.setSamples(samples);
@@ -166,8 +172,12 @@ main(int argc, char** argv)
       pcl::console::print_error("%s\n", error.c_str());
       return 1;
     }
-    stats = engine.getStatistics();
+    timed.push_back(engine.getStatistics());
   }
+  std::sort(timed.begin(), timed.end(), [](const auto& a, const auto& b) {
+    return a.seconds_total < b.seconds_total;
+  });
+  stats = timed[timed.size() / 2];
   const long peak_mb = peakRssMegabytes();
   if (!save_mesh.empty() &&
       !pcl::sgc::savePolygonMesh(save_mesh, pcl::sgc::toPolygonMesh(mesh), error)) {
@@ -195,8 +205,10 @@ main(int argc, char** argv)
 
   std::printf("input            %s (%zu samples)\n", label.c_str(), stats.samples);
   std::printf("vertices/faces   %zu / %zu\n", stats.vertices, stats.faces);
-  std::printf("wall time        %.3f s (train+output), peak RSS %ld MB\n", stats.seconds_total,
-              peak_mb);
+  std::printf("wall time        %.3f s (train+output; median of %zu runs, %.3f to %.3f s), peak "
+              "RSS %ld MB\n",
+              stats.seconds_total, timed.size(), timed.front().seconds_total,
+              timed.back().seconds_total, peak_mb);
   std::printf("steps            %llu (%llu settling), %llu splits, %llu collapses, %llu flips, "
               "%llu kd rebuilds\n",
               static_cast<unsigned long long>(stats.steps),

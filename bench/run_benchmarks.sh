@@ -19,7 +19,7 @@ conf="${data}/stanford_bunny/data/bun.conf"
   echo
   echo "Measured with \`bash bench/run_benchmarks.sh\` on $(date -u +%Y-%m-%d)," \
        "$(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)), one thread, Release build."
-  echo "Time is the engine's wall time (training and output, not file loading); peak RSS is the whole process."
+  echo "Time is the engine's wall time (training and output, not file loading), the median of 3 runs (\`pcl_sgc_benchmark -repeat\`; the log gives the range); peak RSS is the whole process."
   echo "RMS/size: RMS distance samples→mesh over the longest bounding-box edge."
   echo "Within 0.1 s: samples within 0.1 × the mean sample spacing of the mesh."
   echo "Exact winner: steps whose winner was the brute-force nearest vertex (one step in 997 checked, separate run)."
