@@ -185,7 +185,7 @@ fitPlane(const NeuralMesh& mesh,
   return static_cast<float>(inliers) >= kMinInlierShare * static_cast<float>(heights.size());
 }
 
-/** Angle between the unit normals of two faces, radians; 0 without a face. */
+/** Angle between the unit normals of two faces, radians. */
 float
 bend(const Vec3& a, const Vec3& b)
 {
@@ -202,6 +202,7 @@ faceAcross(const NeuralMesh& mesh, HalfedgeId h)
   return mesh.faceNormal(mesh.face(o)).normalized();
 }
 
+/** bend(a, b), or 0 when b is zero (no face across a boundary edge). */
 float
 bendOrZero(const Vec3& a, const Vec3& b)
 {
@@ -266,15 +267,11 @@ bool
 keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p)
 {
   const Vec3& q = mesh.position(v);
-  bool ok = true;
-  mesh.forEachOutgoing(v, [&](HalfedgeId h) {
-    if (!ok || mesh.isBoundary(h))
-      return;
-    const Vec3& a = mesh.position(mesh.toVertex(h));
-    const Vec3& b = mesh.position(mesh.toVertex(mesh.next(h)));
-    ok = (a - q).cross(b - q).dot((a - p).cross(b - p)) > 0.0f;
+  return mesh.allFacesAt(v, [&](VertexId ia, VertexId ib) {
+    const Vec3& a = mesh.position(ia);
+    const Vec3& b = mesh.position(ib);
+    return (a - q).cross(b - q).dot((a - p).cross(b - p)) > 0.0f;
   });
-  return ok;
 }
 
 /** True when the samples near p lie on the planes (n_k, offset_k): each

@@ -34,12 +34,6 @@ SampleIndex::build(const std::vector<Eigen::Vector3f>& points)
     impl_->tree.setInputCloud(cloud);
 }
 
-bool
-SampleIndex::empty() const
-{
-  return !impl_->built;
-}
-
 float
 SampleIndex::nearestSquaredDistance(const Eigen::Vector3f& p) const
 {

@@ -26,8 +26,6 @@ public:
   /** \brief Indexes points (at least one). */
   void
   build(const std::vector<Eigen::Vector3f>& points);
-  bool
-  empty() const;
   /** \brief Squared distance from p to the nearest indexed point. */
   float
   nearestSquaredDistance(const Eigen::Vector3f& p) const;

@@ -698,7 +698,7 @@ Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot)
   const VertexId w = findWinner(p, sample_index);
   samples_[sample_index].memory = memoryKey(w);
   float best = std::numeric_limits<float>::infinity();
-  auto visit = [&](HalfedgeId h) {
+  mesh_.forEachOutgoing(w, [&](HalfedgeId h) {
     if (mesh_.isBoundary(h))
       return;
     const auto f = mesh_.faceVertices(mesh_.face(h));
@@ -712,8 +712,7 @@ Trainer::findFoot(std::uint32_t sample_index, FitFoot& foot)
       foot.corners = f;
       foot.weights = bary;
     }
-  };
-  mesh_.forEachOutgoing(w, visit);
+  });
   foot.sample = sample_index;
   return std::isfinite(best);
 }
@@ -788,15 +787,10 @@ Trainer::keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal
 {
   // With v at target, every face of v stays within 60 degrees of v's normal:
   // the fit cannot fold faces over, not even bit by bit over many sweeps.
-  bool ok = true;
-  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
-    if (!ok || mesh_.isBoundary(h))
-      return;
-    const Vec3 face = (mesh_.position(mesh_.toVertex(h)) - target)
-                          .cross(mesh_.position(mesh_.toVertex(mesh_.next(h))) - target);
-    ok = face.dot(normal) > kFitMinFaceCosine * face.norm();
+  return mesh_.allFacesAt(v, [&](VertexId a, VertexId b) {
+    const Vec3 face = (mesh_.position(a) - target).cross(mesh_.position(b) - target);
+    return face.dot(normal) > kFitMinFaceCosine * face.norm();
   });
-  return ok;
 }
 
 bool
@@ -1337,22 +1331,15 @@ Trainer::isCollapseGeometryOk(HalfedgeId h) const
   const VertexId v1 = mesh_.toVertex(h);
   const Vec3& p0 = mesh_.position(v0);
   const Vec3& p1 = mesh_.position(v1);
-  bool ok = true;
-  mesh_.forEachOutgoing(v0, [&](HalfedgeId g) {
-    if (!ok || mesh_.isBoundary(g))
-      return;
-    const VertexId a = mesh_.toVertex(g);
-    const VertexId b = mesh_.toVertex(mesh_.next(g));
+  return mesh_.allFacesAt(v0, [&](VertexId a, VertexId b) {
     if (a == v1 || b == v1)
-      return;
+      return true;
     const Vec3& pa = mesh_.position(a);
     const Vec3& pb = mesh_.position(b);
     const Vec3 before = (pa - p0).cross(pb - p0);
     const Vec3 after = (pa - p1).cross(pb - p1);
-    if (before.dot(after) <= 0.25f * before.norm() * after.norm())
-      ok = false;
+    return before.dot(after) > 0.25f * before.norm() * after.norm();
   });
-  return ok;
 }
 
 int

@@ -23,13 +23,18 @@ sized(std::uint32_t full, std::uint32_t checked)
   return PCL_SGC_EXPENSIVE_CHECKS_ENABLED ? checked : full;
 }
 
-/** \brief Runs the engine with parameters p on samples; a failed run is a test failure
- * (and gives an empty mesh). The run's statistics go to stats when given. */
+/** \brief Runs the engine with parameters p on samples seen from viewpoint; a failed
+ * run is a test failure (and gives an empty mesh). The run's statistics go to stats
+ * when given. */
 inline TriangleMesh
-runEngine(const Points& samples, const Parameters& p, Statistics* stats = nullptr)
+runEngine(const Points& samples,
+          const Parameters& p,
+          Statistics* stats = nullptr,
+          const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero())
 {
   Engine engine;
   engine.setParameters(p);
+  engine.setViewpoint(viewpoint);
   engine.setSamples(samples);
   TriangleMesh mesh;
   std::string error;

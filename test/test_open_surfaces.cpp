@@ -12,7 +12,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <string>
 
 namespace pcl {
 namespace sgc {
@@ -32,14 +31,8 @@ reconstruct(const Points& samples,
   Parameters p;
   p.target_vertices = vertices;
   p.initial_surface = surface;
-  Engine engine;
-  engine.setParameters(p);
-  engine.setViewpoint(viewpoint);
-  engine.setSamples(samples);
   Result run;
-  std::string error;
-  EXPECT_TRUE(engine.run(run.mesh, error)) << error;
-  run.statistics = engine.getStatistics();
+  run.mesh = test::runEngine(samples, p, &run.statistics, viewpoint);
   return run;
 }
 

@@ -71,9 +71,9 @@ TEST(Topology, WithoutTopologyLearningATorusStaysGenus0)
 
 TEST(Topology, DoubleTorusBecomesGenus2)
 {
-  // Not yet reliable: measured over sampler seeds 7 to 11 at 10,000 and 15,000
-  // vertices, 6 of the 10 runs give genus 2 and 4 an extra handle at the
-  // junction of the two rings (genus 3). This run is one of the six.
+  // Not yet fully reliable: measured over sampler seeds 7 to 11 at 10,000 and
+  // 15,000 vertices, 9 of the 10 runs give genus 2 and one an extra handle at
+  // the junction of the two rings (genus 3). This run is one of the nine.
   const Points samples = test::sampleDoubleTorus(30000, 8);
   const TriangleMesh mesh = reconstruct(samples, 10000, true);
   const TopologyReport t = computeTopology(mesh);

@@ -218,6 +218,24 @@ public:
       h = nextOutgoing(h);
     } while (h != start);
   }
+  /** \brief Calls f(a, b) for every face (v, a, b) at v, its other two
+   * corners in orientation order, until a call returns false.
+   * \return false when a call returned false. */
+  template <class F>
+  bool
+  allFacesAt(VertexId v, F&& f) const
+  {
+    const HalfedgeId start = v_[v.idx].halfedge;
+    if (!start.valid())
+      return true;
+    HalfedgeId h = start;
+    do {
+      if (!isBoundary(h) && !f(toVertex(h), toVertex(next(h))))
+        return false;
+      h = nextOutgoing(h);
+    } while (h != start);
+    return true;
+  }
   /** \brief Number of edges at v. */
   unsigned
   valence(VertexId v) const;
