@@ -34,6 +34,7 @@ NeuralMesh::reserve(std::size_t vertices, void (*advise)(void*, std::size_t))
   grow(v_, v);
   grow(v_deleted_, v);
   grow(he_, 6 * v);
+  grow(hs_, 6 * v);
   grow(e_deleted_, 3 * v);
   grow(f_halfedge_, 2 * v);
   grow(f_deleted_, 2 * v);
@@ -138,15 +139,14 @@ NeuralMesh::newEdge(VertexId from, VertexId to)
     e = EdgeId(static_cast<std::uint32_t>(e_deleted_.size()));
     e_deleted_.push_back(0);
     he_.resize(he_.size() + 2);
+    hs_.resize(hs_.size() + 2);
   }
   const HalfedgeId h = halfedge(e, 0);
   const HalfedgeId o = halfedge(e, 1);
   he_[h.idx].to = to;
   he_[o.idx].to = from;
-  he_[h.idx].face = FaceId();
-  he_[o.idx].face = FaceId();
-  he_[h.idx].next = he_[h.idx].prev = HalfedgeId();
-  he_[o.idx].next = he_[o.idx].prev = HalfedgeId();
+  he_[h.idx].next = he_[o.idx].next = HalfedgeId();
+  hs_[h.idx] = hs_[o.idx] = {HalfedgeId(), FaceId()};
   ++num_edges_;
   return h;
 }
@@ -304,7 +304,7 @@ NeuralMesh::addTriangle(VertexId a, VertexId b, VertexId c, bool allow_new_fan)
     }
     if (is_new[i] || is_new[ii])
       links.emplace_back(inner_prev, inner_next);
-    he_[h[i].idx].face = f;
+    hs_[h[i].idx].face = f;
   }
   for (const auto& l : links)
     link(l.first, l.second);
@@ -340,8 +340,8 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     link(hn, n0);
     link(n0, x2);
     link(x2, hn);
-    he_[x1.idx].face = f0;
-    he_[hn.idx].face = he_[n0.idx].face = he_[x2.idx].face = f1;
+    hs_[x1.idx].face = f0;
+    hs_[hn.idx].face = hs_[n0.idx].face = hs_[x2.idx].face = f1;
     f_halfedge_[f0.idx] = h0;
     f_halfedge_[f1.idx] = hn;
   }
@@ -364,8 +364,8 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     link(on, y1);
     link(y1, r0);
     link(r0, on);
-    he_[y2.idx].face = g0;
-    he_[on.idx].face = he_[y1.idx].face = he_[r0.idx].face = g1;
+    hs_[y2.idx].face = g0;
+    hs_[on.idx].face = hs_[y1.idx].face = hs_[r0.idx].face = g1;
     f_halfedge_[g0.idx] = o0;
     f_halfedge_[g1.idx] = on;
   }
@@ -429,7 +429,7 @@ NeuralMesh::takeOverHalfedge(HalfedgeId keep, HalfedgeId gone)
 {
   // 'keep' replaces 'gone' in gone's face (or boundary loop).
   const FaceId f = face(gone);
-  he_[keep.idx].face = f;
+  hs_[keep.idx].face = f;
   link(prev(gone), keep);
   link(keep, next(gone));
   if (f.valid() && f_halfedge_[f.idx] == gone)
@@ -526,8 +526,8 @@ NeuralMesh::flip(EdgeId e)
   link(o0, o2);
   link(o2, h1);
   link(h1, o0);
-  he_[o1.idx].face = fa;
-  he_[h1.idx].face = fb;
+  hs_[o1.idx].face = fa;
+  hs_[h1.idx].face = fb;
   f_halfedge_[fa.idx] = h0;
   f_halfedge_[fb.idx] = o0;
   if (v_[a.idx].halfedge == h0)
@@ -547,7 +547,7 @@ NeuralMesh::deleteFace(FaceId f, std::vector<VertexId>* removed)
   for (int i = 0; i < 3; ++i) {
     hs[i] = h;
     vs[i] = toVertex(h);
-    he_[h.idx].face = FaceId();
+    hs_[h.idx].face = FaceId();
     h = next(h);
   }
   for (const HalfedgeId g : hs) {
@@ -638,11 +638,12 @@ NeuralMesh::compact(const std::vector<VertexId>& vertex_order)
   for (std::uint32_t i = 0; i < vertex_order.size(); ++i)
     v[i] = {v_[vertex_order[i].idx].position, mapH(v_[vertex_order[i].idx].halfedge)};
   std::vector<Halfedge> he(2 * order.size());
+  std::vector<HalfedgeSide> hs(he.size());
   for (std::uint32_t h = 0; h < hmap.size(); ++h) {
     if (hmap[h] == kNone)
       continue;
-    const Halfedge& old = he_[h];
-    he[hmap[h]] = {VertexId(vmap[old.to.idx]), mapH(old.next), mapH(old.prev), mapF(old.face)};
+    he[hmap[h]] = {VertexId(vmap[he_[h].to.idx]), mapH(he_[h].next)};
+    hs[hmap[h]] = {mapH(hs_[h].prev), mapF(hs_[h].face)};
   }
   std::vector<HalfedgeId> fh(face_order.size());
   for (std::uint32_t i = 0; i < face_order.size(); ++i)
@@ -651,6 +652,7 @@ NeuralMesh::compact(const std::vector<VertexId>& vertex_order)
   // assign() keeps the reserved (and possibly huge-page backed) storage.
   v_.assign(v.begin(), v.end());
   he_.assign(he.begin(), he.end());
+  hs_.assign(hs.begin(), hs.end());
   f_halfedge_.assign(fh.begin(), fh.end());
   v_deleted_.assign(v_.size(), 0);
   e_deleted_.assign(he_.size() / 2, 0);

@@ -48,8 +48,11 @@ constexpr double kFitSamplesPerVertex = 3.0; // the fit uses at most this many s
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
 // During growth, a vertex beyond this reach spans empty space (a membrane).
 constexpr Reach kGrowthReach{2.0f, 4.0f};
-// After growth the mesh has converged: flaps left by cut membranes are pruned.
+// After growth the mesh has converged: flaps left by cut membranes are pruned,
+// and a boundary vertex (it wins samples from one side only, so it sits at
+// the samples' edge) is pruned sooner: no tongue reaches into a hole.
 constexpr Reach kFinalReach{1.0f, 4.0f};
+constexpr Reach kFinalBoundaryReach{1.0f, 2.0f};
 // The centroid of a face added by coalescing.
 constexpr Reach kNewFaceReach{1.0f, 2.0f};
 constexpr int kPruneRounds = 3; // final prune rounds (each can expose new flap vertices)
@@ -63,6 +66,7 @@ constexpr double kUnsupportedCutShare = 0.1; // share of the target before suppo
 constexpr std::uint64_t kStallWindowSplits = 2000;
 constexpr double kStallMinGrowth = 0.1;
 constexpr std::size_t kStallSamplesPerVertex = 4; // (only while samples outnumber vertices 4:1)
+constexpr unsigned kStallRestarts = 1; // fresh starts with topology learning before it is given up
 constexpr std::size_t kSmallHoleEdges = 3; // supported holes up to this size are closed
 constexpr int kFinalCoalescingSweeps = 8;
 constexpr std::size_t kFinalHoleEdges = 12; // largest sampled hole filled at the end
@@ -126,6 +130,8 @@ void
 Trainer::setSamples(std::vector<Vec3> samples)
 {
   next_sample_ = 0;
+  sample_after_next_ = 0;
+  stall_restarts_ = 0;
   samples_indexed_ = false;
   samples_.clear();
   samples_.reserve(samples.size());
@@ -379,6 +385,14 @@ Trainer::reactToStall(Statistics& s)
   // patches among far outliers, or vertices approaching the number of
   // samples) collapses are capped from now on.
   if (params_.topology_learning && mesh_.numVertices() * kStallSamplesPerVertex < samples_.size()) {
+    // A network cycling between cut-outs and coalescing is often a matter of
+    // the random draws: training first starts again with topology learning on.
+    if (stall_restarts_ < kStallRestarts) {
+      ++stall_restarts_;
+      ++s.restarts;
+      restart();
+      return;
+    }
     params_.topology_learning = false;
     s.topology_abandoned = true;
     restart();
@@ -424,11 +438,14 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   Clock::time_point t0, t1, t2, t3, t4;
   if (timed)
     t0 = Clock::now();
-  // The next step's sample is drawn now and prefetched, so its cache miss
-  // overlaps with this step's work.
+  // Samples are drawn two steps ahead: the one after next is prefetched, and
+  // the remembered winner of the next one (its sample is in cache by now), so
+  // their cache misses overlap with this step's work.
   const std::uint32_t si = next_sample_;
-  next_sample_ = rng_.index(static_cast<std::uint32_t>(samples_.size()));
-  prefetch(&samples_[next_sample_]);
+  next_sample_ = sample_after_next_;
+  sample_after_next_ = rng_.index(static_cast<std::uint32_t>(samples_.size()));
+  prefetch(&samples_[sample_after_next_]);
+  prefetchRemembered(samples_[next_sample_].memory);
   const Vec3 sample = samples_[si].position;
   const VertexId w = findWinner(sample, si);
   if (timed)
@@ -484,6 +501,16 @@ Trainer::findWinner(const Vec3& sample, std::uint32_t sample_index)
   return (mesh_.position(other) - sample).squaredNorm() < d2 ? other : w;
 }
 
+void
+Trainer::prefetchRemembered(std::uint64_t key) const
+{
+  const auto v = static_cast<std::uint32_t>(key & 0xffffffffu);
+  if (v >= mesh_.vertexCapacity())
+    return;
+  prefetch(&generation_[v]);
+  mesh_.prefetch(VertexId(v));
+}
+
 bool
 Trainer::isRemembered(std::uint64_t key) const
 {
@@ -517,8 +544,50 @@ Trainer::adapt(VertexId winner,
     if (n < kMaxRing)
       ring[n++] = mesh_.toVertex(h);
   });
+  RingBuffer rings;
+  gatherRings(ring.data(), n, rings);
+  for (unsigned i = 0; i < n; ++i) {
+    if (i < kLockstepRings && rings.size[i] != kRingOverflow)
+      smoothVertex(ring[i], &rings.ids[i * kLockstepValence], rings.size[i], rings.boundary[i],
+                   eps_neighbour);
+    else
+      smoothVertex(ring[i], eps_neighbour);
+  }
+}
+
+void
+Trainer::gatherRings(const VertexId* centres, unsigned n, RingBuffer& rings) const
+{
+  // Each ring is a chain of dependent loads (nextOutgoing()), but the chains
+  // of different vertices are independent: walked in lockstep, their cache
+  // misses overlap.
+  n = std::min(n, kLockstepRings);
+  std::array<HalfedgeId, kLockstepRings> start;
+  std::array<HalfedgeId, kLockstepRings> h;
+  for (unsigned i = 0; i < n; ++i) {
+    start[i] = h[i] = mesh_.halfedge(centres[i]);
+    rings.size[i] = 0;
+  }
   for (unsigned i = 0; i < n; ++i)
-    smoothVertex(ring[i], eps_neighbour);
+    rings.boundary[i] = !start[i].valid() || mesh_.isBoundary(start[i]);
+  for (bool walking = true; walking;) {
+    walking = false;
+    for (unsigned i = 0; i < n; ++i) {
+      if (!h[i].valid())
+        continue;
+      if (rings.size[i] == kLockstepValence) {
+        rings.size[i] = kRingOverflow;
+        h[i] = HalfedgeId();
+        continue;
+      }
+      rings.ids[i * kLockstepValence + rings.size[i]++] = mesh_.toVertex(h[i]);
+      h[i] = mesh_.nextOutgoing(h[i]);
+      if (h[i] == start[i])
+        h[i] = HalfedgeId();
+      else
+        walking = true;
+    }
+  }
 }
 
 double
@@ -556,46 +625,73 @@ Trainer::resourceIncrement(VertexId w)
 Trainer::Vec3
 Trainer::vertexNormal(VertexId v) const
 {
+  // The face of an outgoing half-edge v->r_i is (v, r_i, r_{i-1}), r_{i-1}
+  // the ring vertex visited before r_i, so one pass over the ring's
+  // half-edges gives every face without reading their next half-edges.
+  const HalfedgeId start = mesh_.halfedge(v);
+  if (!start.valid())
+    return Vec3::Zero();
   const Vec3& p = mesh_.position(v);
+  const Vec3 first = mesh_.position(mesh_.toVertex(start)) - p;
+  Vec3 previous = first;
   Vec3 normal = Vec3::Zero();
-  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+  for (HalfedgeId h = mesh_.nextOutgoing(start); h != start; h = mesh_.nextOutgoing(h)) {
+    const Vec3 q = mesh_.position(mesh_.toVertex(h)) - p;
     if (!mesh_.isBoundary(h))
-      normal += (mesh_.position(mesh_.toVertex(h)) - p)
-                    .cross(mesh_.position(mesh_.toVertex(mesh_.next(h))) - p);
-  });
+      normal += q.cross(previous);
+    previous = q;
+  }
+  if (!mesh_.isBoundary(start))
+    normal += first.cross(previous);
   return normal;
 }
 
 void
 Trainer::smoothVertex(VertexId v, float eps)
 {
+  std::array<VertexId, kMaxRing> ring;
+  unsigned n = 0;
+  bool complete = true;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    if (n < kMaxRing)
+      ring[n++] = mesh_.toVertex(h);
+    else
+      complete = false;
+  });
+  if (complete)
+    smoothVertex(v, ring.data(), n, mesh_.isBoundary(v), eps);
+}
+
+void
+Trainer::smoothVertex(VertexId v, const VertexId* ring, unsigned n, bool boundary, float eps)
+{
+  // ring: v's neighbours in nextOutgoing() order from halfedge(v). The face
+  // of the half-edge v->ring[i] is (v, ring[i], ring[i-1]).
+  if (n == 0)
+    return;
   const Vec3 p = mesh_.position(v);
-  if (mesh_.isBoundary(v)) {
+  if (boundary) {
     // Along the boundary only: pulling a boundary vertex towards its interior
-    // neighbours would make every hole grow.
-    const HalfedgeId out = mesh_.halfedge(v);
-    if (!out.valid())
-      return;
-    const Vec3 mid = 0.5f * (mesh_.position(mesh_.toVertex(out)) +
-                             mesh_.position(mesh_.fromVertex(mesh_.prev(out))));
+    // neighbours would make every hole grow. Its two boundary neighbours are
+    // the first and the last of its ring.
+    const Vec3 mid = 0.5f * (mesh_.position(ring[0]) + mesh_.position(ring[n - 1]));
     mesh_.position(v) = p + eps * (mid - p);
     return;
   }
-  Vec3 sum = Vec3::Zero();
+  const Vec3 first = mesh_.position(ring[0]) - p;
+  Vec3 previous = first;
+  Vec3 sum = first;
   Vec3 normal = Vec3::Zero();
-  unsigned n = 0;
-  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
-    const Vec3& q = mesh_.position(mesh_.toVertex(h));
+  for (unsigned i = 1; i < n; ++i) {
+    const Vec3 q = mesh_.position(ring[i]) - p;
     sum += q;
-    ++n;
-    if (!mesh_.isBoundary(h))
-      normal += (q - p).cross(mesh_.position(mesh_.toVertex(mesh_.next(h))) - p);
-  });
-  if (n == 0)
-    return;
+    normal += q.cross(previous);
+    previous = q;
+  }
+  normal += first.cross(previous);
   // Tangential part only: the uniform Laplacian's normal part would shrink
   // the whole network towards its centre faster than winners pull it out.
-  Vec3 laplacian = sum / static_cast<float>(n) - p;
+  Vec3 laplacian = sum / static_cast<float>(n);
   const float len2 = normal.squaredNorm();
   if (len2 > 0.0f) {
     laplacian -= normal * (normal.dot(laplacian) / len2);
@@ -1116,17 +1212,18 @@ Trainer::pruneUnsupported(Statistics& s)
   // After growth the mesh has converged onto the samples: a stricter reach
   // than during growth also removes the narrow flaps a cut membrane leaves.
   for (int round = 0; round < kPruneRounds; ++round)
-    if (!pruneUnsupportedOnce(kFinalReach, s))
+    if (!pruneUnsupportedOnce(kFinalReach, kFinalBoundaryReach, s))
       return;
 }
 
 bool
-Trainer::pruneUnsupportedOnce(const Reach& reach, Statistics& s)
+Trainer::pruneUnsupportedOnce(const Reach& reach, const Reach& boundary_reach, Statistics& s)
 {
   std::vector<VertexId> unsupported;
   for (std::uint32_t i = 0; i < mesh_.vertexCapacity(); ++i) {
     const VertexId v(i);
-    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) && isUnsupported(v, reach))
+    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) &&
+        isUnsupported(v, mesh_.isBoundary(v) ? boundary_reach : reach))
       unsupported.push_back(v);
   }
   if (unsupported.empty() || unsupported.size() * 2 > mesh_.numVertices())

@@ -118,12 +118,32 @@ private:
   findWinner(const Vec3& sample, std::uint32_t sample_index);
   bool
   isRemembered(std::uint64_t memory_key) const;
+  /** \brief Cache hint for the vertex a memory key names, valid or not. */
+  void
+  prefetchRemembered(std::uint64_t memory_key) const;
   void
   checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const;
   void
   adapt(VertexId winner, const Vec3& sample, float eps_winner, float eps_neighbour);
   void
   smoothVertex(VertexId v, float eps);
+  /** \brief Smooths v given its ring (its neighbours in nextOutgoing()
+   * order from halfedge(v)) and whether it is a boundary vertex. */
+  void
+  smoothVertex(VertexId v, const VertexId* ring, unsigned n, bool boundary, float eps);
+  /// Rings walked in lockstep by gatherRings(): up to kLockstepRings rings of
+  /// up to kLockstepValence vertices each.
+  static constexpr unsigned kLockstepRings = 16;
+  static constexpr unsigned kLockstepValence = 16;
+  static constexpr unsigned kRingOverflow = ~0u; ///< a ring too large to gather
+  struct RingBuffer {
+    std::array<VertexId, kLockstepRings * kLockstepValence> ids;
+    std::array<unsigned, kLockstepRings> size;
+    std::array<bool, kLockstepRings> boundary;
+  };
+  /** \brief The rings of the first kLockstepRings of centres[0..n). */
+  void
+  gatherRings(const VertexId* centres, unsigned n, RingBuffer& rings) const;
   Vec3
   vertexNormal(VertexId v) const;
   double
@@ -191,7 +211,7 @@ private:
   void
   pruneUnsupported(Statistics& s);
   bool
-  pruneUnsupportedOnce(const Reach& reach, Statistics& s);
+  pruneUnsupportedOnce(const Reach& reach, const Reach& boundary_reach, Statistics& s);
   void
   closeRemainingHoles(Statistics& s);
   bool
@@ -236,7 +256,9 @@ private:
     std::uint64_t memory; // generation << 32 | last winner; ~0 = none
   };
   std::vector<Sample> samples_;
-  std::uint32_t next_sample_ = 0; // drawn one step ahead, for prefetching
+  std::uint32_t next_sample_ = 0;       // drawn ahead, for prefetching
+  std::uint32_t sample_after_next_ = 0; // drawn ahead, for prefetching
+  unsigned stall_restarts_ = 0;         // restarts after a stall, since setSamples()
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
   std::vector<Vec3> normals_;             // per vertex: unit normal at its last update
   SampleIndex sample_index_;              // nearest-sample queries

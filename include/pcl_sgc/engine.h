@@ -25,11 +25,12 @@ struct Statistics {
   std::uint64_t flips = 0;        ///< Delaunay and valence edge flips
   std::uint64_t cut_outs = 0;     ///< aggressive cut-outs started
   std::uint64_t cut_vertices = 0; ///< vertices removed by cut-outs and curing
-  std::uint64_t restarts = 0;     ///< times curing left no mesh and growth restarted
+  std::uint64_t restarts = 0;     ///< times curing left no mesh, or growth stalled, and training restarted
   std::uint64_t coalescings = 0;  ///< boundary joins (corner, long side, triangular hole)
   std::uint64_t feature_vertices = 0; ///< vertex moves onto sharp creases and corners
   /** \brief True when growth stalled under topology learning (cut-outs and collapses
-   * undoing the splits, as on very noisy scans) and training restarted without it:
+   * undoing the splits, as on very noisy scans) twice, once after a fresh start with
+   * it, and training restarted without it:
    * the mesh then has the topology of its seed (a closed genus-0 surface or a disc). */
   bool topology_abandoned = false;
   /** \brief True when training started from a flat sheet (the samples form one

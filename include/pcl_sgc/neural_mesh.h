@@ -112,6 +112,18 @@ public:
   {
     return v_deleted_[v.idx] != 0;
   }
+  /** \brief Cache hint: starts loading v's position, outgoing half-edge and
+   * liveness flag (v < vertexCapacity()). */
+  void
+  prefetch(VertexId v) const
+  {
+#if defined(__GNUC__)
+    __builtin_prefetch(&v_[v.idx]);
+    __builtin_prefetch(&v_deleted_[v.idx]);
+#else
+    static_cast<void>(v);
+#endif
+  }
   bool
   isDeleted(EdgeId e) const
   {
@@ -169,17 +181,17 @@ public:
   HalfedgeId
   prev(HalfedgeId h) const
   {
-    return he_[h.idx].prev;
+    return hs_[h.idx].prev;
   }
   FaceId
   face(HalfedgeId h) const
   {
-    return he_[h.idx].face;
+    return hs_[h.idx].face;
   }
   bool
   isBoundary(HalfedgeId h) const
   {
-    return !he_[h.idx].face.valid();
+    return !hs_[h.idx].face.valid();
   }
   bool
   isBoundary(EdgeId e) const
@@ -352,7 +364,7 @@ private:
   link(HalfedgeId a, HalfedgeId b)
   {
     he_[a.idx].next = b;
-    he_[b.idx].prev = a;
+    hs_[b.idx].prev = a;
   }
   void
   adjustOutgoingHalfedge(VertexId v);
@@ -380,16 +392,22 @@ private:
     Position position;
     HalfedgeId halfedge; // outgoing; the boundary one on a boundary vertex
   };
-  /** All of a half-edge in one record; the two of an edge are adjacent. */
+  /** The part of a half-edge a walk around a vertex reads (nextOutgoing()
+   * and toVertex()); the two of an edge are adjacent, four edges to a cache
+   * line. */
   struct Halfedge {
     VertexId to;
     HalfedgeId next;
+  };
+  /** The rest of a half-edge, in an array of its own. */
+  struct HalfedgeSide {
     HalfedgeId prev;
     FaceId face; // invalid on a boundary half-edge
   };
   std::vector<Vertex> v_;
   std::vector<std::uint8_t> v_deleted_;
   std::vector<Halfedge> he_;
+  std::vector<HalfedgeSide> hs_;
   std::vector<std::uint8_t> e_deleted_;
   std::vector<HalfedgeId> f_halfedge_;
   std::vector<std::uint8_t> f_deleted_;
