@@ -70,6 +70,10 @@ constexpr unsigned kStallRestarts = 1; // fresh starts with topology learning be
 constexpr std::size_t kSmallHoleEdges = 3; // supported holes up to this size are closed
 constexpr int kFinalCoalescingSweeps = 8;
 constexpr std::size_t kFinalHoleEdges = 12; // largest sampled hole filled at the end
+// A hole of at most this many edges (about an edge length across) is below
+// the mesh's resolution: it is filled at the end whether or not samples
+// cover it (a gap between scans, not a feature the mesh could represent).
+constexpr std::size_t kUnresolvedHoleEdges = 4;
 constexpr std::uint64_t kCoalescingRounds = 4; // coalescing sweep at most every 4th collapse round
 constexpr std::size_t kBoundaryPerRound = 16;  // and at most this many boundary vertices per round
 constexpr std::uint64_t kSettleCoalescingChunks = 8;
@@ -1260,7 +1264,8 @@ Trainer::fillSampledHoles(Statistics& s)
 {
   // A small hole with samples inside is a defect: the sample nearest to the
   // hole's centre is much closer than the hole's radius. Over a real opening
-  // (or around a tube's cross-section) it is about as far as the radius.
+  // (or around a tube's cross-section) it is about as far as the radius. The
+  // smallest holes are filled regardless (kUnresolvedHoleEdges).
   boundary_dirty_ = true;
   coalesce(s);
   const std::vector<VertexId> boundary = boundary_;
@@ -1284,7 +1289,8 @@ Trainer::fillSampledHoles(Statistics& s)
     for (const VertexId u : loop)
       radius += (mesh_.position(u) - centre).norm();
     radius /= static_cast<float>(loop.size());
-    if (sample_index_.nearestSquaredDistance(centre) > 0.25f * radius * radius)
+    if (loop.size() > kUnresolvedHoleEdges &&
+        sample_index_.nearestSquaredDistance(centre) > 0.25f * radius * radius)
       continue;
     const std::size_t faces =
         closeSmallHole(mesh_, v, kFinalHoleEdges, [](const Vec3&) { return true; }, true);

@@ -61,6 +61,35 @@ TEST(Topology, TorusBecomesOneClosedGenus1Mesh)
   expectCleanMesh(samples, mesh);
 }
 
+/** Unit-sphere samples without those within cap_radius (chord) of the north pole. */
+Points
+sphereWithCapRemoved(double cap_radius)
+{
+  Points samples;
+  for (const Eigen::Vector3d& p : test::sampleSphere(20000, 1.0, Eigen::Vector3d::Zero(), 4))
+    if ((p - Eigen::Vector3d::UnitZ()).norm() > cap_radius)
+      samples.push_back(p);
+  return samples;
+}
+
+TEST(Topology, GapsBelowTheMeshResolutionAreClosedOpeningsAboveStayOpen)
+{
+  // 3,000 vertices on the unit sphere: mean edge about 0.1. A gap in the
+  // samples one edge across is closed; an opening eight edges across stays.
+  const TriangleMesh closed = reconstruct(sphereWithCapRemoved(0.05), 3000, true);
+  const TopologyReport c = computeTopology(closed);
+  EXPECT_EQ(c.components, 1u);
+  EXPECT_EQ(c.boundary_loops, 0u);
+  EXPECT_EQ(genera(c), std::vector<long>{0});
+  const Points open_samples = sphereWithCapRemoved(0.4);
+  const TriangleMesh open = reconstruct(open_samples, 3000, true);
+  const TopologyReport o = computeTopology(open);
+  EXPECT_EQ(o.components, 1u);
+  EXPECT_EQ(o.boundary_loops, 1u);
+  EXPECT_EQ(genera(o), std::vector<long>{0});
+  expectCleanMesh(open_samples, open);
+}
+
 TEST(Topology, WithoutTopologyLearningATorusStaysGenus0)
 {
   const Points samples = test::sampleTorus(20000, 1.0, 0.35, 1);
