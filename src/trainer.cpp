@@ -389,9 +389,11 @@ Trainer::reactToStall(Statistics& s)
   // patches among far outliers, or vertices approaching the number of
   // samples) collapses are capped from now on.
   if (params_.topology_learning && mesh_.numVertices() * kStallSamplesPerVertex < samples_.size()) {
-    // A network cycling between cut-outs and coalescing is often a matter of
-    // the random draws: training first starts again with topology learning on.
-    if (stall_restarts_ < kStallRestarts) {
+    // A closed network cycling between cut-outs and coalescing (a torus
+    // whose hole never joins up) is often a matter of the random draws:
+    // training first starts again with topology learning on. A sheet stalls
+    // on depth noise larger than its edges, which a fresh start does not cure.
+    if (!seeded_sheet_ && stall_restarts_ < kStallRestarts) {
       ++stall_restarts_;
       ++s.restarts;
       restart();
