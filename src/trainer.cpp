@@ -33,7 +33,6 @@ constexpr double kMaxLayeredShare = 0.25; // below this share of layered cells: 
 constexpr float kMaxViewpointDistance = 100.0f; // farther viewpoints (bounding boxes) are ignored
 constexpr float kViewpointTolerance = 1e-3f;    // cosine below which a viewpoint is in the plane
 constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
-constexpr unsigned kMaxRing = 64;           // ring scratch size; larger rings are skipped
 constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (2 edges)^2
 constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
 constexpr double kCurvatureMemory = 1e-4;   // weight of one step in the curvature statistics
@@ -544,12 +543,9 @@ Trainer::adapt(VertexId winner,
   p += eps_winner * (sample - p);
   if (eps_neighbour <= 0.0f)
     return;
-  std::array<VertexId, kMaxRing> ring;
-  unsigned n = 0;
-  mesh_.forEachOutgoing(winner, [&](HalfedgeId h) {
-    if (n < kMaxRing)
-      ring[n++] = mesh_.toVertex(h);
-  });
+  Ring ring;
+  bool complete = true;
+  const unsigned n = collectRing(winner, ring, complete);
   RingBuffer rings;
   gatherRings(ring.data(), n, rings);
   for (unsigned i = 0; i < n; ++i) {
@@ -575,7 +571,7 @@ Trainer::gatherRings(const VertexId* centres, unsigned n, RingBuffer& rings) con
     rings.size[i] = 0;
   }
   for (unsigned i = 0; i < n; ++i)
-    rings.boundary[i] = !start[i].valid() || mesh_.isBoundary(start[i]);
+    rings.boundary[i] = mesh_.isBoundary(centres[i]);
   for (bool walking = true; walking;) {
     walking = false;
     for (unsigned i = 0; i < n; ++i) {
@@ -652,18 +648,26 @@ Trainer::vertexNormal(VertexId v) const
   return normal;
 }
 
-void
-Trainer::smoothVertex(VertexId v, float eps)
+unsigned
+Trainer::collectRing(VertexId v, Ring& ring, bool& complete) const
 {
-  std::array<VertexId, kMaxRing> ring;
   unsigned n = 0;
-  bool complete = true;
+  complete = true;
   mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
-    if (n < kMaxRing)
+    if (n < ring.size())
       ring[n++] = mesh_.toVertex(h);
     else
       complete = false;
   });
+  return n;
+}
+
+void
+Trainer::smoothVertex(VertexId v, float eps)
+{
+  Ring ring;
+  bool complete = true;
+  const unsigned n = collectRing(v, ring, complete);
   if (complete)
     smoothVertex(v, ring.data(), n, mesh_.isBoundary(v), eps);
 }

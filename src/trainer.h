@@ -125,6 +125,13 @@ private:
   checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const;
   void
   adapt(VertexId winner, const Vec3& sample, float eps_winner, float eps_neighbour);
+  /// Ring scratch: a vertex's neighbours; larger rings are cut short.
+  static constexpr unsigned kMaxRing = 64;
+  using Ring = std::array<VertexId, kMaxRing>;
+  /** \brief Up to kMaxRing neighbours of v in nextOutgoing() order from
+   * halfedge(v); complete tells whether that was all of them. */
+  unsigned
+  collectRing(VertexId v, Ring& ring, bool& complete) const;
   void
   smoothVertex(VertexId v, float eps);
   /** \brief Smooths v given its ring (its neighbours in nextOutgoing()
