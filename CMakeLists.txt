@@ -32,6 +32,7 @@ add_library(pcl_sgc
   src/neural_mesh.cpp
   src/signal_counters.cpp
   src/winner_index.cpp
+  src/ring_cache.cpp
   src/sample_index.cpp
   src/cut_out.cpp
   src/coalescing.cpp

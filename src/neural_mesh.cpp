@@ -16,7 +16,9 @@ namespace sgc {
 void
 NeuralMesh::clear()
 {
+  const std::uint64_t clock = stamp_clock_; // stamps never repeat
   *this = NeuralMesh();
+  stamp_clock_ = clock;
 }
 
 void
@@ -33,6 +35,7 @@ NeuralMesh::reserve(std::size_t vertices, void (*advise)(void*, std::size_t))
   const std::size_t v = vertices + vertices / 16 + 16;
   grow(v_, v);
   grow(v_deleted_, v);
+  grow(ring_stamp_, v);
   grow(he_, 6 * v);
   grow(hs_, 6 * v);
   grow(e_deleted_, 3 * v);
@@ -113,7 +116,7 @@ NeuralMesh::addVertex(const Position& p)
   if (!free_vertices_.empty()) {
     v = free_vertices_.back();
     free_vertices_.pop_back();
-    v_[v.idx].halfedge = HalfedgeId();
+    setOutgoing(v, HalfedgeId());
     v_[v.idx].position = p;
     v_deleted_[v.idx] = 0;
   }
@@ -121,6 +124,8 @@ NeuralMesh::addVertex(const Position& p)
     v = VertexId(static_cast<std::uint32_t>(v_.size()));
     v_.push_back({p, HalfedgeId()});
     v_deleted_.push_back(0);
+    ring_stamp_.push_back(0);
+    touch(v);
   }
   ++num_vertices_;
   return v;
@@ -143,8 +148,11 @@ NeuralMesh::newEdge(VertexId from, VertexId to)
   }
   const HalfedgeId h = halfedge(e, 0);
   const HalfedgeId o = halfedge(e, 1);
+  // Direct writes: a fresh slot has no ends to touch yet.
   he_[h.idx].to = to;
   he_[o.idx].to = from;
+  touch(to);
+  touch(from);
   he_[h.idx].next = he_[o.idx].next = HalfedgeId();
   hs_[h.idx] = hs_[o.idx] = {HalfedgeId(), FaceId()};
   ++num_edges_;
@@ -192,7 +200,7 @@ NeuralMesh::removeVertex(VertexId v)
 {
   PCL_SGC_ASSERT(!v_deleted_[v.idx]);
   v_deleted_[v.idx] = 1;
-  v_[v.idx].halfedge = HalfedgeId();
+  setOutgoing(v, HalfedgeId());
   free_vertices_.push_back(v);
   --num_vertices_;
 }
@@ -206,7 +214,7 @@ NeuralMesh::adjustOutgoingHalfedge(VertexId v)
   HalfedgeId h = start;
   do {
     if (isBoundary(h)) {
-      v_[v.idx].halfedge = h;
+      setOutgoing(v, h);
       return;
     }
     h = nextOutgoing(h);
@@ -281,16 +289,16 @@ NeuralMesh::addTriangle(VertexId a, VertexId b, VertexId c, bool allow_new_fan)
     const HalfedgeId outer_next = opposite(inner_prev);
     if (is_new[i] && !is_new[ii]) {
       links.emplace_back(prev(inner_next), outer_next);
-      v_[vv.idx].halfedge = outer_next;
+      setOutgoing(vv, outer_next);
     }
     else if (!is_new[i] && is_new[ii]) {
       const HalfedgeId boundary_next = next(inner_prev);
       links.emplace_back(outer_prev, boundary_next);
-      v_[vv.idx].halfedge = boundary_next;
+      setOutgoing(vv, boundary_next);
     }
     else if (is_new[i] && is_new[ii]) {
       if (isIsolated(vv)) {
-        v_[vv.idx].halfedge = outer_next;
+        setOutgoing(vv, outer_next);
         links.emplace_back(outer_prev, outer_next);
       }
       else { // a new fan at vv, inserted before its boundary half-edge
@@ -304,7 +312,7 @@ NeuralMesh::addTriangle(VertexId a, VertexId b, VertexId c, bool allow_new_fan)
     }
     if (is_new[i] || is_new[ii])
       links.emplace_back(inner_prev, inner_next);
-    hs_[h[i].idx].face = f;
+    setFace(h[i], f);
   }
   for (const auto& l : links)
     link(l.first, l.second);
@@ -325,7 +333,7 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
   const VertexId m = addVertex(p);
   const HalfedgeId hn = newEdge(m, b); // m -> b
   const HalfedgeId on = opposite(hn);  // b -> m
-  he_[h0.idx].to = m;
+  setTo(h0, m);
 
   if (!isBoundary(h0)) {
     const FaceId f0 = face(h0);
@@ -340,8 +348,10 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     link(hn, n0);
     link(n0, x2);
     link(x2, hn);
-    hs_[x1.idx].face = f0;
-    hs_[hn.idx].face = hs_[n0.idx].face = hs_[x2.idx].face = f1;
+    setFace(x1, f0);
+    setFace(hn, f1);
+    setFace(n0, f1);
+    setFace(x2, f1);
     f_halfedge_[f0.idx] = h0;
     f_halfedge_[f1.idx] = hn;
   }
@@ -364,8 +374,10 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     link(on, y1);
     link(y1, r0);
     link(r0, on);
-    hs_[y2.idx].face = g0;
-    hs_[on.idx].face = hs_[y1.idx].face = hs_[r0.idx].face = g1;
+    setFace(y2, g0);
+    setFace(on, g1);
+    setFace(y1, g1);
+    setFace(r0, g1);
     f_halfedge_[g0.idx] = o0;
     f_halfedge_[g1.idx] = on;
   }
@@ -376,8 +388,8 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
   }
 
   if (v_[b.idx].halfedge == o0)
-    v_[b.idx].halfedge = on;
-  v_[m.idx].halfedge = isBoundary(o0) ? o0 : hn;
+    setOutgoing(b, on);
+  setOutgoing(m, isBoundary(o0) ? o0 : hn);
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
   return m;
 }
@@ -429,7 +441,7 @@ NeuralMesh::takeOverHalfedge(HalfedgeId keep, HalfedgeId gone)
 {
   // 'keep' replaces 'gone' in gone's face (or boundary loop).
   const FaceId f = face(gone);
-  hs_[keep.idx].face = f;
+  setFace(keep, f);
   link(prev(gone), keep);
   link(keep, next(gone));
   if (f.valid() && f_halfedge_[f.idx] == gone)
@@ -446,7 +458,7 @@ NeuralMesh::collapse(HalfedgeId h)
   const FaceId fh = face(h);
   const FaceId fo = face(o);
 
-  forEachOutgoing(v0, [&](HalfedgeId g) { he_[opposite(g).idx].to = v1; });
+  forEachOutgoing(v0, [&](HalfedgeId g) { setTo(opposite(g), v1); });
 
   HalfedgeId v1_out;
   if (fh.valid()) {
@@ -456,7 +468,7 @@ NeuralMesh::collapse(HalfedgeId h)
     const VertexId vl = toVertex(hn);
     takeOverHalfedge(hn, x);
     if (v_[vl.idx].halfedge == hp)
-      v_[vl.idx].halfedge = opposite(hn);
+      setOutgoing(vl, opposite(hn));
     removeEdge(edge(hp));
     removeFace(fh);
     v1_out = hn;
@@ -471,7 +483,7 @@ NeuralMesh::collapse(HalfedgeId h)
     const VertexId vr = toVertex(on);
     takeOverHalfedge(op, x);
     if (v_[vr.idx].halfedge == x)
-      v_[vr.idx].halfedge = op;
+      setOutgoing(vr, op);
     removeEdge(edge(on));
     removeFace(fo);
     if (!v1_out.valid())
@@ -480,7 +492,7 @@ NeuralMesh::collapse(HalfedgeId h)
   else {
     link(prev(o), next(o));
   }
-  v_[v1.idx].halfedge = v1_out;
+  setOutgoing(v1, v1_out);
   adjustOutgoingHalfedge(v1);
   removeEdge(edge(h));
   removeVertex(v0);
@@ -518,22 +530,22 @@ NeuralMesh::flip(EdgeId e)
   const FaceId fa = face(h0);
   const FaceId fb = face(o0);
 
-  he_[h0.idx].to = c; // d -> c
-  he_[o0.idx].to = d; // c -> d
+  setTo(h0, c); // d -> c
+  setTo(o0, d); // c -> d
   link(h0, h2);
   link(h2, o1);
   link(o1, h0);
   link(o0, o2);
   link(o2, h1);
   link(h1, o0);
-  hs_[o1.idx].face = fa;
-  hs_[h1.idx].face = fb;
+  setFace(o1, fa);
+  setFace(h1, fb);
   f_halfedge_[fa.idx] = h0;
   f_halfedge_[fb.idx] = o0;
   if (v_[a.idx].halfedge == h0)
-    v_[a.idx].halfedge = o1;
+    setOutgoing(a, o1);
   if (v_[b.idx].halfedge == o0)
-    v_[b.idx].halfedge = h1;
+    setOutgoing(b, h1);
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
 }
 
@@ -547,7 +559,7 @@ NeuralMesh::deleteFace(FaceId f, std::vector<VertexId>* removed)
   for (int i = 0; i < 3; ++i) {
     hs[i] = h;
     vs[i] = toVertex(h);
-    hs_[h.idx].face = FaceId();
+    setFace(h, FaceId());
     h = next(h);
   }
   for (const HalfedgeId g : hs) {
@@ -564,9 +576,9 @@ NeuralMesh::deleteFace(FaceId f, std::vector<VertexId>* removed)
     link(prev0, next1);
     link(prev1, next0);
     if (v_[v0.idx].halfedge == go)
-      v_[v0.idx].halfedge = next0 == go ? HalfedgeId() : next0;
+      setOutgoing(v0, next0 == go ? HalfedgeId() : next0);
     if (v_[v1.idx].halfedge == g)
-      v_[v1.idx].halfedge = next1 == g ? HalfedgeId() : next1;
+      setOutgoing(v1, next1 == g ? HalfedgeId() : next1);
     removeEdge(edge(g));
   }
   removeFace(f);
@@ -655,6 +667,7 @@ NeuralMesh::compact(const std::vector<VertexId>& vertex_order)
   hs_.assign(hs.begin(), hs.end());
   f_halfedge_.assign(fh.begin(), fh.end());
   v_deleted_.assign(v_.size(), 0);
+  ring_stamp_.assign(v_.size(), ++stamp_clock_);
   e_deleted_.assign(he_.size() / 2, 0);
   f_deleted_.assign(f_halfedge_.size(), 0);
   free_vertices_.clear();

@@ -487,6 +487,7 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
 VertexId
 Trainer::findWinner(const Vec3& sample, std::uint32_t sample_index)
 {
+  rings_.fit(mesh_);
   const std::uint64_t key = samples_[sample_index].memory;
   const VertexId remembered(static_cast<std::uint32_t>(key & 0xffffffffu));
   VertexId start = isRemembered(key) ? remembered : VertexId();
@@ -495,14 +496,19 @@ Trainer::findWinner(const Vec3& sample, std::uint32_t sample_index)
   if (!start.valid() && sample_index > 0 && isRemembered(samples_[sample_index - 1].memory))
     start = VertexId(static_cast<std::uint32_t>(samples_[sample_index - 1].memory & 0xffffffffu));
   if (!start.valid())
-    return WinnerIndex::walk(mesh_, index_.candidate(sample, mesh_), sample);
+    return WinnerIndex::walk(mesh_, rings_, index_.candidate(sample, mesh_), sample);
   // The remembered winner may have drifted far since: a result much farther
   // from the sample than the local edge length is checked against the kd-tree.
-  const VertexId w = WinnerIndex::walk(mesh_, start, sample);
+  const VertexId w = WinnerIndex::walk(mesh_, rings_, start, sample);
   const float d2 = (mesh_.position(w) - sample).squaredNorm();
-  if (d2 <= kSuspiciousDistance * mesh_.edgeLengthSquared(mesh_.halfedge(w)))
+  // The walk has just read w's ring: its first edge is halfedge(w)'s.
+  const RingCache::Ring* ring = rings_.get(mesh_, w);
+  const float edge2 = ring != nullptr && ring->size > 0
+                          ? (mesh_.position(ring->ids[0]) - mesh_.position(w)).squaredNorm()
+                          : mesh_.edgeLengthSquared(mesh_.halfedge(w));
+  if (d2 <= kSuspiciousDistance * edge2)
     return w;
-  const VertexId other = WinnerIndex::walk(mesh_, index_.candidate(sample, mesh_), sample);
+  const VertexId other = WinnerIndex::walk(mesh_, rings_, index_.candidate(sample, mesh_), sample);
   return (mesh_.position(other) - sample).squaredNorm() < d2 ? other : w;
 }
 
@@ -543,52 +549,24 @@ Trainer::adapt(VertexId winner,
   p += eps_winner * (sample - p);
   if (eps_neighbour <= 0.0f)
     return;
-  Ring ring;
-  bool complete = true;
-  const unsigned n = collectRing(winner, ring, complete);
-  RingBuffer rings;
-  gatherRings(ring.data(), n, rings);
-  for (unsigned i = 0; i < n; ++i) {
-    if (i < kLockstepRings && rings.size[i] != kRingOverflow)
-      smoothVertex(ring[i], &rings.ids[i * kLockstepValence], rings.size[i], rings.boundary[i],
-                   eps_neighbour);
+  const RingCache::Ring* ring = rings_.get(mesh_, winner);
+  if (ring == nullptr) {
+    Ring large;
+    bool complete = true;
+    const unsigned n = collectRing(winner, large, complete);
+    for (unsigned i = 0; i < n; ++i)
+      smoothVertex(large[i], eps_neighbour);
+    return;
+  }
+  for (unsigned i = 0; i < ring->size; ++i)
+    rings_.prefetch(ring->ids[i]);
+  for (unsigned i = 0; i < ring->size; ++i) {
+    const VertexId v = ring->ids[i];
+    const RingCache::Ring* r = rings_.get(mesh_, v);
+    if (r != nullptr)
+      smoothVertex(v, r->ids.data(), r->size, r->boundary, eps_neighbour);
     else
-      smoothVertex(ring[i], eps_neighbour);
-  }
-}
-
-void
-Trainer::gatherRings(const VertexId* centres, unsigned n, RingBuffer& rings) const
-{
-  // Each ring is a chain of dependent loads (nextOutgoing()), but the chains
-  // of different vertices are independent: walked in lockstep, their cache
-  // misses overlap.
-  n = std::min(n, kLockstepRings);
-  std::array<HalfedgeId, kLockstepRings> start;
-  std::array<HalfedgeId, kLockstepRings> h;
-  for (unsigned i = 0; i < n; ++i) {
-    start[i] = h[i] = mesh_.halfedge(centres[i]);
-    rings.size[i] = 0;
-  }
-  for (unsigned i = 0; i < n; ++i)
-    rings.boundary[i] = mesh_.isBoundary(centres[i]);
-  for (bool walking = true; walking;) {
-    walking = false;
-    for (unsigned i = 0; i < n; ++i) {
-      if (!h[i].valid())
-        continue;
-      if (rings.size[i] == kLockstepValence) {
-        rings.size[i] = kRingOverflow;
-        h[i] = HalfedgeId();
-        continue;
-      }
-      rings.ids[i * kLockstepValence + rings.size[i]++] = mesh_.toVertex(h[i]);
-      h[i] = mesh_.nextOutgoing(h[i]);
-      if (h[i] == start[i])
-        h[i] = HalfedgeId();
-      else
-        walking = true;
-    }
+      smoothVertex(v, eps_neighbour);
   }
 }
 
@@ -705,7 +683,8 @@ Trainer::smoothVertex(VertexId v, const VertexId* ring, unsigned n, bool boundar
   const float len2 = normal.squaredNorm();
   if (len2 > 0.0f) {
     laplacian -= normal * (normal.dot(laplacian) / len2);
-    normals_[v.idx] = normal / std::sqrt(len2);
+    if (params_.granularity_adaption) // only resourceIncrement() reads them
+      normals_[v.idx] = normal / std::sqrt(len2);
   }
   mesh_.position(v) = p + eps * laplacian;
 }
@@ -920,6 +899,10 @@ Trainer::flipIfNotDelaunay(EdgeId e)
   const Vec3& b = mesh_.position(mesh_.toVertex(h));
   const Vec3& c = mesh_.position(mesh_.toVertex(mesh_.next(h)));
   const Vec3& d = mesh_.position(mesh_.toVertex(mesh_.next(o)));
+  // Two acute opposite angles (the common case) keep the edge without the
+  // cotangents' square roots.
+  if ((a - c).dot(b - c) >= 0.0f && (b - d).dot(a - d) >= 0.0f)
+    return false;
   if (cotAngle(a, b, c) + cotAngle(b, a, d) >= -1e-6f)
     return false;
   // The flipped pair must not fold over: both new faces agree with the old ones.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "random.h"
+#include "ring_cache.h"
 #include "sample_index.h"
 #include "seed_surface.h"
 #include "signal_counters.h"
@@ -138,19 +139,6 @@ private:
    * order from halfedge(v)) and whether it is a boundary vertex. */
   void
   smoothVertex(VertexId v, const VertexId* ring, unsigned n, bool boundary, float eps);
-  /// Rings walked in lockstep by gatherRings(): up to kLockstepRings rings of
-  /// up to kLockstepValence vertices each.
-  static constexpr unsigned kLockstepRings = 16;
-  static constexpr unsigned kLockstepValence = 16;
-  static constexpr unsigned kRingOverflow = ~0u; ///< a ring too large to gather
-  struct RingBuffer {
-    std::array<VertexId, kLockstepRings * kLockstepValence> ids;
-    std::array<unsigned, kLockstepRings> size;
-    std::array<bool, kLockstepRings> boundary;
-  };
-  /** \brief The rings of the first kLockstepRings of centres[0..n). */
-  void
-  gatherRings(const VertexId* centres, unsigned n, RingBuffer& rings) const;
   Vec3
   vertexNormal(VertexId v) const;
   double
@@ -254,6 +242,7 @@ private:
   Parameters params_;
   Random rng_;
   NeuralMesh mesh_;
+  RingCache rings_; ///< the rings adapt() and findWinner() read
   SignalCounters counters_;
   WinnerIndex index_;
   /** A training sample with the memory of its last winner, side by side so a

@@ -107,6 +107,31 @@ WinnerIndex::walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f&
 }
 
 VertexId
+WinnerIndex::walk(const NeuralMesh& mesh,
+                  RingCache& rings,
+                  VertexId start,
+                  const Eigen::Vector3f& p)
+{
+  float best = (mesh.position(start) - p).squaredNorm();
+  for (VertexId current = start;;) {
+    const RingCache::Ring* ring = rings.get(mesh, current);
+    if (ring == nullptr)
+      return descend(mesh, current, p, best);
+    VertexId next = current;
+    for (unsigned i = 0; i < ring->size; ++i) {
+      const float d = (mesh.position(ring->ids[i]) - p).squaredNorm();
+      if (d < best) {
+        best = d;
+        next = ring->ids[i];
+      }
+    }
+    if (next == current)
+      return current;
+    current = next;
+  }
+}
+
+VertexId
 WinnerIndex::bruteForce(const NeuralMesh& mesh, const Eigen::Vector3f& p)
 {
   VertexId best;

@@ -4,6 +4,8 @@
  */
 #pragma once
 
+#include "ring_cache.h"
+
 #include <pcl_sgc/neural_mesh.h>
 
 #include <memory>
@@ -42,6 +44,9 @@ public:
    * closer to p. */
   static VertexId
   walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f& p);
+  /** \brief The same descent, reading the rings from rings (fitted to mesh). */
+  static VertexId
+  walk(const NeuralMesh& mesh, RingCache& rings, VertexId start, const Eigen::Vector3f& p);
   /** \brief The exact nearest live vertex by brute force (for checks). */
   static VertexId
   bruteForce(const NeuralMesh& mesh, const Eigen::Vector3f& p);

@@ -5,6 +5,7 @@
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
 #include "random.h"
+#include "ring_cache.h"
 
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/neural_mesh.h>
@@ -230,6 +231,81 @@ TEST(NeuralMesh, RandomOperationsKeepATorusValid)
   NeuralMesh mesh = toNeuralMesh(test::torusMesh(12, 8));
   randomOperations(mesh, 3000, 13, 0);
   EXPECT_EQ(computeTopology(toTriangleMesh(mesh)).per_component.at(0).genus, 1);
+}
+
+/** Whether no corner of the face of h is on a boundary. */
+bool
+hasInteriorCorners(const NeuralMesh& mesh, HalfedgeId h)
+{
+  for (int i = 0; i < 3; ++i, h = mesh.next(h))
+    if (mesh.isBoundary(mesh.toVertex(h)))
+      return false;
+  return true;
+}
+
+std::vector<VertexId>
+liveVertices(const NeuralMesh& mesh)
+{
+  std::vector<VertexId> live;
+  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i)
+    if (!mesh.isDeleted(VertexId(i)) && !mesh.isIsolated(VertexId(i)))
+      live.push_back(VertexId(i));
+  return live;
+}
+
+/** Whether the cache's ring of every live vertex is the one a walk gives now. */
+::testing::AssertionResult
+ringsAreCurrent(const NeuralMesh& mesh, RingCache& cache)
+{
+  cache.fit(mesh);
+  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
+    const VertexId v(i);
+    if (mesh.isDeleted(v))
+      continue;
+    std::vector<VertexId> walked;
+    mesh.forEachOutgoing(v, [&](HalfedgeId h) { walked.push_back(mesh.toVertex(h)); });
+    const RingCache::Ring* ring = cache.get(mesh, v);
+    if (ring == nullptr) {
+      if (walked.size() <= RingCache::kCapacity)
+        return ::testing::AssertionFailure() << "vertex " << i << ": ring not stored";
+      continue;
+    }
+    const std::vector<VertexId> stored(ring->ids.begin(), ring->ids.begin() + ring->size);
+    if (stored != walked || ring->boundary != mesh.isBoundary(v))
+      return ::testing::AssertionFailure() << "vertex " << i << ": stale ring";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(RingCache, StoredRingsFollowEveryOperation)
+{
+  for (NeuralMesh mesh : {toNeuralMesh(test::icosphere(1)), toNeuralMesh(test::gridPatch(6)),
+                          toNeuralMesh(test::torusMesh(12, 8))}) {
+    RingCache cache;
+    ASSERT_TRUE(ringsAreCurrent(mesh, cache));
+    Random rng(5);
+    for (int i = 0; i < 2000; ++i) {
+      const auto e = EdgeId(rng.index(static_cast<std::uint32_t>(mesh.halfedgeCapacity() / 2)));
+      if (mesh.isDeleted(e))
+        continue;
+      const HalfedgeId h = NeuralMesh::halfedge(e, static_cast<int>(rng.index(2)));
+      const std::uint32_t op = rng.index(6);
+      if (op == 0)
+        mesh.splitEdge(e, 0.5f * (mesh.position(mesh.fromVertex(h)) + mesh.position(mesh.toVertex(h))));
+      else if (op == 1 && mesh.isCollapseOk(h))
+        mesh.collapse(h);
+      else if (op == 2 && mesh.isFlipOk(e))
+        mesh.flip(e);
+      else if (op == 3 && i % 100 == 0)
+        mesh.compact(liveVertices(mesh));
+      else if (op == 4 && !mesh.isBoundary(h) && hasInteriorCorners(mesh, h))
+        mesh.deleteFace(mesh.face(h)); // opens a hole, every corner keeps one fan
+      else if (op == 5 && mesh.isBoundary(h) && mesh.toVertex(mesh.next(h)) != mesh.fromVertex(h))
+        mesh.addTriangle(mesh.fromVertex(h), mesh.toVertex(h), mesh.toVertex(mesh.next(h)));
+      ASSERT_EQ(mesh.validate(), "") << "after operation " << i;
+      ASSERT_TRUE(ringsAreCurrent(mesh, cache)) << "after operation " << i;
+    }
+  }
 }
 
 } // namespace

@@ -210,6 +210,15 @@ public:
   {
     return !v_[v.idx].halfedge.valid();
   }
+  /** \brief A value that changes whenever v's ring may have changed: its
+   * neighbours, their order from halfedge(v), or whether v is on a boundary.
+   * A value is never handed out twice, also across compact() and clear(), so
+   * a copy of a ring stored with its stamp is current while the two agree. */
+  std::uint64_t
+  ringStamp(VertexId v) const
+  {
+    return ring_stamp_[v.idx];
+  }
   /** \brief Next outgoing half-edge around the origin of \a h. */
   HalfedgeId
   nextOutgoing(HalfedgeId h) const
@@ -360,11 +369,39 @@ private:
   newEdge(VertexId from, VertexId to);
   FaceId
   newFace();
+  /// Every connectivity write goes through the four setters below, which
+  /// renew the ring stamps of the vertices whose rings the write may change.
   void
   link(HalfedgeId a, HalfedgeId b)
   {
+    touch(he_[a.idx].to);
     he_[a.idx].next = b;
     hs_[b.idx].prev = a;
+  }
+  void
+  setTo(HalfedgeId h, VertexId v)
+  {
+    touch(he_[h.idx].to);
+    touch(he_[opposite(h).idx].to);
+    touch(v);
+    he_[h.idx].to = v;
+  }
+  void
+  setFace(HalfedgeId h, FaceId f)
+  {
+    touch(he_[opposite(h).idx].to);
+    hs_[h.idx].face = f;
+  }
+  void
+  setOutgoing(VertexId v, HalfedgeId h)
+  {
+    touch(v);
+    v_[v.idx].halfedge = h;
+  }
+  void
+  touch(VertexId v)
+  {
+    ring_stamp_[v.idx] = ++stamp_clock_;
   }
   void
   adjustOutgoingHalfedge(VertexId v);
@@ -406,6 +443,8 @@ private:
   };
   std::vector<Vertex> v_;
   std::vector<std::uint8_t> v_deleted_;
+  std::vector<std::uint64_t> ring_stamp_;
+  std::uint64_t stamp_clock_ = 0;
   std::vector<Halfedge> he_;
   std::vector<HalfedgeSide> hs_;
   std::vector<std::uint8_t> e_deleted_;

@@ -24,7 +24,9 @@
  *                                    // (per-sample memory)
  *   adapt:    w += epsilon_winner * (x - w)
  *             each neighbour n of w is smoothed tangentially (Laplacian step of
- *             strength epsilon_neighbour, projected onto the tangent plane)
+ *             strength epsilon_neighbour, projected onto the tangent plane);
+ *             the rings come from a RingCache, walked again only when the
+ *             mesh changed around a vertex (NeuralMesh::ringStamp)
  *   signal counters: counter[w] += the area x stands for (equalize_density;
  *             1 without), all counters decay (O(1) global decay, time
  *             constant counter_memory x vertex count steps)
