@@ -27,6 +27,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAngleTolerance = 1e-9;
+// Radius, in mean edge lengths, of the surface patch the granularity metric
+// measures each vertex's curvature over (QualityReport::flat_to_curved_edge_ratio).
+constexpr double kCurvatureScale = 3.0;
 
 // ---------------------------------------------------------------------------
 // Shared combinatorial helpers.
@@ -761,45 +764,119 @@ computeTopology(const TriangleMesh& mesh)
   return report;
 }
 
-/** Mean incident edge length of the flattest over the most curved quarter. */
+/** Area-weighted mean of the values of the vertices order[i] taken from one
+ * end of order until their weights add up to share; the vertex that crosses
+ * share counts with the part of its weight that fits. */
 double
-flatToCurvedEdgeRatio(const Points& vertices, const std::vector<Triangle>& faces)
+weightedMeanOfShare(const std::vector<std::uint32_t>& order,
+                    const std::vector<double>& weight,
+                    const std::vector<double>& value,
+                    double share,
+                    bool from_back)
+{
+  double taken = 0.0, sum = 0.0;
+  for (std::size_t i = 0; i < order.size() && taken < share; ++i) {
+    const std::uint32_t v = order[from_back ? order.size() - 1 - i : i];
+    const double w = std::min(weight[v], share - taken);
+    taken += w;
+    sum += w * value[v];
+  }
+  return taken > 0.0 ? sum / taken : kNaN;
+}
+
+/** Mean incident edge length of the flattest over the most curved quarter of
+ * the surface area, curvature measured at a fixed scale (see
+ * QualityReport::flat_to_curved_edge_ratio). */
+double
+flatToCurvedEdgeRatio(const Points& vertices,
+                      const std::vector<Triangle>& faces,
+                      const EdgeTable& table,
+                      double mean_edge_length)
 {
   const std::size_t n = vertices.size();
-  if (n < 8)
+  if (!(mean_edge_length > 0.0))
     return kNaN;
-  std::vector<Eigen::Vector3d> normal(n, Eigen::Vector3d::Zero());
-  std::vector<std::vector<std::uint32_t>> neighbours(n);
-  for (const Triangle& t : faces) {
-    const Eigen::Vector3d fn =
-        (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]);
-    for (int i = 0; i < 3; ++i) {
-      normal[t[i]] += fn;
-      neighbours[t[i]].push_back(t[(i + 1) % 3]);
+  const double radius = kCurvatureScale * mean_edge_length;
+
+  // Vertex -> incident faces (compressed rows), face area vectors and centroids.
+  std::vector<std::size_t> first(n + 1, 0);
+  for (const Triangle& t : faces)
+    for (const std::uint32_t v : t)
+      ++first[v + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::vector<std::uint32_t> incident(first.back());
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  std::vector<Eigen::Vector3d> area_vector(faces.size()), centroid(faces.size());
+  std::vector<double> area(faces.size()), vertex_area(n, 0.0);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Triangle& t = faces[f];
+    const Eigen::Vector3d& a = vertices[t[0]];
+    area_vector[f] = 0.5 * (vertices[t[1]] - a).cross(vertices[t[2]] - a);
+    area[f] = area_vector[f].norm();
+    centroid[f] = (a + vertices[t[1]] + vertices[t[2]]) / 3.0;
+    for (const std::uint32_t v : t) {
+      incident[fill[v]++] = static_cast<std::uint32_t>(f);
+      vertex_area[v] += area[f] / 3.0;
     }
   }
-  std::vector<std::pair<double, double>> curvature_and_length;
+
+  std::vector<double> edge_sum(n, 0.0);
+  std::vector<std::size_t> edge_count(n, 0);
+  for (const auto& group : table.groups) {
+    const HalfEdge& h = table.half_edges[group.first];
+    const double length = (vertices[edgeLow(h)] - vertices[edgeHigh(h)]).norm();
+    for (const std::uint32_t v : {edgeLow(h), edgeHigh(h)}) {
+      edge_sum[v] += length;
+      ++edge_count[v];
+    }
+  }
+
+  // Breadth-first walk from each vertex over the faces whose centroid lies
+  // within radius (its own faces always), stamps instead of clearing.
+  std::vector<double> curvature(n, kNaN), edge_length(n, kNaN);
+  std::vector<std::uint32_t> order;
+  std::vector<std::size_t> face_stamp(faces.size(), n), vertex_stamp(n, n);
+  std::vector<std::uint32_t> queue;
   for (std::size_t v = 0; v < n; ++v) {
-    if (neighbours[v].empty() || !(normal[v].norm() > 0.0))
+    if (edge_count[v] == 0 || !(vertex_area[v] > 0.0))
       continue;
-    const Eigen::Vector3d nv = normal[v].normalized();
-    double dots = 0.0, length = 0.0;
-    for (const std::uint32_t u : neighbours[v]) {
-      dots += normal[u].norm() > 0.0 ? nv.dot(normal[u].normalized()) : 1.0;
-      length += (vertices[u] - vertices[v]).norm();
+    Eigen::Vector3d sum_vector = Eigen::Vector3d::Zero();
+    double sum_area = 0.0;
+    queue.assign(1, static_cast<std::uint32_t>(v));
+    vertex_stamp[v] = v;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t u = queue[head];
+      for (std::size_t i = first[u]; i < first[u + 1]; ++i) {
+        const std::uint32_t f = incident[i];
+        if (face_stamp[f] == v)
+          continue;
+        face_stamp[f] = v;
+        if (u != v && (centroid[f] - vertices[v]).norm() > radius)
+          continue;
+        sum_vector += area_vector[f];
+        sum_area += area[f];
+        for (const std::uint32_t corner : faces[f])
+          if (vertex_stamp[corner] != v) {
+            vertex_stamp[corner] = v;
+            queue.push_back(corner);
+          }
+      }
     }
-    const double k = static_cast<double>(neighbours[v].size());
-    curvature_and_length.emplace_back(1.0 - dots / k, length / k);
+    curvature[v] = 1.0 - sum_vector.norm() / sum_area;
+    edge_length[v] = edge_sum[v] / static_cast<double>(edge_count[v]);
+    order.push_back(static_cast<std::uint32_t>(v));
   }
-  std::sort(curvature_and_length.begin(), curvature_and_length.end());
-  const std::size_t quarter = curvature_and_length.size() / 4;
-  if (quarter == 0)
+  if (order.size() < 8)
     return kNaN;
-  double flat = 0.0, curved = 0.0;
-  for (std::size_t i = 0; i < quarter; ++i) {
-    flat += curvature_and_length[i].second;
-    curved += curvature_and_length[curvature_and_length.size() - 1 - i].second;
-  }
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return curvature[a] < curvature[b];
+  });
+  double total_area = 0.0;
+  for (const std::uint32_t v : order)
+    total_area += vertex_area[v];
+  const double quarter = 0.25 * total_area;
+  const double flat = weightedMeanOfShare(order, vertex_area, edge_length, quarter, false);
+  const double curved = weightedMeanOfShare(order, vertex_area, edge_length, quarter, true);
   return curved > 0.0 ? flat / curved : kNaN;
 }
 
@@ -824,7 +901,8 @@ computeQuality(const TriangleMesh& mesh)
   report.min_angle_30_fraction = fractionTrue(wide_angles);
   fillValenceStatistics(table, referencedVertices(faces, mesh.vertices.size()), report);
   report.mean_edge_length = meanEdgeLength(mesh.vertices, table);
-  report.flat_to_curved_edge_ratio = flatToCurvedEdgeRatio(mesh.vertices, faces);
+  report.flat_to_curved_edge_ratio =
+      flatToCurvedEdgeRatio(mesh.vertices, faces, table, report.mean_edge_length);
   report.degenerate_faces =
       static_cast<std::size_t>(std::count(degenerate.begin(), degenerate.end(), true));
   report.duplicate_faces = countDuplicateFaces(faces);

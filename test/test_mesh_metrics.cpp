@@ -10,12 +10,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace pcl {
 namespace sgc {
 namespace test {
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 TriangleMesh
 fromTriangles(const Points& vertices, const std::vector<Triangle>& triangles)
@@ -59,6 +63,85 @@ triangularLattice(int n)
   TriangleMesh mesh = gridPatch(n);
   for (Eigen::Vector3d& v : mesh.vertices)
     v = Eigen::Vector3d(v.x() - 0.5 * v.y(), v.y() * std::sqrt(3.0) / 2.0, 0.0);
+  return mesh;
+}
+
+/** Closed capsule around the z axis: a cylinder of radius 1 and length 4 with
+ * hemispherical ends, triangulated by rings of vertices along the profile, the
+ * rings and the vertices on each ring cap_spacing apart on the hemispheres and
+ * side_spacing apart on the cylinder (consecutive rings stitched by angle, a
+ * vertex at each pole). Outward-oriented, genus 0. */
+TriangleMesh
+capsuleMesh(double cap_spacing, double side_spacing)
+{
+  constexpr double kRadius = 1.0, kHalfLength = 2.0;
+  const double quarter_arc = kPi * kRadius / 2.0;
+  const int cap_steps = static_cast<int>(std::lround(quarter_arc / cap_spacing));
+  const int side_steps = static_cast<int>(std::lround(2.0 * kHalfLength / side_spacing));
+  // Profile positions (arc length from the bottom pole) of the rings.
+  std::vector<double> arc;
+  for (int i = 1; i <= cap_steps; ++i)
+    arc.push_back(quarter_arc * i / cap_steps);
+  for (int i = 1; i < side_steps; ++i)
+    arc.push_back(quarter_arc + 2.0 * kHalfLength * i / side_steps);
+  for (int i = 0; i < cap_steps; ++i)
+    arc.push_back(quarter_arc + 2.0 * kHalfLength + quarter_arc * i / cap_steps);
+
+  TriangleMesh mesh;
+  mesh.vertices.emplace_back(0.0, 0.0, -kHalfLength - kRadius);
+  std::vector<std::uint32_t> ring_start;
+  std::vector<int> ring_size;
+  for (std::size_t k = 0; k < arc.size(); ++k) {
+    const double s = arc[k];
+    double r = kRadius, z = 0.0, spacing = side_spacing;
+    if (s <= quarter_arc) {
+      const double phi = s / kRadius;
+      r = kRadius * std::sin(phi);
+      z = -kHalfLength - kRadius * std::cos(phi);
+      spacing = cap_spacing;
+    }
+    else if (s >= quarter_arc + 2.0 * kHalfLength) {
+      const double phi = (s - 2.0 * kHalfLength) / kRadius;
+      r = kRadius * std::sin(phi);
+      z = kHalfLength - kRadius * std::cos(phi);
+      spacing = cap_spacing;
+    }
+    else
+      z = s - quarter_arc - kHalfLength;
+    const int m = std::max(3, static_cast<int>(std::lround(2.0 * kPi * r / spacing)));
+    ring_start.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+    ring_size.push_back(m);
+    const double offset = (k % 2 == 0) ? 0.0 : 0.5; // staggered rings
+    for (int i = 0; i < m; ++i) {
+      const double theta = 2.0 * kPi * (i + offset) / m;
+      mesh.vertices.emplace_back(r * std::cos(theta), r * std::sin(theta), z);
+    }
+  }
+  const auto top = static_cast<std::uint32_t>(mesh.vertices.size());
+  mesh.vertices.emplace_back(0.0, 0.0, kHalfLength + kRadius);
+
+  const auto at = [&](std::size_t k, int i) { return ring_start[k] + i % ring_size[k]; };
+  const auto angle = [&](std::size_t k, int i) {
+    return (i + ((k % 2 == 0) ? 0.0 : 0.5)) / ring_size[k];
+  };
+  for (int i = 0; i < ring_size.front(); ++i)
+    mesh.triangles.push_back({0u, at(0, i + 1), at(0, i)});
+  for (std::size_t k = 0; k + 1 < arc.size(); ++k) {
+    int i = 0, j = 0;
+    while (i < ring_size[k] || j < ring_size[k + 1]) {
+      if (j == ring_size[k + 1] || (i < ring_size[k] && angle(k, i + 1) <= angle(k + 1, j + 1))) {
+        mesh.triangles.push_back({at(k, i), at(k, i + 1), at(k + 1, j)});
+        ++i;
+      }
+      else {
+        mesh.triangles.push_back({at(k, i), at(k + 1, j + 1), at(k + 1, j)});
+        ++j;
+      }
+    }
+  }
+  const std::size_t last = arc.size() - 1;
+  for (int i = 0; i < ring_size.back(); ++i)
+    mesh.triangles.push_back({at(last, i), at(last, i + 1), top});
   return mesh;
 }
 
@@ -269,6 +352,40 @@ TEST(MeshQuality, IcosphereValences)
   EXPECT_EQ(q.valence_histogram[6], mesh.vertices.size() - 12);
   EXPECT_NEAR(q.valence6_fraction, (mesh.vertices.size() - 12.0) / mesh.vertices.size(), 1e-12);
   EXPECT_DOUBLE_EQ(q.valence_outside_5_7_fraction, 0.0);
+}
+
+TEST(MeshQuality, UniformCapsuleHasFlatToCurvedRatioOne)
+{
+  for (const double spacing : {0.1, 0.05}) {
+    const TriangleMesh capsule = capsuleMesh(spacing, spacing);
+    const TopologyReport t = computeTopology(capsule);
+    ASSERT_TRUE(t.oriented);
+    ASSERT_EQ(t.components, 1u);
+    ASSERT_EQ(t.boundary_loops, 0u);
+    ASSERT_EQ(t.euler_characteristic, 2);
+    EXPECT_NEAR(computeQuality(capsule).flat_to_curved_edge_ratio, 1.0, 0.05) << spacing;
+  }
+}
+
+TEST(MeshQuality, FlatToCurvedRatioMeasuresFinerCurvedEnds)
+{
+  // Curvature is taken at a fixed scale, so the finer (and therefore locally
+  // flatter-looking) hemispheres still rank as the most curved quarter.
+  const double finer_ends = computeQuality(capsuleMesh(0.05, 0.1)).flat_to_curved_edge_ratio;
+  EXPECT_NEAR(finer_ends, 2.0, 0.1);
+  const double coarser_ends = computeQuality(capsuleMesh(0.1, 0.05)).flat_to_curved_edge_ratio;
+  EXPECT_NEAR(coarser_ends, 0.5, 0.025);
+  TriangleMesh scaled = capsuleMesh(0.05, 0.1);
+  for (Eigen::Vector3d& v : scaled.vertices)
+    v *= 10.0;
+  EXPECT_NEAR(computeQuality(scaled).flat_to_curved_edge_ratio, finer_ends, 1e-9);
+}
+
+TEST(MeshQuality, FlatToCurvedRatioUndefinedOnTinyMeshes)
+{
+  const Points v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  EXPECT_TRUE(std::isnan(
+      computeQuality(fromTriangles(v, {{0, 1, 2}, {1, 3, 2}})).flat_to_curved_edge_ratio));
 }
 
 TEST(MeshQuality, DegenerateAndDuplicateFaces)

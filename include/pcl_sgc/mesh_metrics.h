@@ -79,10 +79,27 @@ struct QualityReport {
   /** \brief Fraction (0..1) of interior vertices (on no boundary edge) with valence < 5 or > 7. */
   double valence_outside_5_7_fraction = 0.0;
   double mean_edge_length = 0.0; ///< mean length of the distinct edges, input units
-  /** \brief Granularity: mean incident edge length of the flattest quarter of
-   * the vertices over that of the most curved quarter, curvature as in the
-   * paper's Eq. (1): 1 - mean dot product of a vertex normal with its
-   * neighbours' normals. 1 = uniform density; NaN for fewer than 8 vertices. */
+  /** \brief Granularity: how much longer the edges are where the surface is
+   * flat than where it is curved. Dimensionless, > 0; 1 = the same resolution
+   * everywhere, 2 = edges twice as long in the flattest quarter of the surface
+   * as in the most curved quarter.
+   *
+   * Curvature is measured at a fixed geometric scale, so that refining a
+   * region does not change how curved it looks: with h the mean edge length
+   * above and R = 3 h, a vertex's curvature is 1 - |sum a_f n_f| / sum a_f
+   * over the faces f (area a_f, unit normal n_f) reached by a breadth-first
+   * walk over faces from the vertex that keeps to faces whose centroid lies
+   * within the Euclidean distance R of it (its own faces always count). It is
+   * 0 on a plane and (1 - cos(R/rho)) / 2, about (R/rho)^2 / 4, on a sphere of
+   * radius rho. The vertices with at least one edge and non-zero area are
+   * ranked by it (ties in index order) and each carries a third of its
+   * incident faces' area; the flattest and the most curved quarter of the
+   * total area are taken from the two ends of the ranking (the vertex that
+   * crosses a quarter counts with the fitting part of its area). The value is
+   * the area-weighted mean, over the flattest quarter, of each vertex's mean
+   * incident edge length, divided by the same over the most curved quarter.
+   * Cost O(vertices x faces within R). NaN for fewer than 8 such vertices or
+   * no edge of non-zero length. */
   double flat_to_curved_edge_ratio = 0.0;
   /** \brief Faces with a repeated index or (numerically) collinear corners:
    * |cross| <= 1e-12 * longest_edge^2. */
