@@ -31,7 +31,7 @@ SignalCounters::insert(VertexId v, double value)
   PCL_SGC_ASSERT(!contains(v));
   stored_[v.idx] = recorded_[v.idx] = value * scale_;
   total_stored_ += stored_[v.idx];
-  max_heap_.push_back(v.idx);
+  max_heap_.push_back({stored_[v.idx], v.idx});
   max_pos_[v.idx] = static_cast<std::uint32_t>(max_heap_.size() - 1);
   maxSiftUp(max_pos_[v.idx]);
   min_heap_.push_back(v.idx);
@@ -45,13 +45,13 @@ SignalCounters::erase(VertexId v)
   PCL_SGC_ASSERT(contains(v));
   total_stored_ -= stored_[v.idx];
   const std::uint32_t pmax = max_pos_[v.idx];
-  const std::uint32_t last_max = max_heap_.back();
+  const MaxEntry last_max = max_heap_.back();
   max_heap_.pop_back();
   max_pos_[v.idx] = kNone;
   if (pmax < max_heap_.size()) {
     maxPlace(pmax, last_max);
     maxSiftUp(pmax);
-    maxSiftDown(max_pos_[last_max]);
+    maxSiftDown(max_pos_[last_max.v]);
   }
   const std::uint32_t pmin = min_pos_[v.idx];
   const std::uint32_t last_min = min_heap_.back();
@@ -70,7 +70,9 @@ SignalCounters::add(VertexId v, double amount)
   const double delta = amount * scale_;
   stored_[v.idx] += delta;
   total_stored_ += delta;
-  maxSiftUp(max_pos_[v.idx]);
+  const std::uint32_t pos = max_pos_[v.idx];
+  max_heap_[pos].key = stored_[v.idx];
+  maxSiftUp(pos);
 }
 
 void
@@ -80,6 +82,7 @@ SignalCounters::set(VertexId v, double value)
   const double now = value * scale_;
   stored_[v.idx] = now;
   total_stored_ += now - old;
+  max_heap_[max_pos_[v.idx]].key = now;
   if (now > old) {
     maxSiftUp(max_pos_[v.idx]);
   }
@@ -107,10 +110,11 @@ SignalCounters::renormalize()
 {
   const double inv = 1.0 / scale_;
   total_stored_ = 0.0;
-  for (const std::uint32_t v : max_heap_) {
-    stored_[v] *= inv;
-    recorded_[v] *= inv;
-    total_stored_ += stored_[v];
+  for (MaxEntry& e : max_heap_) {
+    stored_[e.v] *= inv;
+    recorded_[e.v] *= inv;
+    e.key = stored_[e.v];
+    total_stored_ += e.key;
   }
   scale_ = 1.0;
 }
@@ -120,9 +124,9 @@ SignalCounters::renumber(const std::vector<std::uint32_t>& new_id)
 {
   std::vector<std::pair<std::uint32_t, double>> values;
   values.reserve(max_heap_.size());
-  for (const std::uint32_t v : max_heap_) {
-    PCL_SGC_ASSERT(new_id[v] != kNone);
-    values.emplace_back(new_id[v], value(VertexId(v)));
+  for (const MaxEntry& e : max_heap_) {
+    PCL_SGC_ASSERT(new_id[e.v] != kNone);
+    values.emplace_back(new_id[e.v], value(VertexId(e.v)));
   }
   *this = SignalCounters();
   std::sort(values.begin(), values.end());
@@ -155,36 +159,34 @@ SignalCounters::worst()
 void
 SignalCounters::maxSiftUp(std::uint32_t pos)
 {
-  const std::uint32_t v = max_heap_[pos];
-  const double key = stored_[v];
+  const MaxEntry e = max_heap_[pos];
   while (pos > 0) {
     const std::uint32_t parent = (pos - 1) / 2;
-    if (stored_[max_heap_[parent]] >= key)
+    if (max_heap_[parent].key >= e.key)
       break;
     maxPlace(pos, max_heap_[parent]);
     pos = parent;
   }
-  maxPlace(pos, v);
+  maxPlace(pos, e);
 }
 
 void
 SignalCounters::maxSiftDown(std::uint32_t pos)
 {
   const std::uint32_t n = static_cast<std::uint32_t>(max_heap_.size());
-  const std::uint32_t v = max_heap_[pos];
-  const double key = stored_[v];
+  const MaxEntry e = max_heap_[pos];
   for (;;) {
     std::uint32_t child = 2 * pos + 1;
     if (child >= n)
       break;
-    if (child + 1 < n && stored_[max_heap_[child + 1]] > stored_[max_heap_[child]])
+    if (child + 1 < n && max_heap_[child + 1].key > max_heap_[child].key)
       ++child;
-    if (stored_[max_heap_[child]] <= key)
+    if (max_heap_[child].key <= e.key)
       break;
     maxPlace(pos, max_heap_[child]);
     pos = child;
   }
-  maxPlace(pos, v);
+  maxPlace(pos, e);
 }
 
 void
@@ -227,9 +229,10 @@ SignalCounters::isConsistent() const
 {
   double total = 0.0;
   for (std::uint32_t i = 0; i < max_heap_.size(); ++i) {
-    const std::uint32_t v = max_heap_[i];
+    const std::uint32_t v = max_heap_[i].v;
     total += stored_[v];
-    if (max_pos_[v] != i || (i > 0 && stored_[max_heap_[(i - 1) / 2]] < stored_[v]))
+    if (max_pos_[v] != i || max_heap_[i].key != stored_[v] ||
+        (i > 0 && max_heap_[(i - 1) / 2].key < stored_[v]))
       return false;
   }
   for (std::uint32_t i = 0; i < min_heap_.size(); ++i) {

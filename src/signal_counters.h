@@ -63,7 +63,19 @@ public:
   VertexId
   best() const
   {
-    return VertexId(max_heap_.front());
+    return VertexId(max_heap_.front().v);
+  }
+  /** \brief Cache hint: starts loading where v sits in the max-heap (call
+   * some work ahead of add(v)). */
+  void
+  prefetch(VertexId v) const
+  {
+#if defined(__GNUC__)
+    __builtin_prefetch(&max_pos_[v.idx]);
+    __builtin_prefetch(&stored_[v.idx]);
+#else
+    static_cast<void>(v);
+#endif
   }
   /** \brief The vertex with the lowest counter. Requires size() > 0. */
   VertexId
@@ -88,11 +100,16 @@ private:
   minSiftUp(std::uint32_t pos);
   void
   minSiftDown(std::uint32_t pos);
+  /// A max-heap slot holds its key (stored_[v]), so a sift reads one array.
+  struct MaxEntry {
+    double key;
+    std::uint32_t v;
+  };
   void
-  maxPlace(std::uint32_t pos, std::uint32_t v)
+  maxPlace(std::uint32_t pos, const MaxEntry& e)
   {
-    max_heap_[pos] = v;
-    max_pos_[v] = pos;
+    max_heap_[pos] = e;
+    max_pos_[e.v] = pos;
   }
   void
   minPlace(std::uint32_t pos, std::uint32_t v)
@@ -103,7 +120,8 @@ private:
 
   std::vector<double> stored_;   // value * scale_
   std::vector<double> recorded_; // min-heap key, <= stored_
-  std::vector<std::uint32_t> max_heap_, min_heap_;
+  std::vector<MaxEntry> max_heap_;
+  std::vector<std::uint32_t> min_heap_;
   std::vector<std::uint32_t> max_pos_, min_pos_;
   double scale_ = 1.0;
   double total_stored_ = 0.0;

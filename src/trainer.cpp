@@ -453,6 +453,7 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   prefetchRemembered(samples_[next_sample_].memory);
   const Vec3 sample = samples_[si].position;
   const VertexId w = findWinner(sample, si);
+  counters_.prefetch(w);
   if (timed)
     t1 = Clock::now();
   if (check_interval_ != 0 && steps_ % check_interval_ == 0)
