@@ -6,6 +6,7 @@
 
 #include <pcl_sgc/assert.h>
 #include <pcl_sgc/neural_mesh.h>
+#include <pcl_sgc/prefetch.h>
 
 #include <array>
 #include <cstdint>
@@ -58,11 +59,7 @@ public:
   void
   prefetch(VertexId v) const
   {
-#if defined(__GNUC__)
-    __builtin_prefetch(&rings_[v.idx]);
-#else
-    static_cast<void>(v);
-#endif
+    detail::prefetch(&rings_[v.idx]);
   }
   void
   clear()

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgc/neural_mesh.h>
+#include <pcl_sgc/prefetch.h>
 
 #include <cstdint>
 #include <vector>
@@ -70,12 +71,8 @@ public:
   void
   prefetch(VertexId v) const
   {
-#if defined(__GNUC__)
-    __builtin_prefetch(&max_pos_[v.idx]);
-    __builtin_prefetch(&stored_[v.idx]);
-#else
-    static_cast<void>(v);
-#endif
+    detail::prefetch(&max_pos_[v.idx]);
+    detail::prefetch(&stored_[v.idx]);
   }
   /** \brief The vertex with the lowest counter. Requires size() > 0. */
   VertexId

@@ -82,16 +82,6 @@ constexpr std::uint64_t kGrowthBudget = 20; // growth steps allowed, in steps_pe
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
 constexpr double kReorderGrowth = 1.2;  // memory re-layout each time the mesh grew by 20 %
 
-inline void
-prefetch(const void* p)
-{
-#if defined(__GNUC__)
-  __builtin_prefetch(p);
-#else
-  (void)p;
-#endif
-}
-
 double
 seconds(Clock::time_point a, Clock::time_point b)
 {
@@ -449,7 +439,7 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   const std::uint32_t si = next_sample_;
   next_sample_ = sample_after_next_;
   sample_after_next_ = rng_.index(static_cast<std::uint32_t>(samples_.size()));
-  prefetch(&samples_[sample_after_next_]);
+  detail::prefetch(&samples_[sample_after_next_]);
   prefetchRemembered(samples_[next_sample_].memory);
   const Vec3 sample = samples_[si].position;
   const VertexId w = findWinner(sample, si);
@@ -519,7 +509,7 @@ Trainer::prefetchRemembered(std::uint64_t key) const
   const auto v = static_cast<std::uint32_t>(key & 0xffffffffu);
   if (v >= mesh_.vertexCapacity())
     return;
-  prefetch(&generation_[v]);
+  detail::prefetch(&generation_[v]);
   mesh_.prefetch(VertexId(v));
 }
 

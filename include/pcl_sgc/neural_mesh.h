@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgc/assert.h>
+#include <pcl_sgc/prefetch.h>
 #include <pcl_sgc/types.h>
 
 #include <Eigen/Core>
@@ -117,12 +118,8 @@ public:
   void
   prefetch(VertexId v) const
   {
-#if defined(__GNUC__)
-    __builtin_prefetch(&v_[v.idx]);
-    __builtin_prefetch(&v_deleted_[v.idx]);
-#else
-    static_cast<void>(v);
-#endif
+    detail::prefetch(&v_[v.idx]);
+    detail::prefetch(&v_deleted_[v.idx]);
   }
   bool
   isDeleted(EdgeId e) const
