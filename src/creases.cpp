@@ -20,11 +20,15 @@ using Vec3 = Eigen::Vector3f;
 constexpr std::size_t kMaxFaces = 64;     // two-ring faces considered at most
 constexpr std::size_t kMinGroupFaces = 2; // faces a plane is fitted to at least
 constexpr float kMemberCosine = 0.94f;    // a face within 20 degrees of its group's normal
-constexpr float kPlanarity = 0.1f;        // group vertices within 0.1 edge lengths of the plane
+constexpr float kPlanarity = 0.25f;       // group vertices within 0.25 edge lengths of the plane
 constexpr float kMinInlierShare = 0.7f;   // ... at least 70 % of them
 constexpr float kMaxSnap = 0.5f;          // feature point within half an edge length
 constexpr float kSampleFit = 0.05f;       // samples near it within 0.05 edge lengths of a plane
 constexpr std::size_t kMinPlaneSamples = 3; // ... and at least 3 on each plane
+constexpr float kMinSpread = 0.04f;       // a plane's samples spread over 0.2 x its reach across
+constexpr float kMaxTilt = 0.966f;        // their plane within 15 degrees of the faces' normal
+constexpr int kRefineRounds = 3;          // plane refits to the samples
+constexpr float kRoughFit = 0.2f;         // after the first, samples within 0.2 edge lengths
 constexpr float kMinGain = 0.1745f;       // flips must save 10 degrees of bending
 constexpr float kMinFlipAngle = 0.1745f;  // and leave no angle below 10 degrees
 constexpr int kFlipPasses = 4;
@@ -147,16 +151,18 @@ normalGroups(const std::vector<RingFace>& faces, float min_cosine)
 }
 
 /** Offset of the plane with unit normal n through the vertices of the faces
- * within 20 degrees of n (v excluded): the mean of the heights within
- * tolerance of their median; false unless those are most of them (the
- * faces are planar). */
+ * within 20 degrees of n (v excluded): their median height. False for fewer
+ * than kMinGroupFaces such faces, and unless most of those vertices
+ * (kMinInlierShare) lie within tolerance of it: the cheap test that spares
+ * the vertices of noisy or curved regions the samples' fit (refinePlanes()),
+ * which places the plane. */
 bool
-fitPlane(const NeuralMesh& mesh,
-         VertexId v,
-         const std::vector<RingFace>& faces,
-         const Vec3& n,
-         float tolerance,
-         float& offset)
+planeOffset(const NeuralMesh& mesh,
+            VertexId v,
+            const std::vector<RingFace>& faces,
+            const Vec3& n,
+            float tolerance,
+            float& offset)
 {
   std::vector<float> heights;
   std::size_t members = 0;
@@ -170,18 +176,11 @@ fitPlane(const NeuralMesh& mesh,
   }
   if (members < kMinGroupFaces)
     return false;
-  std::vector<float> sorted(heights);
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
-                   sorted.end());
-  const float median = sorted[sorted.size() / 2];
-  double sum = 0.0;
-  std::size_t inliers = 0;
-  for (const float h : heights)
-    if (std::abs(h - median) <= tolerance) {
-      sum += h;
-      ++inliers;
-    }
-  offset = static_cast<float>(sum / static_cast<double>(std::max<std::size_t>(inliers, 1)));
+  std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2),
+                   heights.end());
+  offset = heights[heights.size() / 2];
+  const auto inliers = std::count_if(heights.begin(), heights.end(),
+                                     [&](float h) { return std::abs(h - offset) <= tolerance; });
   return static_cast<float>(inliers) >= kMinInlierShare * static_cast<float>(heights.size());
 }
 
@@ -274,18 +273,15 @@ keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p)
   });
 }
 
-/** True when the samples near p lie on the planes (n_k, offset_k): each
- * within tolerance of one of them, and every plane nearest to at least
+/** True when the samples lie on the planes (n_k, offset_k): each within
+ * tolerance of one of them, and every plane nearest to at least
  * kMinPlaneSamples of them. */
 bool
-samplesConfirm(const NearSamples& near,
-               const Vec3& p,
+samplesConfirm(const std::vector<Vec3>& samples,
                const std::vector<Vec3>& normals,
                const std::vector<float>& offsets,
                float tolerance)
 {
-  std::vector<Vec3> samples;
-  near(p, samples);
   std::array<std::size_t, 3> on_plane{0, 0, 0};
   for (const Vec3& s : samples) {
     std::size_t best = 0;
@@ -307,31 +303,69 @@ samplesConfirm(const NearSamples& near,
   return true;
 }
 
-/** Replaces each plane's offset by the median height of the samples near p
- * that lie closer to it than to the other planes (within `reach`): the
- * samples place a crease more exactly than the vertices that cut it. */
-void
-refineOffsets(const NearSamples& near,
-              const Vec3& p,
-              const std::vector<Vec3>& normals,
-              std::vector<float>& offsets,
-              float reach)
+/** The least-squares plane n . x = offset of points (unit n: the covariance's
+ * smallest eigenvector); false when the points do not spread over a plane
+ * (middle eigenvalue below min_spread, a squared length). */
+bool
+principalPlane(const std::vector<Vec3>& points, Vec3& n, float& offset, float min_spread = 0.0f)
 {
-  std::vector<Vec3> samples;
-  near(p, samples);
-  std::vector<std::vector<float>> heights(normals.size());
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& s : points)
+    centre += s;
+  centre /= static_cast<float>(points.size());
+  Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
+  for (const Vec3& s : points)
+    covariance += (s - centre) * (s - centre).transpose();
+  covariance /= static_cast<float>(points.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eigen(covariance);
+  if (!(eigen.eigenvalues()[1] > min_spread))
+    return false;
+  n = eigen.eigenvectors().col(0);
+  offset = n.dot(centre);
+  return true;
+}
+
+/** Refits each plane to the samples that lie closer to it than to the
+ * other planes (within `reach`, and not within `band` of another one): its normal to their principal plane
+ * when they spread over it (kMinSpread) and it stays within kMaxTilt of the
+ * faces' normal, its offset to their median height. The samples place a
+ * crease more exactly than the faces that cut it. */
+void
+refinePlanes(const std::vector<Vec3>& samples,
+             std::vector<Vec3>& normals,
+             std::vector<float>& offsets,
+             float reach,
+             float band)
+{
+  std::vector<std::vector<Vec3>> members(normals.size());
   for (const Vec3& s : samples) {
     std::size_t best = 0;
     for (std::size_t k = 1; k < normals.size(); ++k)
       if (std::abs(normals[k].dot(s) - offsets[k]) < std::abs(normals[best].dot(s) - offsets[best]))
         best = k;
-    if (std::abs(normals[best].dot(s) - offsets[best]) <= reach)
-      heights[best].push_back(normals[best].dot(s));
+    // A sample on another plane as well (near the crease) would tilt the fit.
+    bool shared = false;
+    for (std::size_t k = 0; k < normals.size(); ++k)
+      shared |= k != best && std::abs(normals[k].dot(s) - offsets[k]) <= band;
+    if (!shared && std::abs(normals[best].dot(s) - offsets[best]) <= reach)
+      members[best].push_back(s);
   }
   for (std::size_t k = 0; k < normals.size(); ++k) {
-    std::vector<float>& h = heights[k];
-    if (h.size() < kMinPlaneSamples)
+    const std::vector<Vec3>& m = members[k];
+    if (m.size() < kMinPlaneSamples)
       continue;
+    Vec3 n;
+    float offset;
+    if (principalPlane(m, n, offset, kMinSpread * reach * reach)) {
+      if (n.dot(normals[k]) < 0.0f)
+        n = -n;
+      if (n.dot(normals[k]) >= kMaxTilt)
+        normals[k] = n;
+    }
+    std::vector<float> h;
+    h.reserve(m.size());
+    for (const Vec3& s : m)
+      h.push_back(normals[k].dot(s));
     std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
     offsets[k] = h[h.size() / 2];
   }
@@ -351,16 +385,24 @@ findFeaturePoint(const NeuralMesh& mesh,
   const std::vector<RingFace> faces = twoRingFaces(mesh, v);
   if (faces.size() < 2 * kMinGroupFaces)
     return false;
-  const std::vector<Vec3> normals = normalGroups(faces, min_cosine);
+  std::vector<Vec3> normals = normalGroups(faces, min_cosine);
   if (normals.empty())
     return false;
   const float edge = mesh.meanEdgeLength(v);
   std::vector<float> offsets(normals.size());
   for (std::size_t k = 0; k < normals.size(); ++k)
-    if (!fitPlane(mesh, v, faces, normals[k], kPlanarity * edge, offsets[k]))
+    if (!planeOffset(mesh, v, faces, normals[k], kPlanarity * edge, offsets[k]))
       return false;
   const Vec3& p = mesh.position(v);
-  refineOffsets(near, p, normals, offsets, kMaxSnap * edge);
+  std::vector<Vec3> samples;
+  near(p, samples);
+  for (int round = 0; round < kRefineRounds; ++round) {
+    refinePlanes(samples, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
+    // Samples far off every plane after the first fit (a curved or noisy
+    // surface) would not come within tolerance in the next rounds.
+    if (round == 0 && !samplesConfirm(samples, normals, offsets, kRoughFit * edge))
+      return false;
+  }
   if (normals.size() == 3) {
     Eigen::Matrix3f m;
     m << normals[0].transpose(), normals[1].transpose(), normals[2].transpose();
@@ -377,7 +419,7 @@ findFeaturePoint(const NeuralMesh& mesh,
   }
   if (!target.allFinite() || (target - p).norm() > kMaxSnap * edge)
     return false;
-  return samplesConfirm(near, target, normals, offsets, kSampleFit * edge);
+  return samplesConfirm(samples, normals, offsets, kSampleFit * edge);
 }
 
 std::vector<VertexId>

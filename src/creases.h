@@ -13,18 +13,20 @@
 namespace pcl {
 namespace sgc {
 
-/** \brief Writes the samples nearest to a point (about two dozen). */
+/** \brief Writes the samples nearest to a point (about a hundred). */
 using NearSamples = std::function<void(const NeuralMesh::Position&, std::vector<NeuralMesh::Position>&)>;
 
 /** \brief Where an interior vertex should sit if it lies on a sharp feature:
  * the faces of its two-ring fall into two (a crease) or three (a corner)
- * groups of planar faces whose normals differ by more than the feature
- * angle, and target is the point of the crease line nearest to v, or the
- * corner point. False for a smooth, curved or noisy neighbourhood (a group
- * whose vertices leave its plane by more than a tenth of an edge length), and
- * when the target lies farther than half a mean edge length from v, and
- * unless the samples near the target confirm the planes: each lies within
- * 0.05 edge lengths of one of them, and each plane holds some of them.
+ * groups of faces whose normals differ by more than the feature angle, the
+ * groups' planes are fitted to the samples near v that lie on one of them
+ * only, and target is the point of the crease line nearest to v, or the
+ * corner point. False for a smooth neighbourhood, when the target lies
+ * farther than half a mean edge length from v, and unless the samples near
+ * v confirm the planes: each lies within 0.05 edge lengths of one of them,
+ * and each plane holds some of them (a curved or noisy surface
+ * leaves some samples off every plane when there are enough of them: the
+ * trainer passes about a hundred).
  * \param min_cosine cosine of the feature angle, in (-1, 1). */
 bool
 findFeaturePoint(const NeuralMesh& mesh,
