@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <utility>
 #include <vector>
@@ -108,6 +109,24 @@ creaseReport(const TriangleMesh& mesh, double mean_edge)
   return r;
 }
 
+/** Largest distance to the unit cube over the vertices, edge midpoints and
+ * face centroids of mesh. */
+double
+largestCubeDistance(const TriangleMesh& mesh)
+{
+  double worst = 0.0;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& a = mesh.vertices[t[k]];
+      const Eigen::Vector3d& b = mesh.vertices[t[(k + 1) % 3]];
+      const Eigen::Vector3d centroid =
+          (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
+      for (const Eigen::Vector3d& q : {a, Eigen::Vector3d(0.5 * (a + b)), centroid})
+        worst = std::max(worst, test::cubeDistance(q, 1.0));
+    }
+  return worst;
+}
+
 TEST(SharpFeatures, CubeEdgesBecomeCreases)
 {
   const Points samples = test::sampleCube(test::sized(60000, 20000), 1.0, 1);
@@ -130,6 +149,12 @@ TEST(SharpFeatures, CubeEdgesBecomeCreases)
   const CreaseReport crease_on = creaseReport(sharp, on.quality.mean_edge_length);
   EXPECT_GT(crease_on.length, 0.7 * 12.0);
   EXPECT_NEAR(crease_on.median_bend, 90.0, 15.0);
+  // Along the edges and at the corners too, the mesh stays within half an
+  // edge length of the cube.
+  const double worst_on = largestCubeDistance(sharp);
+  std::printf("largest distance to the cube: %.3f mean edge lengths\n",
+              worst_on / on.quality.mean_edge_length);
+  EXPECT_LT(worst_on, 0.5 * on.quality.mean_edge_length);
 
   p.sharp_features = false;
   const TriangleMesh round = test::runEngine(samples, p);
