@@ -4,6 +4,8 @@
  */
 #include "creases.h"
 
+#include "seed_surface.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -176,9 +178,9 @@ planeOffset(const NeuralMesh& mesh,
   }
   if (members < kMinGroupFaces)
     return false;
-  std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2),
-                   heights.end());
-  offset = heights[heights.size() / 2];
+  const auto middle = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
+  std::nth_element(heights.begin(), middle, heights.end());
+  offset = *middle;
   const auto inliers = std::count_if(heights.begin(), heights.end(),
                                      [&](float h) { return std::abs(h - offset) <= tolerance; });
   return static_cast<float>(inliers) >= kMinInlierShare * static_cast<float>(heights.size());
@@ -303,35 +305,15 @@ samplesConfirm(const std::vector<Vec3>& samples,
   return true;
 }
 
-/** The least-squares plane n . x = offset of points (unit n: the covariance's
- * smallest eigenvector); false when the points do not spread over a plane
- * (middle eigenvalue below min_spread, a squared length). */
-bool
-principalPlane(const std::vector<Vec3>& points, Vec3& n, float& offset, float min_spread = 0.0f)
-{
-  Vec3 centre = Vec3::Zero();
-  for (const Vec3& s : points)
-    centre += s;
-  centre /= static_cast<float>(points.size());
-  Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
-  for (const Vec3& s : points)
-    covariance += (s - centre) * (s - centre).transpose();
-  covariance /= static_cast<float>(points.size());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eigen(covariance);
-  if (!(eigen.eigenvalues()[1] > min_spread))
-    return false;
-  n = eigen.eigenvectors().col(0);
-  offset = n.dot(centre);
-  return true;
-}
-
 /** Refits each plane to the samples that lie closer to it than to the
- * other planes (within `reach`, and not within `band` of another one): its normal to their principal plane
- * when they spread over it (kMinSpread) and it stays within kMaxTilt of the
- * faces' normal, its offset to their median height. The samples place a
- * crease more exactly than the faces that cut it. */
+ * other planes (within `reach`, and not within `band` of another one):
+ * its normal to their principal plane when they spread over it (kMinSpread)
+ * and it stays within kMaxTilt of the faces' normal (faces_normals[k]),
+ * its offset to their median height. The samples place a crease more
+ * exactly than the faces that cut it. */
 void
 refinePlanes(const std::vector<Vec3>& samples,
+             const std::vector<Vec3>& faces_normals,
              std::vector<Vec3>& normals,
              std::vector<float>& offsets,
              float reach,
@@ -354,14 +336,10 @@ refinePlanes(const std::vector<Vec3>& samples,
     const std::vector<Vec3>& m = members[k];
     if (m.size() < kMinPlaneSamples)
       continue;
-    Vec3 n;
-    float offset;
-    if (principalPlane(m, n, offset, kMinSpread * reach * reach)) {
-      if (n.dot(normals[k]) < 0.0f)
-        n = -n;
-      if (n.dot(normals[k]) >= kMaxTilt)
-        normals[k] = n;
-    }
+    const PrincipalPlane plane = principalPlane(m);
+    const Vec3 n = plane.normal.dot(faces_normals[k]) < 0.0f ? Vec3(-plane.normal) : plane.normal;
+    if (plane.variance[1] >= kMinSpread * reach * reach && n.dot(faces_normals[k]) >= kMaxTilt)
+      normals[k] = n;
     std::vector<float> h;
     h.reserve(m.size());
     for (const Vec3& s : m)
@@ -385,9 +363,10 @@ findFeaturePoint(const NeuralMesh& mesh,
   const std::vector<RingFace> faces = twoRingFaces(mesh, v);
   if (faces.size() < 2 * kMinGroupFaces)
     return false;
-  std::vector<Vec3> normals = normalGroups(faces, min_cosine);
-  if (normals.empty())
+  const std::vector<Vec3> faces_normals = normalGroups(faces, min_cosine);
+  if (faces_normals.empty())
     return false;
+  std::vector<Vec3> normals = faces_normals;
   const float edge = mesh.meanEdgeLength(v);
   std::vector<float> offsets(normals.size());
   for (std::size_t k = 0; k < normals.size(); ++k)
@@ -397,7 +376,7 @@ findFeaturePoint(const NeuralMesh& mesh,
   std::vector<Vec3> samples;
   near(p, samples);
   for (int round = 0; round < kRefineRounds; ++round) {
-    refinePlanes(samples, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
+    refinePlanes(samples, faces_normals, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
     // Samples far off every plane after the first fit (a curved or noisy
     // surface) would not come within tolerance in the next rounds.
     if (round == 0 && !samplesConfirm(samples, normals, offsets, kRoughFit * edge))

@@ -13,12 +13,12 @@
 namespace pcl {
 namespace sgc {
 
+std::atomic<std::uint64_t> NeuralMesh::stamp_clock_{0};
+
 void
 NeuralMesh::clear()
 {
-  const std::uint64_t clock = stamp_clock_; // stamps never repeat
   *this = NeuralMesh();
-  stamp_clock_ = clock;
 }
 
 void
@@ -667,7 +667,7 @@ NeuralMesh::compact(const std::vector<VertexId>& vertex_order)
   hs_.assign(hs.begin(), hs.end());
   f_halfedge_.assign(fh.begin(), fh.end());
   v_deleted_.assign(v_.size(), 0);
-  ring_stamp_.assign(v_.size(), ++stamp_clock_);
+  ring_stamp_.assign(v_.size(), nextStamp());
   e_deleted_.assign(he_.size() / 2, 0);
   f_deleted_.assign(f_halfedge_.size(), 0);
   free_vertices_.clear();

@@ -26,6 +26,7 @@ class RingCache {
 public:
   /// The largest ring stored; larger ones are walked each time.
   static constexpr unsigned kCapacity = 13;
+  /** \brief One vertex's stored ring, a cache line. */
   struct alignas(64) Ring {
     std::uint64_t stamp = 0; ///< NeuralMesh::ringStamp() when stored; 0 = never
     std::uint8_t size = 0;   ///< kCapacity + 1: too large to store
@@ -61,6 +62,7 @@ public:
   {
     detail::prefetch(&rings_[v.idx]);
   }
+  /** \brief Forgets every stored ring. */
   void
   clear()
   {

@@ -90,6 +90,7 @@ principalPlane(const std::vector<Eigen::Vector3f>& points)
   plane.u = axes.col(2).cast<float>();
   plane.v = axes.col(1).cast<float>();
   plane.normal = plane.u.cross(plane.v).normalized();
+  plane.variance = (solver.eigenvalues() / static_cast<double>(points.size())).cast<float>();
   return plane;
 }
 

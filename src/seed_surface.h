@@ -18,6 +18,8 @@ struct PrincipalPlane {
   Eigen::Vector3f u;
   Eigen::Vector3f v;
   Eigen::Vector3f normal;
+  /// Variance of the points (squared length) along normal, v and u: ascending.
+  Eigen::Vector3f variance;
 };
 
 /** \brief Principal plane of points (at least one). */

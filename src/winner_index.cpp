@@ -75,37 +75,6 @@ WinnerIndex::candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh)
   return impl_->ids[static_cast<std::size_t>(idx[0])];
 }
 
-namespace {
-
-/** Steepest descent over 1-rings; best is the squared distance of the result. */
-VertexId
-descend(const NeuralMesh& mesh, VertexId current, const Eigen::Vector3f& p, float& best)
-{
-  for (;;) {
-    VertexId next = current;
-    mesh.forEachOutgoing(current, [&](HalfedgeId h) {
-      const VertexId w = mesh.toVertex(h);
-      const float d = (mesh.position(w) - p).squaredNorm();
-      if (d < best) {
-        best = d;
-        next = w;
-      }
-    });
-    if (next == current)
-      return current;
-    current = next;
-  }
-}
-
-} // namespace
-
-VertexId
-WinnerIndex::walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f& p)
-{
-  float best = (mesh.position(start) - p).squaredNorm();
-  return descend(mesh, start, p, best);
-}
-
 VertexId
 WinnerIndex::walk(const NeuralMesh& mesh,
                   RingCache& rings,
@@ -114,17 +83,19 @@ WinnerIndex::walk(const NeuralMesh& mesh,
 {
   float best = (mesh.position(start) - p).squaredNorm();
   for (VertexId current = start;;) {
-    const RingCache::Ring* ring = rings.get(mesh, current);
-    if (ring == nullptr)
-      return descend(mesh, current, p, best);
     VertexId next = current;
-    for (unsigned i = 0; i < ring->size; ++i) {
-      const float d = (mesh.position(ring->ids[i]) - p).squaredNorm();
+    const auto consider = [&](VertexId w) {
+      const float d = (mesh.position(w) - p).squaredNorm();
       if (d < best) {
         best = d;
-        next = ring->ids[i];
+        next = w;
       }
-    }
+    };
+    if (const RingCache::Ring* ring = rings.get(mesh, current))
+      for (unsigned i = 0; i < ring->size; ++i)
+        consider(ring->ids[i]);
+    else
+      mesh.forEachOutgoing(current, [&](HalfedgeId h) { consider(mesh.toVertex(h)); });
     if (next == current)
       return current;
     current = next;

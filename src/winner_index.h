@@ -41,10 +41,7 @@ public:
   VertexId
   candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh);
   /** \brief Greedy descent from start to a vertex none of whose neighbours is
-   * closer to p. */
-  static VertexId
-  walk(const NeuralMesh& mesh, VertexId start, const Eigen::Vector3f& p);
-  /** \brief The same descent, reading the rings from rings (fitted to mesh). */
+   * closer to p, reading the rings from rings (fitted to mesh). */
   static VertexId
   walk(const NeuralMesh& mesh, RingCache& rings, VertexId start, const Eigen::Vector3f& p);
   /** \brief The exact nearest live vertex by brute force (for checks). */

@@ -115,15 +115,16 @@ double
 largestCubeDistance(const TriangleMesh& mesh)
 {
   double worst = 0.0;
-  for (const auto& t : mesh.triangles)
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d centroid =
+        (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
+    worst = std::max(worst, test::cubeDistance(centroid, 1.0));
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d& a = mesh.vertices[t[k]];
       const Eigen::Vector3d& b = mesh.vertices[t[(k + 1) % 3]];
-      const Eigen::Vector3d centroid =
-          (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
-      for (const Eigen::Vector3d& q : {a, Eigen::Vector3d(0.5 * (a + b)), centroid})
-        worst = std::max(worst, test::cubeDistance(q, 1.0));
+      worst = std::max({worst, test::cubeDistance(a, 1.0), test::cubeDistance(0.5 * (a + b), 1.0)});
     }
+  }
   return worst;
 }
 

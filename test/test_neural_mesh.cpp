@@ -243,6 +243,17 @@ hasInteriorCorners(const NeuralMesh& mesh, HalfedgeId h)
   return true;
 }
 
+/** Whether v and all its neighbours are interior vertices. */
+bool
+hasInteriorRing(const NeuralMesh& mesh, VertexId v)
+{
+  bool interior = !mesh.isBoundary(v);
+  mesh.forEachOutgoing(v, [&](HalfedgeId h) {
+    interior = interior && !mesh.isBoundary(mesh.toVertex(h));
+  });
+  return interior;
+}
+
 std::vector<VertexId>
 liveVertices(const NeuralMesh& mesh)
 {
@@ -289,9 +300,11 @@ TEST(RingCache, StoredRingsFollowEveryOperation)
       if (mesh.isDeleted(e))
         continue;
       const HalfedgeId h = NeuralMesh::halfedge(e, static_cast<int>(rng.index(2)));
-      const std::uint32_t op = rng.index(6);
+      const std::uint32_t op = rng.index(7);
+      const Eigen::Vector3f mid =
+          0.5f * (mesh.position(mesh.fromVertex(h)) + mesh.position(mesh.toVertex(h)));
       if (op == 0)
-        mesh.splitEdge(e, 0.5f * (mesh.position(mesh.fromVertex(h)) + mesh.position(mesh.toVertex(h))));
+        mesh.splitEdge(e, mid);
       else if (op == 1 && mesh.isCollapseOk(h))
         mesh.collapse(h);
       else if (op == 2 && mesh.isFlipOk(e))
@@ -302,9 +315,17 @@ TEST(RingCache, StoredRingsFollowEveryOperation)
         mesh.deleteFace(mesh.face(h)); // opens a hole, every corner keeps one fan
       else if (op == 5 && mesh.isBoundary(h) && mesh.toVertex(mesh.next(h)) != mesh.fromVertex(h))
         mesh.addTriangle(mesh.fromVertex(h), mesh.toVertex(h), mesh.toVertex(mesh.next(h)));
+      else if (op == 6 && hasInteriorRing(mesh, mesh.fromVertex(h)))
+        mesh.deleteVertex(mesh.fromVertex(h)); // a hole, every neighbour keeps one fan
       ASSERT_EQ(mesh.validate(), "") << "after operation " << i;
       ASSERT_TRUE(ringsAreCurrent(mesh, cache)) << "after operation " << i;
     }
+    // Another mesh assigned to the same object: no stored stamp matches.
+    mesh = toNeuralMesh(test::icosphere(2));
+    ASSERT_TRUE(ringsAreCurrent(mesh, cache));
+    mesh.clear();
+    mesh = toNeuralMesh(test::gridPatch(4));
+    ASSERT_TRUE(ringsAreCurrent(mesh, cache));
   }
 }
 

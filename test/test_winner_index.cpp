@@ -48,11 +48,13 @@ TEST(WinnerIndex, KdTreeCandidateIsExactRightAfterARebuild)
 TEST(WinnerIndex, WalkFromAnywhereFindsTheNearestVertexOnAConvexMesh)
 {
   const NeuralMesh mesh = sphereMesh(3);
+  RingCache rings;
+  rings.fit(mesh);
   Random rng(9);
   for (int i = 0; i < 2000; ++i) {
     const Eigen::Vector3f p = randomPointNearSphere(rng);
     const VertexId start(rng.index(static_cast<std::uint32_t>(mesh.vertexCapacity())));
-    const VertexId found = WinnerIndex::walk(mesh, start, p);
+    const VertexId found = WinnerIndex::walk(mesh, rings, start, p);
     const VertexId exact = WinnerIndex::bruteForce(mesh, p);
     EXPECT_FLOAT_EQ((mesh.position(found) - p).squaredNorm(),
                     (mesh.position(exact) - p).squaredNorm());

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -209,7 +210,8 @@ public:
   }
   /** \brief A value that changes whenever v's ring may have changed: its
    * neighbours, their order from halfedge(v), or whether v is on a boundary.
-   * A value is never handed out twice, also across compact() and clear(), so
+   * Stamps come from one clock for all meshes of the process, so a value is
+   * never handed out twice (also across compact(), clear() and copies), and
    * a copy of a ring stored with its stamp is current while the two agree. */
   std::uint64_t
   ringStamp(VertexId v) const
@@ -395,10 +397,16 @@ private:
     touch(v);
     v_[v.idx].halfedge = h;
   }
+  /// Renews v's ring stamp.
   void
   touch(VertexId v)
   {
-    ring_stamp_[v.idx] = ++stamp_clock_;
+    ring_stamp_[v.idx] = nextStamp();
+  }
+  static std::uint64_t
+  nextStamp()
+  {
+    return stamp_clock_.fetch_add(1, std::memory_order_relaxed) + 1;
   }
   void
   adjustOutgoingHalfedge(VertexId v);
@@ -441,7 +449,7 @@ private:
   std::vector<Vertex> v_;
   std::vector<std::uint8_t> v_deleted_;
   std::vector<std::uint64_t> ring_stamp_;
-  std::uint64_t stamp_clock_ = 0;
+  static std::atomic<std::uint64_t> stamp_clock_;
   std::vector<Halfedge> he_;
   std::vector<HalfedgeSide> hs_;
   std::vector<std::uint8_t> e_deleted_;
