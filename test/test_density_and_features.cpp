@@ -153,13 +153,14 @@ TEST(SharpFeatures, CubeEdgesBecomeCreases)
   // Along the edges and at the corners too, the mesh stays within half an
   // edge length of the cube.
   const double worst_on = largestCubeDistance(sharp);
-  std::printf("largest distance to the cube: %.3f mean edge lengths\n",
-              worst_on / on.quality.mean_edge_length);
   EXPECT_LT(worst_on, 0.5 * on.quality.mean_edge_length);
 
   p.sharp_features = false;
   const TriangleMesh round = test::runEngine(samples, p);
   const MeshEvaluation off = evaluateMesh(samples, round);
+  std::printf("largest distance to the cube in mean edge lengths: %.3f sharp, %.3f rounded\n",
+              worst_on / on.quality.mean_edge_length,
+              largestCubeDistance(round) / off.quality.mean_edge_length);
   EXPECT_LT(creaseReport(round, off.quality.mean_edge_length).length, 0.2 * 12.0);
   EXPECT_LT(on.distance.rms_samples_to_mesh, 0.7 * off.distance.rms_samples_to_mesh);
 }

@@ -90,7 +90,7 @@ struct Parameters {
    * curved regions get more vertices than flat ones. Off = density follows
    * the samples only. Default off: on the raw bunny scans it lets vertices
    * that chase outliers win ever more splits (visible spikes), while its
-   * density effect at strength 1 is small (bench/RESULTS.md). */
+   * density effect at strength 1 is small (README, Limitations). */
   bool granularity_adaption = false;
 
   /** \brief The mesh resolution follows the surface, not the sampling: a
