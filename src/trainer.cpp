@@ -540,25 +540,22 @@ Trainer::adapt(VertexId winner,
   p += eps_winner * (sample - p);
   if (eps_neighbour <= 0.0f)
     return;
-  const RingCache::Ring* ring = rings_.get(mesh_, winner);
-  if (ring == nullptr) {
-    Ring large;
-    bool complete = true;
-    const unsigned n = collectRing(winner, large, complete);
-    for (unsigned i = 0; i < n; ++i)
-      smoothVertex(large[i], eps_neighbour);
-    return;
-  }
-  for (unsigned i = 0; i < ring->size; ++i)
-    rings_.prefetch(ring->ids[i]);
-  for (unsigned i = 0; i < ring->size; ++i) {
-    const VertexId v = ring->ids[i];
-    const RingCache::Ring* r = rings_.get(mesh_, v);
-    if (r != nullptr)
-      smoothVertex(v, r->ids.data(), r->size, r->boundary, eps_neighbour);
-    else
-      smoothVertex(v, eps_neighbour);
-  }
+  std::vector<VertexId> winner_scratch, scratch;
+  const RingView ring = ringOf(winner, winner_scratch);
+  for (unsigned i = 0; i < ring.size; ++i)
+    rings_.prefetch(ring.ids[i]);
+  for (unsigned i = 0; i < ring.size; ++i)
+    smoothVertex(ring.ids[i], ringOf(ring.ids[i], scratch), eps_neighbour);
+}
+
+Trainer::RingView
+Trainer::ringOf(VertexId v, std::vector<VertexId>& scratch)
+{
+  if (const RingCache::Ring* r = rings_.get(mesh_, v))
+    return {r->ids.data(), r->size, r->boundary};
+  scratch.clear();
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) { scratch.push_back(mesh_.toVertex(h)); });
+  return {scratch.data(), static_cast<unsigned>(scratch.size()), mesh_.isBoundary(v)};
 }
 
 double
@@ -567,20 +564,22 @@ Trainer::resourceIncrement(VertexId w)
   // §2.2.4: curvature c = 1 - mean(n_w . n) over the neighbours' normals
   // (kept from their last smoothing or win), a running mean and deviation of
   // c, and a counter increment above 1 where c is unusually high.
-  const Vec3 nw = vertexNormal(w);
+  std::vector<VertexId> scratch;
+  const RingView ring = ringOf(w, scratch);
+  const Vec3 nw = fanNormal(w, ring);
   const float len = nw.norm();
   if (!(len > 0.0f))
     return 1.0;
   normals_[w.idx] = nw / len;
   float dot_sum = 0.0f;
   unsigned count = 0;
-  mesh_.forEachOutgoing(w, [&](HalfedgeId h) {
-    const Vec3& n = normals_[mesh_.toVertex(h).idx];
+  for (unsigned i = 0; i < ring.size; ++i) {
+    const Vec3& n = normals_[ring.ids[i].idx];
     if (n.squaredNorm() > 0.0f) {
       dot_sum += normals_[w.idx].dot(n);
       ++count;
     }
-  });
+  }
   if (count == 0)
     return 1.0;
   const double c = 1.0 - static_cast<double>(dot_sum) / count;
@@ -594,62 +593,42 @@ Trainer::resourceIncrement(VertexId w)
 }
 
 Trainer::Vec3
-Trainer::vertexNormal(VertexId v) const
+Trainer::fanNormal(VertexId v, const RingView& ring) const
 {
-  // The face of an outgoing half-edge v->r_i is (v, r_i, r_{i-1}), r_{i-1}
-  // the ring vertex visited before r_i, so one pass over the ring's
-  // half-edges gives every face without reading their next half-edges.
-  const HalfedgeId start = mesh_.halfedge(v);
-  if (!start.valid())
+  if (ring.size == 0)
     return Vec3::Zero();
   const Vec3& p = mesh_.position(v);
-  const Vec3 first = mesh_.position(mesh_.toVertex(start)) - p;
+  const Vec3 first = mesh_.position(ring.ids[0]) - p;
   Vec3 previous = first;
   Vec3 normal = Vec3::Zero();
-  for (HalfedgeId h = mesh_.nextOutgoing(start); h != start; h = mesh_.nextOutgoing(h)) {
-    const Vec3 q = mesh_.position(mesh_.toVertex(h)) - p;
-    if (!mesh_.isBoundary(h))
-      normal += q.cross(previous);
+  for (unsigned i = 1; i < ring.size; ++i) {
+    const Vec3 q = mesh_.position(ring.ids[i]) - p;
+    normal += q.cross(previous);
     previous = q;
   }
-  if (!mesh_.isBoundary(start))
+  // On a boundary the face of halfedge(v), (v, ids[0], ids[size-1]), is the gap.
+  if (!ring.boundary)
     normal += first.cross(previous);
   return normal;
 }
 
-unsigned
-Trainer::collectRing(VertexId v, Ring& ring, bool& complete) const
+Trainer::Vec3
+Trainer::vertexNormal(VertexId v)
 {
-  unsigned n = 0;
-  complete = true;
-  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
-    if (n < ring.size())
-      ring[n++] = mesh_.toVertex(h);
-    else
-      complete = false;
-  });
-  return n;
+  rings_.fit(mesh_);
+  std::vector<VertexId> scratch;
+  return fanNormal(v, ringOf(v, scratch));
 }
 
 void
-Trainer::smoothVertex(VertexId v, float eps)
+Trainer::smoothVertex(VertexId v, const RingView& r, float eps)
 {
-  Ring ring;
-  bool complete = true;
-  const unsigned n = collectRing(v, ring, complete);
-  if (complete)
-    smoothVertex(v, ring.data(), n, mesh_.isBoundary(v), eps);
-}
-
-void
-Trainer::smoothVertex(VertexId v, const VertexId* ring, unsigned n, bool boundary, float eps)
-{
-  // ring: v's neighbours in nextOutgoing() order from halfedge(v). The face
-  // of the half-edge v->ring[i] is (v, ring[i], ring[i-1]).
+  const VertexId* ring = r.ids;
+  const unsigned n = r.size;
   if (n == 0)
     return;
   const Vec3 p = mesh_.position(v);
-  if (boundary) {
+  if (r.boundary) {
     // Along the boundary only: pulling a boundary vertex towards its interior
     // neighbours would make every hole grow. Its two boundary neighbours are
     // the first and the last of its ring.

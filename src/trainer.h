@@ -126,21 +126,29 @@ private:
   checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const;
   void
   adapt(VertexId winner, const Vec3& sample, float eps_winner, float eps_neighbour);
-  /// Ring scratch: a vertex's neighbours; larger rings are cut short.
+  /// flipAround() checks the edges of at most this many neighbours.
   static constexpr unsigned kMaxRing = 64;
-  using Ring = std::array<VertexId, kMaxRing>;
-  /** \brief Up to kMaxRing neighbours of v in nextOutgoing() order from
-   * halfedge(v); complete tells whether that was all of them. */
-  unsigned
-  collectRing(VertexId v, Ring& ring, bool& complete) const;
+  /** \brief A vertex's ring: its neighbours in nextOutgoing() order from
+   * halfedge(v) (the face of v->ids[i] is (v, ids[i], ids[i-1])) and whether
+   * v is on a boundary. */
+  struct RingView {
+    const VertexId* ids;
+    unsigned size;
+    bool boundary;
+  };
+  /** \brief v's ring from the ring cache (fitted to the mesh), or collected
+   * into scratch when too large to store there (valid until scratch or the
+   * cache change). */
+  RingView
+  ringOf(VertexId v, std::vector<VertexId>& scratch);
+  /** \brief Smooths v given its ring. */
   void
-  smoothVertex(VertexId v, float eps);
-  /** \brief Smooths v given its ring (its neighbours in nextOutgoing()
-   * order from halfedge(v)) and whether it is a boundary vertex. */
-  void
-  smoothVertex(VertexId v, const VertexId* ring, unsigned n, bool boundary, float eps);
+  smoothVertex(VertexId v, const RingView& ring, float eps);
+  /** \brief Sum of the (unnormalised) normals of v's faces. */
   Vec3
-  vertexNormal(VertexId v) const;
+  fanNormal(VertexId v, const RingView& ring) const;
+  Vec3
+  vertexNormal(VertexId v);
   double
   resourceIncrement(VertexId winner);
   void
