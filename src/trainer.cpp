@@ -636,17 +636,10 @@ Trainer::smoothVertex(VertexId v, const RingView& r, float eps)
     mesh_.position(v) = p + eps * (mid - p);
     return;
   }
-  const Vec3 first = mesh_.position(ring[0]) - p;
-  Vec3 previous = first;
-  Vec3 sum = first;
-  Vec3 normal = Vec3::Zero();
-  for (unsigned i = 1; i < n; ++i) {
-    const Vec3 q = mesh_.position(ring[i]) - p;
-    sum += q;
-    normal += q.cross(previous);
-    previous = q;
-  }
-  normal += first.cross(previous);
+  Vec3 sum = Vec3::Zero();
+  for (unsigned i = 0; i < n; ++i)
+    sum += mesh_.position(ring[i]) - p;
+  const Vec3 normal = fanNormal(v, r);
   // Tangential part only: the uniform Laplacian's normal part would shrink
   // the whole network towards its centre faster than winners pull it out.
   Vec3 laplacian = sum / static_cast<float>(n);
