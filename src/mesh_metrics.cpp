@@ -784,6 +784,106 @@ weightedMeanOfShare(const std::vector<std::uint32_t>& order,
   return taken > 0.0 ? sum / taken : kNaN;
 }
 
+/** Each vertex's incident faces (compressed rows: faces first[v] to
+ * first[v + 1] of incident), and per face its area vector, area and centroid;
+ * per vertex a third of its faces' area. */
+struct FaceIncidence {
+  std::vector<std::size_t> first;
+  std::vector<std::uint32_t> incident;
+  std::vector<Eigen::Vector3d> area_vector, centroid;
+  std::vector<double> area, vertex_area;
+};
+
+FaceIncidence
+faceIncidence(const Points& vertices, const std::vector<Triangle>& faces)
+{
+  const std::size_t n = vertices.size();
+  FaceIncidence fi;
+  fi.first.assign(n + 1, 0);
+  for (const Triangle& t : faces)
+    for (const std::uint32_t v : t)
+      ++fi.first[v + 1];
+  std::partial_sum(fi.first.begin(), fi.first.end(), fi.first.begin());
+  fi.incident.resize(fi.first.back());
+  std::vector<std::size_t> fill(fi.first.begin(), fi.first.end() - 1);
+  fi.area_vector.resize(faces.size());
+  fi.centroid.resize(faces.size());
+  fi.area.resize(faces.size());
+  fi.vertex_area.assign(n, 0.0);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Triangle& t = faces[f];
+    const Eigen::Vector3d& a = vertices[t[0]];
+    fi.area_vector[f] = 0.5 * (vertices[t[1]] - a).cross(vertices[t[2]] - a);
+    fi.area[f] = fi.area_vector[f].norm();
+    fi.centroid[f] = (a + vertices[t[1]] + vertices[t[2]]) / 3.0;
+    for (const std::uint32_t v : t) {
+      fi.incident[fill[v]++] = static_cast<std::uint32_t>(f);
+      fi.vertex_area[v] += fi.area[f] / 3.0;
+    }
+  }
+  return fi;
+}
+
+/** Mean length of the distinct edges at each vertex; NaN for a vertex
+ * without edges. */
+std::vector<double>
+meanIncidentEdgeLengths(const Points& vertices, const EdgeTable& table)
+{
+  std::vector<double> sum(vertices.size(), 0.0);
+  std::vector<std::size_t> count(vertices.size(), 0);
+  for (const auto& group : table.groups) {
+    const HalfEdge& h = table.half_edges[group.first];
+    const double length = (vertices[edgeLow(h)] - vertices[edgeHigh(h)]).norm();
+    for (const std::uint32_t v : {edgeLow(h), edgeHigh(h)}) {
+      sum[v] += length;
+      ++count[v];
+    }
+  }
+  for (std::size_t v = 0; v < sum.size(); ++v)
+    sum[v] = count[v] > 0 ? sum[v] / static_cast<double>(count[v]) : kNaN;
+  return sum;
+}
+
+/** 1 - |sum of area vectors| / sum of areas over the faces a breadth-first
+ * walk from v reaches while their centroids lie within radius of v (v's own
+ * faces always): 0 on a plane, whatever the mesh resolution. The stamps
+ * (sized like the faces and vertices, reused across calls) mark what the walk
+ * from v has seen. */
+double
+fixedScaleCurvature(const Points& vertices,
+                    const std::vector<Triangle>& faces,
+                    const FaceIncidence& fi,
+                    std::uint32_t v,
+                    double radius,
+                    std::vector<std::size_t>& face_stamp,
+                    std::vector<std::size_t>& vertex_stamp,
+                    std::vector<std::uint32_t>& queue)
+{
+  Eigen::Vector3d sum_vector = Eigen::Vector3d::Zero();
+  double sum_area = 0.0;
+  queue.assign(1, v);
+  vertex_stamp[v] = v;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::uint32_t u = queue[head];
+    for (std::size_t i = fi.first[u]; i < fi.first[u + 1]; ++i) {
+      const std::uint32_t f = fi.incident[i];
+      if (face_stamp[f] == v)
+        continue;
+      face_stamp[f] = v;
+      if (u != v && (fi.centroid[f] - vertices[v]).norm() > radius)
+        continue;
+      sum_vector += fi.area_vector[f];
+      sum_area += fi.area[f];
+      for (const std::uint32_t corner : faces[f])
+        if (vertex_stamp[corner] != v) {
+          vertex_stamp[corner] = v;
+          queue.push_back(corner);
+        }
+    }
+  }
+  return 1.0 - sum_vector.norm() / sum_area;
+}
+
 /** Mean incident edge length of the flattest over the most curved quarter of
  * the surface area, curvature measured at a fixed scale (see
  * QualityReport::flat_to_curved_edge_ratio). */
@@ -796,75 +896,18 @@ flatToCurvedEdgeRatio(const Points& vertices,
   const std::size_t n = vertices.size();
   if (!(mean_edge_length > 0.0))
     return kNaN;
-  const double radius = kCurvatureScale * mean_edge_length;
-
-  // Vertex -> incident faces (compressed rows), face area vectors and centroids.
-  std::vector<std::size_t> first(n + 1, 0);
-  for (const Triangle& t : faces)
-    for (const std::uint32_t v : t)
-      ++first[v + 1];
-  std::partial_sum(first.begin(), first.end(), first.begin());
-  std::vector<std::uint32_t> incident(first.back());
-  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-  std::vector<Eigen::Vector3d> area_vector(faces.size()), centroid(faces.size());
-  std::vector<double> area(faces.size()), vertex_area(n, 0.0);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const Triangle& t = faces[f];
-    const Eigen::Vector3d& a = vertices[t[0]];
-    area_vector[f] = 0.5 * (vertices[t[1]] - a).cross(vertices[t[2]] - a);
-    area[f] = area_vector[f].norm();
-    centroid[f] = (a + vertices[t[1]] + vertices[t[2]]) / 3.0;
-    for (const std::uint32_t v : t) {
-      incident[fill[v]++] = static_cast<std::uint32_t>(f);
-      vertex_area[v] += area[f] / 3.0;
-    }
-  }
-
-  std::vector<double> edge_sum(n, 0.0);
-  std::vector<std::size_t> edge_count(n, 0);
-  for (const auto& group : table.groups) {
-    const HalfEdge& h = table.half_edges[group.first];
-    const double length = (vertices[edgeLow(h)] - vertices[edgeHigh(h)]).norm();
-    for (const std::uint32_t v : {edgeLow(h), edgeHigh(h)}) {
-      edge_sum[v] += length;
-      ++edge_count[v];
-    }
-  }
-
-  // Breadth-first walk from each vertex over the faces whose centroid lies
-  // within radius (its own faces always), stamps instead of clearing.
-  std::vector<double> curvature(n, kNaN), edge_length(n, kNaN);
+  const FaceIncidence fi = faceIncidence(vertices, faces);
+  const std::vector<double> edge_length = meanIncidentEdgeLengths(vertices, table);
+  std::vector<double> curvature(n, kNaN);
   std::vector<std::uint32_t> order;
   std::vector<std::size_t> face_stamp(faces.size(), n), vertex_stamp(n, n);
   std::vector<std::uint32_t> queue;
-  for (std::size_t v = 0; v < n; ++v) {
-    if (edge_count[v] == 0 || !(vertex_area[v] > 0.0))
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (std::isnan(edge_length[v]) || !(fi.vertex_area[v] > 0.0))
       continue;
-    Eigen::Vector3d sum_vector = Eigen::Vector3d::Zero();
-    double sum_area = 0.0;
-    queue.assign(1, static_cast<std::uint32_t>(v));
-    vertex_stamp[v] = v;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::uint32_t u = queue[head];
-      for (std::size_t i = first[u]; i < first[u + 1]; ++i) {
-        const std::uint32_t f = incident[i];
-        if (face_stamp[f] == v)
-          continue;
-        face_stamp[f] = v;
-        if (u != v && (centroid[f] - vertices[v]).norm() > radius)
-          continue;
-        sum_vector += area_vector[f];
-        sum_area += area[f];
-        for (const std::uint32_t corner : faces[f])
-          if (vertex_stamp[corner] != v) {
-            vertex_stamp[corner] = v;
-            queue.push_back(corner);
-          }
-      }
-    }
-    curvature[v] = 1.0 - sum_vector.norm() / sum_area;
-    edge_length[v] = edge_sum[v] / static_cast<double>(edge_count[v]);
-    order.push_back(static_cast<std::uint32_t>(v));
+    curvature[v] = fixedScaleCurvature(vertices, faces, fi, v, kCurvatureScale * mean_edge_length,
+                                       face_stamp, vertex_stamp, queue);
+    order.push_back(v);
   }
   if (order.size() < 8)
     return kNaN;
@@ -873,10 +916,10 @@ flatToCurvedEdgeRatio(const Points& vertices,
   });
   double total_area = 0.0;
   for (const std::uint32_t v : order)
-    total_area += vertex_area[v];
+    total_area += fi.vertex_area[v];
   const double quarter = 0.25 * total_area;
-  const double flat = weightedMeanOfShare(order, vertex_area, edge_length, quarter, false);
-  const double curved = weightedMeanOfShare(order, vertex_area, edge_length, quarter, true);
+  const double flat = weightedMeanOfShare(order, fi.vertex_area, edge_length, quarter, false);
+  const double curved = weightedMeanOfShare(order, fi.vertex_area, edge_length, quarter, true);
   return curved > 0.0 ? flat / curved : kNaN;
 }
 
