@@ -2,6 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include "coalescing.h"
 #include "cut_out.h"
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
@@ -16,6 +17,12 @@ namespace {
 
 using test::toNeuralMesh;
 using test::toTriangleMesh;
+
+bool
+everywhere(const Eigen::Vector3f&)
+{
+  return true;
+}
 
 TEST(CutOut, AcuteTriangleFollowsFootnoteOne)
 {
@@ -70,6 +77,45 @@ TEST(CutOut, CuringRemovesANeedleEyeAndSpikes)
       EXPECT_GT(mesh.valence(u), 2u) << "spike left at vertex " << i;
     }
   }
+}
+
+TEST(CutOut, ABridgeBetweenATriangularHoleAndAnotherBoundaryIsCured)
+{
+  // Fig. 11: face f lies between a 3-vertex hole (across its edge a-b) and a
+  // second hole (across its edge x-b). Its corner b then sits on both holes,
+  // a needle eye whose smallest fan is f alone: curing deletes the bridge,
+  // and the merged hole closes with faces.
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(2));
+  const auto t = mesh.faceVertices(FaceId(0));
+  const VertexId a = t[0];
+  const VertexId b = t[1];
+  mesh.deleteFace(FaceId(0));
+  const HalfedgeId ba = mesh.findHalfedge(b, a);
+  ASSERT_TRUE(ba.valid() && !mesh.isBoundary(ba));
+  const FaceId bridge = mesh.face(ba);
+  const VertexId x = mesh.toVertex(mesh.next(ba));
+  const HalfedgeId bx = mesh.findHalfedge(b, x);
+  ASSERT_TRUE(bx.valid() && !mesh.isBoundary(bx));
+  mesh.deleteFace(mesh.face(bx));
+  ASSERT_EQ(mesh.fanCount(b), 2u);
+  ASSERT_EQ(computeTopology(toTriangleMesh(mesh)).boundary_loops, 2u); // the two holes meet at b
+
+  std::vector<VertexId> removed;
+  cureBoundaries(mesh, {a, b, t[2], x}, Parameters(), removed);
+  EXPECT_EQ(mesh.validate(), "");
+  EXPECT_TRUE(mesh.isDeleted(bridge));
+  EXPECT_FALSE(mesh.isDeleted(b));
+  EXPECT_EQ(mesh.fanCount(b), 1u);
+  TopologyReport cured = computeTopology(toTriangleMesh(mesh));
+  EXPECT_EQ(cured.non_manifold_vertices + cured.non_manifold_edges, 0u);
+  EXPECT_EQ(cured.boundary_loops, 1u);
+
+  EXPECT_GT(closeSmallHole(mesh, b, 8, everywhere), 0u);
+  EXPECT_EQ(mesh.validate(), "");
+  const TopologyReport closed = computeTopology(toTriangleMesh(mesh));
+  EXPECT_EQ(closed.boundary_loops, 0u);
+  EXPECT_EQ(closed.euler_characteristic, 2);
+  EXPECT_EQ(closed.non_manifold_vertices + closed.non_manifold_edges, 0u);
 }
 
 TEST(CutOut, ALoneTriangleIsCuredAway)
