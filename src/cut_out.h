@@ -38,7 +38,11 @@ aggressiveCutOut(NeuralMesh& mesh, VertexId v, const Parameters& p, std::vector<
  * eyes keep their largest fan, spikes (boundary vertices of valence 2) and
  * nasty vertices (at least nasty_acute acute triangles and valence above
  * nasty_valence, on the boundary) are deleted, and the vertices around every
- * deletion are examined in turn (the multiple boundary search-through). */
+ * deletion are examined in turn (the multiple boundary search-through). The
+ * paper's bridge (Fig. 11: a face with one edge on a 3-vertex hole and another
+ * on a second boundary) is a needle eye at the corner those two edges share,
+ * whose smallest fan is the bridge face alone: it is deleted here, and
+ * coalescing closes the merged hole. */
 void
 cureBoundaries(NeuralMesh& mesh,
                std::vector<VertexId> candidates,

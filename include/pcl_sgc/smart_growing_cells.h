@@ -42,7 +42,8 @@
  *     with topology_learning, before each collapse:
  *       isDegenerateRegion(v) or isUnsupported(v) (farther than about two edge
  *       lengths from every sample: a membrane)  -> aggressiveCutOut(v): delete v
- *       and its faces, cureBoundaries (needle eye, spike, nasty vertex)
+ *       and its faces, cureBoundaries (needle eye, which also removes the
+ *       paper's bridges, spike, nasty vertex)
  *     and every few rounds coalesceBoundaries: closeSmallHole (triangular
  *       holes), isCoalescingCandidate (the sphere test) -> coalesce: corner face,
  *       or long side (two faces across cb-q, then zip along both boundaries)
