@@ -25,7 +25,10 @@ constexpr float kMemberCosine = 0.94f;    // a face within 20 degrees of its gro
 constexpr float kPlanarity = 0.25f;       // group vertices within 0.25 edge lengths of the plane
 constexpr float kMinInlierShare = 0.7f;   // ... at least 70 % of them
 constexpr float kMaxSnap = 0.5f;          // feature point within half an edge length
+constexpr float kMaxCornerSnap = 0.75f;   // a corner within three quarters of one
 constexpr float kSampleFit = 0.05f;       // samples near it within 0.05 edge lengths of a plane
+constexpr float kMaxOffShare = 0.02f;     // but for 2 % of them (the edge of the set may reach a
+                                          // corner's third plane, too few to fit)
 constexpr std::size_t kMinPlaneSamples = 3; // ... and at least 3 on each plane
 constexpr float kMinSpread = 0.04f;       // a plane's samples spread over 0.2 x its reach across
 constexpr float kMaxTilt = 0.966f;        // their plane within 15 degrees of the faces' normal
@@ -108,9 +111,42 @@ groupMean(const std::vector<RingFace>& faces, const std::vector<Vec3>& centres, 
   return len > 0.0f ? Vec3(sum / len) : centres[k];
 }
 
-/** Two or three groups of face normals more than the feature angle apart
- * (2-means seeded by the most different normals, then a third group of the
- * faces far from both). Empty when the faces are all alike. */
+/** True when the unit normal c leaves the pencil of a and b (the normals
+ * of faces that straddle their crease): by more than the feature angle. */
+bool
+leavesPencil(const Vec3& a, const Vec3& b, const Vec3& c, float min_cosine)
+{
+  const float sine = std::sqrt(std::max(0.0f, 1.0f - min_cosine * min_cosine));
+  return std::abs(c.dot(a.cross(b).normalized())) > sine;
+}
+
+/** Three groups of face normals (3-means seeded by the two most different
+ * normals and the normal farthest from both) pairwise more than the feature
+ * angle apart, the third out of the first two's pencil: a corner. Empty
+ * otherwise. */
+std::vector<Vec3>
+cornerGroups(const std::vector<RingFace>& faces, const Vec3& a, const Vec3& b, float min_cosine)
+{
+  const auto closeness = [&](const Vec3& n) { return std::max(n.dot(a), n.dot(b)); };
+  const RingFace* third = &faces.front();
+  for (const RingFace& f : faces)
+    if (closeness(f.normal) < closeness(third->normal))
+      third = &f;
+  if (closeness(third->normal) >= min_cosine)
+    return {};
+  std::vector<Vec3> c{a, b, third->normal};
+  for (int it = 0; it < 3; ++it)
+    c = {groupMean(faces, c, 0), groupMean(faces, c, 1), groupMean(faces, c, 2)};
+  if (c[0].dot(c[1]) > min_cosine || c[0].dot(c[2]) > min_cosine || c[1].dot(c[2]) > min_cosine ||
+      !leavesPencil(c[0], c[1], c[2], min_cosine))
+    return {};
+  return c;
+}
+
+/** Two or three groups of face normals more than the feature angle apart:
+ * the corner groups when there are three (cornerGroups()), else 2-means
+ * seeded by the most different normals, then a third group of the faces
+ * far from both. Empty when the faces are all alike. */
 std::vector<Vec3>
 normalGroups(const std::vector<RingFace>& faces, float min_cosine)
 {
@@ -128,6 +164,9 @@ normalGroups(const std::vector<RingFace>& faces, float min_cosine)
   centres.push_back(farthest(centres[0]));
   if (centres[0].dot(centres[1]) > min_cosine)
     return {};
+  const std::vector<Vec3> corner = cornerGroups(faces, centres[0], centres[1], min_cosine);
+  if (!corner.empty())
+    return corner;
   for (int it = 0; it < 3; ++it)
     centres = {groupMean(faces, centres, 0), groupMean(faces, centres, 1)};
   if (centres[0].dot(centres[1]) > min_cosine)
@@ -143,10 +182,8 @@ normalGroups(const std::vector<RingFace>& faces, float min_cosine)
     // A corner's third plane leaves the pencil of the first two; faces that
     // straddle the crease (normals between the two) do not.
     third.normalize();
-    const Vec3 axis = centres[0].cross(centres[1]).normalized();
-    const float sine = std::sqrt(std::max(0.0f, 1.0f - min_cosine * min_cosine));
     if (third.dot(centres[0]) < min_cosine && third.dot(centres[1]) < min_cosine &&
-        std::abs(third.dot(axis)) > sine)
+        leavesPencil(centres[0], centres[1], third, min_cosine))
       centres.push_back(third);
   }
   return centres;
@@ -176,8 +213,9 @@ planeOffset(const NeuralMesh& mesh,
       if (u != v)
         heights.push_back(n.dot(mesh.position(u)));
   }
-  if (members < kMinGroupFaces)
+  if (members < kMinGroupFaces) {
     return false;
+  }
   const auto middle = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
   std::nth_element(heights.begin(), middle, heights.end());
   offset = *middle;
@@ -275,15 +313,17 @@ keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p)
   });
 }
 
-/** True when the samples lie on the planes (n_k, offset_k): each within
- * tolerance of one of them, and every plane nearest to at least
- * kMinPlaneSamples of them. */
+/** True when the samples lie on the planes (n_k, offset_k): each (all but
+ * kMaxOffShare of them) within tolerance of one of them, and every plane
+ * nearest to at least kMinPlaneSamples of them. */
 bool
 samplesConfirm(const std::vector<Vec3>& samples,
                const std::vector<Vec3>& normals,
                const std::vector<float>& offsets,
                float tolerance)
 {
+  const auto max_off = static_cast<std::size_t>(kMaxOffShare * static_cast<float>(samples.size()));
+  std::size_t off = 0;
   std::array<std::size_t, 3> on_plane{0, 0, 0};
   for (const Vec3& s : samples) {
     std::size_t best = 0;
@@ -295,8 +335,11 @@ samplesConfirm(const std::vector<Vec3>& samples,
         best = k;
       }
     }
-    if (best_distance > tolerance)
-      return false;
+    if (best_distance > tolerance) {
+      if (++off > max_off)
+        return false;
+      continue;
+    }
     ++on_plane[best];
   }
   for (std::size_t k = 0; k < normals.size(); ++k)
@@ -349,21 +392,118 @@ refinePlanes(const std::vector<Vec3>& samples,
   }
 }
 
+/** Adds a third plane (a corner's) to the two of a crease when the samples
+ * off both within tolerance lie on one plane within tolerance, more than
+ * the feature angle from both and out of their pencil. */
+bool
+addCornerPlane(const std::vector<Vec3>& samples,
+               float min_cosine,
+               float tolerance,
+               std::vector<Vec3>& normals,
+               std::vector<float>& offsets)
+{
+  std::vector<Vec3> off;
+  for (const Vec3& s : samples)
+    if (std::abs(normals[0].dot(s) - offsets[0]) > tolerance &&
+        std::abs(normals[1].dot(s) - offsets[1]) > tolerance)
+      off.push_back(s);
+  if (off.size() < kMinPlaneSamples)
+    return false;
+  const Vec3 n = principalPlane(off).normal;
+  if (std::abs(n.dot(normals[0])) > min_cosine || std::abs(n.dot(normals[1])) > min_cosine ||
+      !leavesPencil(normals[0], normals[1], n, min_cosine))
+    return false;
+  std::vector<float> h;
+  h.reserve(off.size());
+  for (const Vec3& s : off)
+    h.push_back(n.dot(s));
+  std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
+  const float offset = h[h.size() / 2];
+  for (const float x : h)
+    if (std::abs(x - offset) > tolerance)
+      return false;
+  normals.push_back(n);
+  offsets.push_back(offset);
+  return true;
+}
+
+/** The point where three planes meet. */
+Vec3
+cornerPoint(const FeaturePlanes& planes)
+{
+  Eigen::Matrix3f m;
+  m << planes.normals[0].transpose(), planes.normals[1].transpose(), planes.normals[2].transpose();
+  return m.colPivHouseholderQr().solve(Vec3(planes.offsets[0], planes.offsets[1], planes.offsets[2]));
+}
+
+/** The point of the line where the two planes meet nearest to p. */
+Vec3
+creasePoint(const FeaturePlanes& planes, const Vec3& p)
+{
+  // p + l0 n0 + l1 n1 on both planes.
+  const Vec3& n0 = planes.normals[0];
+  const Vec3& n1 = planes.normals[1];
+  const float d0 = planes.offsets[0];
+  const float d1 = planes.offsets[1];
+  const float g = n0.dot(n1);
+  Eigen::Matrix2f m;
+  m << 1.0f, g, g, 1.0f;
+  const Eigen::Vector2f l = m.inverse() * Eigen::Vector2f(d0 - n0.dot(p), d1 - n1.dot(p));
+  return p + l[0] * n0 + l[1] * n1;
+}
+
+/** The directions in which the three creases of a corner leave it: along
+ * the line of planes i and j (pairs (0, 1), (0, 2), (1, 2)), towards the
+ * samples on those two planes. */
+std::vector<Vec3>
+creaseRays(const std::vector<Vec3>& samples, const FeaturePlanes& planes)
+{
+  const Vec3 corner = cornerPoint(planes);
+  std::array<Vec3, 3> mean{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  for (const Vec3& s : samples) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < 3; ++k)
+      if (std::abs(planes.normals[k].dot(s) - planes.offsets[k]) <
+          std::abs(planes.normals[best].dot(s) - planes.offsets[best]))
+        best = k;
+    mean[best] += s - corner;
+  }
+  std::vector<Vec3> rays;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i + 1; j < 3; ++j) {
+      const Vec3 u = planes.normals[i].cross(planes.normals[j]).normalized();
+      rays.push_back(u.dot(mean[i] + mean[j]) < 0.0f ? Vec3(-u) : u);
+    }
+  return rays;
+}
+
+/** True when no neighbour of v lies closer to the corner than v. */
+bool
+nearestToCorner(const NeuralMesh& mesh, VertexId v, const Vec3& corner)
+{
+  const float d = (mesh.position(v) - corner).squaredNorm();
+  bool nearest = true;
+  mesh.forEachOutgoing(v, [&](HalfedgeId h) {
+    nearest &= (mesh.position(mesh.toVertex(h)) - corner).squaredNorm() >= d;
+  });
+  return nearest;
+}
+
 } // namespace
 
 bool
-findFeaturePoint(const NeuralMesh& mesh,
-                 VertexId v,
-                 float min_cosine,
-                 const NearSamples& near,
-                 NeuralMesh::Position& target)
+findFeaturePlanes(const NeuralMesh& mesh,
+                  VertexId v,
+                  float min_cosine,
+                  const NearSamples& near,
+                  FeaturePlanes& planes)
 {
   if (mesh.isDeleted(v) || mesh.isBoundary(v) || isSmooth(mesh, v, min_cosine))
     return false;
   const std::vector<RingFace> faces = twoRingFaces(mesh, v);
   if (faces.size() < 2 * kMinGroupFaces)
     return false;
-  const std::vector<Vec3> faces_normals = normalGroups(faces, min_cosine);
+  std::vector<Vec3> faces_normals = normalGroups(faces, min_cosine);
   if (faces_normals.empty())
     return false;
   std::vector<Vec3> normals = faces_normals;
@@ -372,49 +512,93 @@ findFeaturePoint(const NeuralMesh& mesh,
   for (std::size_t k = 0; k < normals.size(); ++k)
     if (!planeOffset(mesh, v, faces, normals[k], kPlanarity * edge, offsets[k]))
       return false;
-  const Vec3& p = mesh.position(v);
   std::vector<Vec3> samples;
-  near(p, samples);
-  for (int round = 0; round < kRefineRounds; ++round) {
-    refinePlanes(samples, faces_normals, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
-    // Samples far off every plane after the first fit (a curved or noisy
-    // surface) would not come within tolerance in the next rounds.
-    if (round == 0 && !samplesConfirm(samples, normals, offsets, kRoughFit * edge))
+  near(mesh.position(v), samples);
+  // Samples far off every plane after the first fit (a curved or noisy
+  // surface) would not come within the fine tolerance after the others.
+  const std::array<float, 2> tolerance{kRoughFit * edge, kSampleFit * edge};
+  const std::array<int, 2> rounds{1, kRefineRounds - 1};
+  for (std::size_t stage = 0; stage < tolerance.size(); ++stage) {
+    for (int round = 0; round < rounds[stage]; ++round)
+      refinePlanes(samples, faces_normals, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
+    if (samplesConfirm(samples, normals, offsets, tolerance[stage]))
+      continue;
+    // Near a corner, the faces may show two of its planes and the samples three.
+    if (normals.size() == 3 ||
+        !addCornerPlane(samples, min_cosine, tolerance[stage], normals, offsets))
+      return false;
+    faces_normals.push_back(normals.back());
+    for (int round = 0; round < kRefineRounds - 1; ++round)
+      refinePlanes(samples, faces_normals, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
+    if (!samplesConfirm(samples, normals, offsets, tolerance[stage]))
       return false;
   }
-  if (normals.size() == 3) {
-    Eigen::Matrix3f m;
-    m << normals[0].transpose(), normals[1].transpose(), normals[2].transpose();
-    target = m.colPivHouseholderQr().solve(Vec3(offsets[0], offsets[1], offsets[2]));
+  planes.normals = normals;
+  planes.offsets = offsets;
+  planes.rays.clear();
+  if (normals.size() == 3)
+    planes.rays = creaseRays(samples, planes);
+  planes.reach = kMaxSnap * edge;
+  return true;
+}
+
+std::vector<NeuralMesh::Position>
+featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p)
+{
+  std::vector<Vec3> targets;
+  const auto keep = [&](const Vec3& t, float reach) {
+    if (t.allFinite() && (t - p).norm() <= reach)
+      targets.push_back(t);
+  };
+  const auto nearest_first = [&p](const Vec3& a, const Vec3& b) {
+    return (a - p).squaredNorm() < (b - p).squaredNorm();
+  };
+  std::vector<Vec3> creases;
+  if (planes.normals.size() == 3) {
+    const Vec3 corner = cornerPoint(planes);
+    keep(corner, kMaxCornerSnap / kMaxSnap * planes.reach);
+    for (const Vec3& ray : planes.rays)
+      creases.push_back(corner + std::max(0.0f, (p - corner).dot(ray)) * ray);
   }
-  else {
-    // The point of both planes nearest to p: p + l0 n0 + l1 n1.
-    const float g = normals[0].dot(normals[1]);
-    Eigen::Matrix2f m;
-    m << 1.0f, g, g, 1.0f;
-    const Eigen::Vector2f l = m.inverse() * Eigen::Vector2f(offsets[0] - normals[0].dot(p),
-                                                            offsets[1] - normals[1].dot(p));
-    target = p + l[0] * normals[0] + l[1] * normals[1];
-  }
-  if (!target.allFinite() || (target - p).norm() > kMaxSnap * edge)
-    return false;
-  return samplesConfirm(samples, normals, offsets, kSampleFit * edge);
+  else
+    creases.push_back(creasePoint(planes, p));
+  std::vector<Vec3> projections;
+  for (std::size_t k = 0; k < planes.normals.size(); ++k)
+    projections.push_back(p + (planes.offsets[k] - planes.normals[k].dot(p)) * planes.normals[k]);
+  std::sort(creases.begin(), creases.end(), nearest_first);
+  std::sort(projections.begin(), projections.end(), nearest_first);
+  for (const Vec3& t : creases)
+    keep(t, planes.reach);
+  for (const Vec3& t : projections)
+    keep(t, planes.reach);
+  return targets;
 }
 
 std::vector<VertexId>
 snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near)
 {
-  std::vector<std::pair<VertexId, NeuralMesh::Position>> targets;
-  NeuralMesh::Position target;
-  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i)
-    if (findFeaturePoint(mesh, VertexId(i), min_cosine, near, target))
-      targets.emplace_back(VertexId(i), target);
+  std::vector<std::pair<VertexId, std::vector<NeuralMesh::Position>>> targets;
+  FeaturePlanes planes;
+  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
+    const VertexId v(i);
+    if (!findFeaturePlanes(mesh, v, min_cosine, near, planes))
+      continue;
+    std::vector<NeuralMesh::Position> t = featureTargets(planes, mesh.position(v));
+    // One vertex per corner: the one nearest to it.
+    if (planes.normals.size() == 3 && !t.empty() && t.front() == cornerPoint(planes) &&
+        !nearestToCorner(mesh, v, t.front()))
+      t.erase(t.begin());
+    if (!t.empty())
+      targets.emplace_back(v, std::move(t));
+  }
   std::vector<VertexId> moved;
-  for (const auto& [v, p] : targets)
-    if (keepsFaces(mesh, v, p)) {
-      mesh.position(v) = p;
-      moved.push_back(v);
-    }
+  for (const auto& [v, candidates] : targets)
+    for (const NeuralMesh::Position& t : candidates)
+      if (keepsFaces(mesh, v, t)) {
+        mesh.position(v) = t;
+        moved.push_back(v);
+        break;
+      }
   return moved;
 }
 

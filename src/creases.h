@@ -16,27 +16,43 @@ namespace sgc {
 /** \brief Writes the samples nearest to a point (about a hundred). */
 using NearSamples = std::function<void(const NeuralMesh::Position&, std::vector<NeuralMesh::Position>&)>;
 
-/** \brief Where an interior vertex should sit if it lies on a sharp feature:
+/** \brief The planes of a sharp feature: two (a crease) or three (a corner). */
+struct FeaturePlanes {
+  std::vector<NeuralMesh::Position> normals; ///< unit normals n_k
+  std::vector<float> offsets;                ///< the planes are n_k . x = offsets[k]
+  /** \brief At a corner, the unit directions in which the creases of planes
+   * (0, 1), (0, 2) and (1, 2) leave it; empty for a crease. */
+  std::vector<NeuralMesh::Position> rays;
+  float reach = 0.0f; ///< how far a vertex may move onto them
+};
+
+/** \brief Whether an interior vertex lies on a sharp feature, and its planes:
  * the faces of its two-ring fall into two (a crease) or three (a corner)
  * groups of faces whose normals differ by more than the feature angle, the
  * groups' planes are fitted to the samples near v that lie on one of them
- * only, and target is the point of the crease line nearest to v, or the
- * corner point. False for a smooth neighbourhood, when the target lies
- * farther than half a mean edge length from v, and unless the samples near
- * v confirm the planes: each lies within 0.05 edge lengths of one of them,
- * and each plane holds some of them (a curved or noisy surface
- * leaves some samples off every plane when there are enough of them: the
- * trainer passes about a hundred).
+ * only, and the samples near v confirm the planes: each lies within 0.05 edge
+ * lengths of one of them, and each plane holds some of them (a curved or
+ * noisy surface leaves some samples off every plane when there are enough
+ * of them: the trainer passes about a hundred). reach is half a mean edge
+ * length.
  * \param min_cosine cosine of the feature angle, in (-1, 1). */
 bool
-findFeaturePoint(const NeuralMesh& mesh,
-                 VertexId v,
-                 float min_cosine,
-                 const NearSamples& near,
-                 NeuralMesh::Position& target);
+findFeaturePlanes(const NeuralMesh& mesh,
+                  VertexId v,
+                  float min_cosine,
+                  const NearSamples& near,
+                  FeaturePlanes& planes);
 
-/** \brief Moves every vertex with a feature point onto it (targets computed
- * on the mesh as it was), unless that would fold one of its faces over.
+/** \brief Where a vertex at p on the feature may go, best first: the corner,
+ * the points of the creases nearest to p (at a corner, of the crease rays),
+ * then the projections of p onto the planes, nearest first; only those
+ * within planes.reach of p. */
+std::vector<NeuralMesh::Position>
+featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p);
+
+/** \brief Moves every vertex with feature planes onto the first of its
+ * feature targets (computed on the mesh as it was) that folds none of its
+ * faces over; a corner goes to the vertex of its one-ring nearest to it.
  * \return the vertices moved. */
 std::vector<VertexId>
 snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near);
