@@ -30,8 +30,9 @@ struct FeaturePlanes {
  * the faces of its two-ring fall into two (a crease) or three (a corner)
  * groups of faces whose normals differ by more than the feature angle, the
  * groups' planes are fitted to the samples near v that lie on one of them
- * only, and the samples near v confirm the planes: each lies within 0.05 edge
- * lengths of one of them, and each plane holds some of them (a curved or
+ * only (a third plane is added when the samples off two lie on one), and
+ * the samples near v confirm the planes: all but 2 % of them lie within 0.05
+ * edge lengths of one of them, and each plane holds some of them (a curved or
  * noisy surface leaves some samples off every plane when there are enough
  * of them: the trainer passes about a hundred). reach is half a mean edge
  * length.
@@ -46,7 +47,7 @@ findFeaturePlanes(const NeuralMesh& mesh,
 /** \brief Where a vertex at p on the feature may go, best first: the corner,
  * the points of the creases nearest to p (at a corner, of the crease rays),
  * then the projections of p onto the planes, nearest first; only those
- * within planes.reach of p. */
+ * within planes.reach of p (the corner: within 1.5 x planes.reach). */
 std::vector<NeuralMesh::Position>
 featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p);
 
