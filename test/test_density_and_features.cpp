@@ -158,9 +158,11 @@ TEST(SharpFeatures, CubeEdgesBecomeCreases)
   p.sharp_features = false;
   const TriangleMesh round = test::runEngine(samples, p);
   const MeshEvaluation off = evaluateMesh(samples, round);
+  const double relative_on = worst_on / on.quality.mean_edge_length;
+  const double relative_off = largestCubeDistance(round) / off.quality.mean_edge_length;
   std::printf("largest distance to the cube in mean edge lengths: %.3f sharp, %.3f rounded\n",
-              worst_on / on.quality.mean_edge_length,
-              largestCubeDistance(round) / off.quality.mean_edge_length);
+              relative_on, relative_off);
+  EXPECT_LT(relative_on, 0.5 * relative_off);
   EXPECT_LT(creaseReport(round, off.quality.mean_edge_length).length, 0.2 * 12.0);
   EXPECT_LT(on.distance.rms_samples_to_mesh, 0.7 * off.distance.rms_samples_to_mesh);
 }
