@@ -34,6 +34,7 @@ add_library(pcl_sgc
   src/winner_index.cpp
   src/ring_cache.cpp
   src/sample_index.cpp
+  src/alias_table.cpp
   src/cut_out.cpp
   src/coalescing.cpp
   src/seed_surface.cpp

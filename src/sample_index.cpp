@@ -65,6 +65,21 @@ SampleIndex::nearestK(const Eigen::Vector3f& p, int k, std::vector<std::size_t>&
     indices.push_back(static_cast<std::size_t>(impl_->idx[i]));
 }
 
+void
+SampleIndex::withinRadius(const Eigen::Vector3f& p,
+                          float radius,
+                          unsigned max_count,
+                          std::vector<std::size_t>& indices) const
+{
+  indices.clear();
+  if (!impl_->built || !(radius > 0.0f) || max_count == 0)
+    return;
+  const int found = impl_->tree.radiusSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), radius, impl_->idx,
+                                             impl_->dist, max_count);
+  for (int i = 0; i < found; ++i)
+    indices.push_back(static_cast<std::size_t>(impl_->idx[i]));
+}
+
 std::vector<float>
 SampleIndex::spacings(const std::vector<Eigen::Vector3f>& points, std::size_t stride) const
 {

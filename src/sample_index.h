@@ -37,6 +37,13 @@ public:
    * first. */
   void
   nearestK(const Eigen::Vector3f& p, int k, std::vector<std::size_t>& indices) const;
+  /** \brief Indices of the indexed points within radius of p (at most
+   * max_count of them, in no particular order). */
+  void
+  withinRadius(const Eigen::Vector3f& p,
+               float radius,
+               unsigned max_count,
+               std::vector<std::size_t>& indices) const;
   /** \brief Distance from a point to its nearest other (distinct) point, for
    * every stride-th indexed point: entry i describes points i * stride to
    * (i + 1) * stride - 1, which in spatially coherent (Morton) order are

@@ -35,7 +35,16 @@ constexpr float kViewpointTolerance = 1e-3f;    // cosine below which a viewpoin
 constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
 constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (2 edges)^2
 constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
-constexpr double kCurvatureMemory = 1e-4;   // weight of one step in the curvature statistics
+// Granularity adaption: curvature is measured over the samples within the
+// radius of a disc holding this many target vertices (about 3 edge lengths,
+// the scale of the flat-to-curved metric), from at least kCurvatureMinSamples
+// samples (at most kCurvatureMaxSamples of them).
+constexpr double kCurvatureVertices = 32.0;
+constexpr unsigned kCurvatureMinSamples = 8;
+constexpr unsigned kCurvatureMaxSamples = 512;
+constexpr double kMaxDensityRatio = 8.0;     // curvature density within [1/8, 8] of the median
+constexpr double kMaxVerticesPerSample = 1.2; // denser vertices starve: no sample left to win
+constexpr int kDensityCapRounds = 8;          // rounds of the cap (each renormalises)
 constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degrees
 constexpr unsigned kFitSweepsPerRound = 4; // Gauss-Seidel sweeps per assignment of the samples
 constexpr float kFitMaxMove = 0.25f; // largest normal move per fit round, in mean edge lengths
@@ -126,6 +135,7 @@ Trainer::setSamples(std::vector<Vec3> samples)
   sample_after_next_ = 0;
   stall_restarts_ = 0;
   samples_indexed_ = false;
+  draws_.build({});
   samples_.clear();
   samples_.reserve(samples.size());
   adviseHugePages(samples_.data(), samples_.capacity() * sizeof(Sample));
@@ -136,12 +146,9 @@ Trainer::setSamples(std::vector<Vec3> samples)
 void
 Trainer::registerVertex(VertexId v, double counter)
 {
-  if (generation_.size() <= v.idx) {
+  if (generation_.size() <= v.idx)
     generation_.resize(mesh_.vertexCapacity(), 0);
-    normals_.resize(mesh_.vertexCapacity(), Vec3::Zero());
-  }
   ++generation_[v.idx];
-  normals_[v.idx] = Vec3::Zero();
   counters_.insert(v, counter);
 }
 
@@ -260,6 +267,7 @@ Trainer::train(std::size_t target_vertices,
     unsupported_cut_vertices_ = static_cast<std::size_t>(
         kUnsupportedCutShare * static_cast<double>(target_vertices));
   }
+  prepareGranularity(target_vertices);
   check_interval_ = winner_check_interval;
   callback_interval_ = std::max<std::uint64_t>(callback_interval, 1);
   next_callback_ = steps_ + callback_interval_;
@@ -438,7 +446,8 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   // their cache misses overlap with this step's work.
   const std::uint32_t si = next_sample_;
   next_sample_ = sample_after_next_;
-  sample_after_next_ = rng_.index(static_cast<std::uint32_t>(samples_.size()));
+  sample_after_next_ =
+      draws_.empty() ? rng_.index(static_cast<std::uint32_t>(samples_.size())) : drawSample();
   detail::prefetch(&samples_[sample_after_next_]);
   prefetchRemembered(samples_[next_sample_].memory);
   const Vec3 sample = samples_[si].position;
@@ -455,10 +464,7 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
     t2 = Clock::now();
   const double n = static_cast<double>(mesh_.numVertices());
   counters_.decayAll(1.0 - 1.0 / (params_.counter_memory * n));
-  double gain = params_.granularity_adaption ? resourceIncrement(w) : 1.0;
-  if (params_.equalize_density)
-    gain *= area_weight_[si / kSpacingStride];
-  counters_.add(w, gain);
+  counters_.add(w, params_.equalize_density ? area_weight_[si / kSpacingStride] : 1.0);
   samples_[si].memory = memoryKey(w);
   if (timed)
     t3 = Clock::now();
@@ -473,6 +479,14 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
     s.seconds_counters += k * seconds(t2, t3);
     s.seconds_flips += k * seconds(t3, t4);
   }
+}
+
+std::uint32_t
+Trainer::drawSample()
+{
+  const std::size_t first = static_cast<std::size_t>(draws_.draw(rng_)) * kSpacingStride;
+  const auto count = static_cast<std::uint32_t>(std::min(kSpacingStride, samples_.size() - first));
+  return static_cast<std::uint32_t>(first) + rng_.index(count);
 }
 
 VertexId
@@ -558,40 +572,6 @@ Trainer::ringOf(VertexId v, std::vector<VertexId>& scratch)
   return {scratch.data(), static_cast<unsigned>(scratch.size()), mesh_.isBoundary(v)};
 }
 
-double
-Trainer::resourceIncrement(VertexId w)
-{
-  // §2.2.4: curvature c = 1 - mean(n_w . n) over the neighbours' normals
-  // (kept from their last smoothing or win), a running mean and deviation of
-  // c, and a counter increment above 1 where c is unusually high.
-  std::vector<VertexId> scratch;
-  const RingView ring = ringOf(w, scratch);
-  const Vec3 nw = fanNormal(w, ring);
-  const float len = nw.norm();
-  if (!(len > 0.0f))
-    return 1.0;
-  normals_[w.idx] = nw / len;
-  float dot_sum = 0.0f;
-  unsigned count = 0;
-  for (unsigned i = 0; i < ring.size; ++i) {
-    const Vec3& n = normals_[ring.ids[i].idx];
-    if (n.squaredNorm() > 0.0f) {
-      dot_sum += normals_[w.idx].dot(n);
-      ++count;
-    }
-  }
-  if (count == 0)
-    return 1.0;
-  const double c = 1.0 - static_cast<double>(dot_sum) / count;
-  curvature_mean_ += kCurvatureMemory * (c - curvature_mean_);
-  curvature_var_ += kCurvatureMemory * ((c - curvature_mean_) * (c - curvature_mean_) - curvature_var_);
-  const double threshold = curvature_mean_ + std::sqrt(curvature_var_);
-  if (!(threshold > 0.0) || c < threshold)
-    return 1.0;
-  const double paper = (c / threshold) * (1.0 - params_.min_resource) + params_.min_resource;
-  return 1.0 + params_.granularity_strength * (paper - 1.0);
-}
-
 Trainer::Vec3
 Trainer::fanNormal(VertexId v, const RingView& ring) const
 {
@@ -644,11 +624,8 @@ Trainer::smoothVertex(VertexId v, const RingView& r, float eps)
   // the whole network towards its centre faster than winners pull it out.
   Vec3 laplacian = sum / static_cast<float>(n);
   const float len2 = normal.squaredNorm();
-  if (len2 > 0.0f) {
+  if (len2 > 0.0f)
     laplacian -= normal * (normal.dot(laplacian) / len2);
-    if (params_.granularity_adaption) // only resourceIncrement() reads them
-      normals_[v.idx] = normal / std::sqrt(len2);
-  }
   mesh_.position(v) = p + eps * laplacian;
 }
 
@@ -950,10 +927,6 @@ Trainer::reorderForLocality()
     s.memory = v == VertexId::kInvalid ? ~std::uint64_t{0} : v;
   }
   generation_.swap(generation);
-  std::vector<Vec3> normals(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-    normals[i] = normals_[order[i].idx];
-  normals_.swap(normals);
   counters_.renumber(new_id);
   boundary_dirty_ = true;
   index_.rebuild(mesh_);
@@ -1102,8 +1075,112 @@ Trainer::indexSamples()
   local_spacing_.resize(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i)
     local_spacing_[i] = std::clamp(raw[i], mean_spacing_, kMaxSpacingRatio * mean_spacing_);
-  area_weight_ = areaWeights(sample_index_.neighbourRadii(points, kSpacingStride, kAreaNeighbours));
+  const std::vector<float> radii = sample_index_.neighbourRadii(points, kSpacingStride, kAreaNeighbours);
+  surface_area_ = surfaceArea(radii, points.size());
+  area_weight_ = areaWeights(radii);
   samples_indexed_ = true;
+}
+
+double
+Trainer::surfaceArea(const std::vector<float>& radii, std::size_t sample_count)
+{
+  // A sample stands for a share of the disc holding its k nearest samples.
+  double area = 0.0;
+  for (std::size_t b = 0; b < radii.size(); ++b) {
+    const std::size_t count = std::min(kSpacingStride, sample_count - b * kSpacingStride);
+    area += static_cast<double>(count) * kPi * radii[b] * radii[b] / kAreaNeighbours;
+  }
+  return area;
+}
+
+void
+Trainer::prepareGranularity(std::size_t target_vertices)
+{
+  if (!params_.granularity_adaption || target_vertices == 0) {
+    draws_.build({});
+    return;
+  }
+  const double radius =
+      std::sqrt(surface_area_ * kCurvatureVertices / (kPi * static_cast<double>(target_vertices)));
+  std::vector<double> density =
+      curvatureDensity(surfaceVariations(static_cast<float>(radius)), params_.granularity_strength);
+  // The counters equalize, per vertex, the wins times their gain.
+  std::vector<double> gain(density.size(), 1.0);
+  if (params_.equalize_density)
+    gain.assign(area_weight_.begin(), area_weight_.end());
+  capVerticesPerSample(density, gain, target_vertices);
+  // A block is drawn in proportion to its density times its sample count.
+  for (std::size_t b = 0; b < density.size(); ++b)
+    density[b] *= static_cast<double>(std::min(kSpacingStride, samples_.size() - b * kSpacingStride));
+  draws_.build(density);
+}
+
+std::vector<float>
+Trainer::surfaceVariations(float radius) const
+{
+  // Per block of samples, around its first one: the variance across the
+  // samples' principal plane over their total variance, about (curvature x
+  // radius)^2 / 4 on a smooth surface, whatever the sampling and the mesh.
+  std::vector<float> variation(area_weight_.size(), -1.0f);
+  std::vector<std::size_t> near;
+  std::vector<Vec3> patch;
+  for (std::size_t b = 0; b < variation.size(); ++b) {
+    sample_index_.withinRadius(samples_[b * kSpacingStride].position, radius, kCurvatureMaxSamples,
+                               near);
+    if (near.size() < kCurvatureMinSamples)
+      continue;
+    patch.clear();
+    for (const std::size_t i : near)
+      patch.push_back(samples_[i].position);
+    const Vec3 variance = principalPlane(patch).variance;
+    const float total = variance.sum();
+    if (total > 0.0f)
+      variation[b] = variance[0] / total;
+  }
+  return variation;
+}
+
+std::vector<double>
+Trainer::curvatureDensity(const std::vector<float>& variation, double strength)
+{
+  // Relative vertex density (variation / median)^strength, within
+  // [1/kMaxDensityRatio, kMaxDensityRatio]; 1 where the variation is unknown.
+  std::vector<float> known;
+  for (const float v : variation)
+    if (v >= 0.0f)
+      known.push_back(v);
+  std::vector<double> density(variation.size(), 1.0);
+  if (known.empty())
+    return density;
+  std::nth_element(known.begin(), known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2),
+                   known.end());
+  const double median = known[known.size() / 2];
+  if (!(median > 0.0))
+    return density;
+  for (std::size_t b = 0; b < variation.size(); ++b)
+    if (variation[b] >= 0.0f)
+      density[b] = std::clamp(std::pow(variation[b] / median, strength), 1.0 / kMaxDensityRatio,
+                              kMaxDensityRatio);
+  return density;
+}
+
+void
+Trainer::capVerticesPerSample(std::vector<double>& density,
+                              const std::vector<double>& gain,
+                              std::size_t target_vertices) const
+{
+  // Block b's share of the vertices is its draws times their gain over the
+  // total; a block given more vertices than kMaxVerticesPerSample times its
+  // samples is lowered to that, and the shares are renormalised.
+  const auto target = static_cast<double>(target_vertices);
+  for (int round = 0; round < kDensityCapRounds; ++round) {
+    double total = 0.0;
+    for (std::size_t b = 0; b < density.size(); ++b)
+      total += density[b] * gain[b] *
+               static_cast<double>(std::min(kSpacingStride, samples_.size() - b * kSpacingStride));
+    for (std::size_t b = 0; b < density.size(); ++b)
+      density[b] = std::min(density[b], kMaxVerticesPerSample * total / (target * gain[b]));
+  }
 }
 
 bool

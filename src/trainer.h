@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include "alias_table.h"
 #include "random.h"
 #include "ring_cache.h"
 #include "sample_index.h"
@@ -33,8 +34,10 @@ struct Reach {
  * Fig. 4 and 19), in a normalised frame where the samples' bounding box has
  * a longest edge of 1.
  *
- * One step: draw a sample (step()), find its winner (findWinner()), move the
- * winner towards it and smooth the winner's neighbours (adapt()), count the
+ * One step: draw a sample (step(); uniformly, or with granularity adaption
+ * in proportion to the vertex density wanted there, prepareGranularity()),
+ * find its winner (findWinner()), move the winner towards it and smooth the
+ * winner's neighbours (adapt()), count the
  * win and decay every other counter (SignalCounters), restore the local
  * Delaunay property around the winner (flipAround()). Every k_ins steps the
  * best vertex is split (splitBest()); every k_del splits the vertices whose
@@ -93,6 +96,25 @@ private:
   samplePositions() const;
   static std::vector<float>
   areaWeights(std::vector<float> radii);
+  static double
+  surfaceArea(const std::vector<float>& radii, std::size_t sample_count);
+  /** \brief Granularity adaption (§2.2.4): draws_ for the given target, or
+   * none when the adaption is off. */
+  void
+  prepareGranularity(std::size_t target_vertices);
+  /** \brief Per block of samples, the samples' surface variation within
+   * radius (smallest over total principal variance); -1 where too few. */
+  std::vector<float>
+  surfaceVariations(float radius) const;
+  /** \brief Relative vertex density per block from its surface variation. */
+  static std::vector<double>
+  curvatureDensity(const std::vector<float>& variation, double strength);
+  /** \brief Lowers the densities where they would put more vertices than
+   * samples (each win's counter gain per block given). */
+  void
+  capVerticesPerSample(std::vector<double>& density,
+                       const std::vector<double>& gain,
+                       std::size_t target_vertices) const;
   void
   indexSamples();
   void
@@ -115,6 +137,9 @@ private:
   report(const ProgressCallback& cb, std::size_t target, bool settling, double fraction);
   void
   step(float eps_winner, float eps_neighbour, Statistics& s);
+  /** \brief A sample index drawn by the granularity density (draws_). */
+  std::uint32_t
+  drawSample();
   VertexId
   findWinner(const Vec3& sample, std::uint32_t sample_index);
   bool
@@ -149,8 +174,6 @@ private:
   fanNormal(VertexId v, const RingView& ring) const;
   Vec3
   vertexNormal(VertexId v);
-  double
-  resourceIncrement(VertexId winner);
   void
   flipAround(VertexId v, Statistics& s);
   void
@@ -264,12 +287,13 @@ private:
   std::uint32_t sample_after_next_ = 0; // drawn ahead, for prefetching
   unsigned stall_restarts_ = 0;         // restarts after a stall, since setSamples()
   std::vector<std::uint32_t> generation_; // per vertex slot, bumped on every reuse
-  std::vector<Vec3> normals_;             // per vertex: unit normal at its last update
   SampleIndex sample_index_;              // nearest-sample queries
   bool samples_indexed_ = false;          // sample_index_ and spacings describe samples_
   std::vector<float> local_spacing_;      // nearest-neighbour distance per block of samples
   float mean_spacing_ = 0.0f;             // mean of the positive block spacings
   std::vector<float> area_weight_;        // per block of samples: the area one sample stands for
+  double surface_area_ = 0.0;             // estimated area of the sampled surface
+  AliasTable draws_;                      // granularity: blocks of samples by density; empty = uniform
   Vec3 viewpoint_ = Vec3::Zero();         // a sheet seed faces this point
   bool seeded_sheet_ = false;             // the network started as a flat sheet
   float mean_edge_length_ = 0.0f;         // over all edges, at the last valence sweep
@@ -278,8 +302,6 @@ private:
   std::uint64_t collapse_rounds_ = 0;
   std::size_t unsupported_cut_vertices_ = 0; // no support cut-outs below this size
   bool cap_collapses_ = false;               // set once growth stalled
-  double curvature_mean_ = 0.0;           // running mean of the winners' curvature
-  double curvature_var_ = 0.0;            // running variance of it
   double error_ms_ = 0.0;                 // running mean squared winner distance
   std::uint64_t steps_ = 0;
   std::size_t last_equalize_vertices_ = 4;

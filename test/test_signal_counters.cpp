@@ -2,12 +2,14 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include "alias_table.h"
 #include "random.h"
 #include "signal_counters.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
+#include <vector>
 
 namespace pcl {
 namespace sgc {
@@ -91,6 +93,32 @@ TEST(SignalCounters, LongDecayRenormalisesWithoutLosingOrder)
   counters.add(VertexId(0), 1.0);
   EXPECT_NEAR(counters.value(VertexId(0)), 1.0, 1e-9);
   EXPECT_EQ(counters.best(), VertexId(0));
+}
+
+} // namespace
+} // namespace sgc
+} // namespace pcl
+
+namespace pcl {
+namespace sgc {
+namespace {
+
+TEST(AliasTable, DrawsInProportionToTheWeights)
+{
+  const std::vector<double> weights{1.0, 0.0, 3.0, 6.0, 0.5};
+  AliasTable table;
+  table.build(weights);
+  ASSERT_FALSE(table.empty());
+  Random rng(7);
+  constexpr int kDraws = 200000;
+  std::vector<int> count(weights.size(), 0);
+  for (int i = 0; i < kDraws; ++i)
+    ++count[table.draw(rng)];
+  EXPECT_EQ(count[1], 0);
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    EXPECT_NEAR(static_cast<double>(count[i]) / kDraws, weights[i] / 10.5, 0.005) << i;
+  table.build({});
+  EXPECT_TRUE(table.empty());
 }
 
 } // namespace

@@ -85,12 +85,18 @@ struct Parameters {
    * phase. Range (0, 1], default 0.3. */
   double settle_decay = 0.3;
 
-  /** \brief Granularity adaption (§2.2.4): a winner whose curvature is above
-   * the running mean plus one deviation gains more than 1 on its counter, so
-   * curved regions get more vertices than flat ones. Off = density follows
-   * the samples only. Default off: on the raw bunny scans it lets vertices
-   * that chase outliers win ever more splits (visible spikes), while its
-   * density effect at strength 1 is small (README, Limitations). */
+  /** \brief Granularity adaption (§2.2.4): the mesh gets more vertices where
+   * the surface is curved and fewer where it is flat. The curvature is
+   * measured once, from the samples, at a fixed scale (their surface
+   * variation within about 3 target edge lengths), not from the mesh's
+   * one-ring as in the paper: a one-ring curvature shrinks as its region is
+   * refined and so undoes its own effect. Samples are then drawn in
+   * proportion to the vertex density wanted there (see granularity_strength),
+   * nowhere more than about 1.2 vertices per sample (a vertex without a
+   * sample to win starves). Off = uniform resolution (or following the
+   * samples, see equalize_density). Default off: on a mesh nearly as dense as
+   * its samples the flat regions lose the vertices that sat on samples, so
+   * the RMS distance to the samples grows (README, Limitations). */
   bool granularity_adaption = false;
 
   /** \brief The mesh resolution follows the surface, not the sampling: a
@@ -101,9 +107,12 @@ struct Parameters {
    * paper). Default on. */
   bool equalize_density = true;
 
-  /** \brief Scales the extra counter gain of curved winners: the paper's
-   * increment Δr becomes 1 + strength (Δr - 1). Range [0, 100], default 1
-   * (the paper's formula). Larger = denser meshes in curved regions. */
+  /** \brief Exponent of the granularity adaption: the relative vertex
+   * density is (surface variation / its median)^strength, within [1/8, 8],
+   * i.e. about curvature^(2 strength), edges about curvature^-strength.
+   * Range [0, 100], default 1; 0 = uniform, values above about 3 only
+   * saturate the [1/8, 8] range. Larger = finer curved and coarser flat
+   * regions, a larger RMS distance to the samples in the flat ones. */
   double granularity_strength = 1.0;
 
   /** \brief Topology learning (§2.2.2, §2.2.3): before a collapse, a vertex

@@ -350,7 +350,8 @@ public:
     return parameters_.granularity_adaption;
   }
 
-  /** \brief Strength of the granularity adaption, [0, 100]; 1 = the paper's formula. */
+  /** \brief Exponent of the granularity adaption, [0, 100], default 1
+   * (Parameters::granularity_strength). */
   void
   setGranularityStrength(double value)
   {
