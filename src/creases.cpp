@@ -213,9 +213,8 @@ planeOffset(const NeuralMesh& mesh,
       if (u != v)
         heights.push_back(n.dot(mesh.position(u)));
   }
-  if (members < kMinGroupFaces) {
+  if (members < kMinGroupFaces)
     return false;
-  }
   const auto middle = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
   std::nth_element(heights.begin(), middle, heights.end());
   offset = *middle;
