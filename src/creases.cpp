@@ -457,7 +457,7 @@ creasePoint(const FeaturePlanes& planes, const Vec3& p)
 std::vector<Vec3>
 creaseRays(const std::vector<Vec3>& samples, const FeaturePlanes& planes)
 {
-  const Vec3 corner = cornerPoint(planes);
+  const Vec3& corner = planes.corner;
   std::array<Vec3, 3> mean{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   for (const Vec3& s : samples) {
     std::size_t best = 0;
@@ -535,14 +535,16 @@ findFeaturePlanes(const NeuralMesh& mesh,
   planes.normals = normals;
   planes.offsets = offsets;
   planes.rays.clear();
-  if (normals.size() == 3)
+  if (normals.size() == 3) {
+    planes.corner = cornerPoint(planes);
     planes.rays = creaseRays(samples, planes);
+  }
   planes.reach = kMaxSnap * edge;
   return true;
 }
 
 std::vector<NeuralMesh::Position>
-featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p)
+featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool with_corner)
 {
   std::vector<Vec3> targets;
   const auto keep = [&](const Vec3& t, float reach) {
@@ -554,8 +556,9 @@ featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p)
   };
   std::vector<Vec3> creases;
   if (planes.normals.size() == 3) {
-    const Vec3 corner = cornerPoint(planes);
-    keep(corner, kMaxCornerSnap / kMaxSnap * planes.reach);
+    const Vec3& corner = planes.corner;
+    if (with_corner)
+      keep(corner, kMaxCornerSnap / kMaxSnap * planes.reach);
     for (const Vec3& ray : planes.rays)
       creases.push_back(corner + std::max(0.0f, (p - corner).dot(ray)) * ray);
   }
@@ -582,11 +585,9 @@ snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near)
     const VertexId v(i);
     if (!findFeaturePlanes(mesh, v, min_cosine, near, planes))
       continue;
-    std::vector<NeuralMesh::Position> t = featureTargets(planes, mesh.position(v));
     // One vertex per corner: the one nearest to it.
-    if (planes.normals.size() == 3 && !t.empty() && t.front() == cornerPoint(planes) &&
-        !nearestToCorner(mesh, v, t.front()))
-      t.erase(t.begin());
+    const bool with_corner = planes.normals.size() == 3 && nearestToCorner(mesh, v, planes.corner);
+    std::vector<NeuralMesh::Position> t = featureTargets(planes, mesh.position(v), with_corner);
     if (!t.empty())
       targets.emplace_back(v, std::move(t));
   }

@@ -23,6 +23,7 @@ struct FeaturePlanes {
   /** \brief At a corner, the unit directions in which the creases of planes
    * (0, 1), (0, 2) and (1, 2) leave it; empty for a crease. */
   std::vector<NeuralMesh::Position> rays;
+  NeuralMesh::Position corner = NeuralMesh::Position::Zero(); ///< where three planes meet
   float reach = 0.0f; ///< how far a vertex may move onto them
 };
 
@@ -44,12 +45,13 @@ findFeaturePlanes(const NeuralMesh& mesh,
                   const NearSamples& near,
                   FeaturePlanes& planes);
 
-/** \brief Where a vertex at p on the feature may go, best first: the corner,
- * the points of the creases nearest to p (at a corner, of the crease rays),
- * then the projections of p onto the planes, nearest first; only those
- * within planes.reach of p (the corner: within 1.5 x planes.reach). */
+/** \brief Where a vertex at p on the feature may go, best first: the corner
+ * (when with_corner), the points of the creases nearest to p (at a corner, of
+ * the crease rays), then the projections of p onto the planes, nearest
+ * first; only those within planes.reach of p (the corner: within 1.5 x
+ * planes.reach). */
 std::vector<NeuralMesh::Position>
-featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p);
+featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool with_corner);
 
 /** \brief Moves every vertex with feature planes onto the first of its
  * feature targets (computed on the mesh as it was) that folds none of its

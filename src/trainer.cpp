@@ -481,12 +481,18 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   }
 }
 
+std::size_t
+Trainer::blockSamples(std::size_t b) const
+{
+  return std::min(kSpacingStride, samples_.size() - b * kSpacingStride);
+}
+
 std::uint32_t
 Trainer::drawSample()
 {
-  const std::size_t first = static_cast<std::size_t>(draws_.draw(rng_)) * kSpacingStride;
-  const auto count = static_cast<std::uint32_t>(std::min(kSpacingStride, samples_.size() - first));
-  return static_cast<std::uint32_t>(first) + rng_.index(count);
+  const std::size_t block = draws_.draw(rng_);
+  const auto count = static_cast<std::uint32_t>(blockSamples(block));
+  return static_cast<std::uint32_t>(block * kSpacingStride) + rng_.index(count);
 }
 
 VertexId
@@ -1111,7 +1117,7 @@ Trainer::prepareGranularity(std::size_t target_vertices)
   capVerticesPerSample(density, gain, target_vertices);
   // A block is drawn in proportion to its density times its sample count.
   for (std::size_t b = 0; b < density.size(); ++b)
-    density[b] *= static_cast<double>(std::min(kSpacingStride, samples_.size() - b * kSpacingStride));
+    density[b] *= static_cast<double>(blockSamples(b));
   draws_.build(density);
 }
 
@@ -1177,7 +1183,7 @@ Trainer::capVerticesPerSample(std::vector<double>& density,
     double total = 0.0;
     for (std::size_t b = 0; b < density.size(); ++b)
       total += density[b] * gain[b] *
-               static_cast<double>(std::min(kSpacingStride, samples_.size() - b * kSpacingStride));
+               static_cast<double>(blockSamples(b));
     for (std::size_t b = 0; b < density.size(); ++b)
       density[b] = std::min(density[b], kMaxVerticesPerSample * total / (target * gain[b]));
   }

@@ -137,6 +137,9 @@ private:
   report(const ProgressCallback& cb, std::size_t target, bool settling, double fraction);
   void
   step(float eps_winner, float eps_neighbour, Statistics& s);
+  /** \brief Number of samples in block b of kSpacingStride samples (the last may be short). */
+  std::size_t
+  blockSamples(std::size_t b) const;
   /** \brief A sample index drawn by the granularity density (draws_). */
   std::uint32_t
   drawSample();
