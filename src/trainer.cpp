@@ -10,6 +10,7 @@
 #include "cut_out.h"
 #include "huge_pages.h"
 #include "morton.h"
+#include "seed_surface.h"
 
 #include <Eigen/Geometry>
 
@@ -69,6 +70,13 @@ constexpr int kAreaNeighbours = 8;         // area weight: radius of the 8 neare
 constexpr float kMaxAreaWeight = 32.0f;    // area weights within [1/32, 32] of the median
 constexpr float kMaxSpacingRatio = 2.0f;    // local spacing at most this many mean spacings
 constexpr double kUnsupportedCutShare = 0.1; // share of the target before support cut-outs
+// A vertex whose normal stands more than about 73 degrees off the plane of
+// the samples near it (a membrane across a gap between two sheets, a cap
+// across a tube) is cut out, in a sweep each time the mesh grew by 20 %.
+constexpr int kPlaneSamples = 16;          // samples whose plane is taken, per block
+constexpr float kPlaneFlatness = 0.05f;    // their variance across over the smaller one along
+constexpr float kAcrossMaxCosine = 0.3f;   // |cos| between vertex normal and samples' normal
+constexpr double kAcrossSweepGrowth = 1.2; // growth factor between two sweeps
 // Growth check: over every window of kStallWindowSplits splits the mesh must
 // grow by kStallMinGrowth vertices per split, or topology learning is given up.
 constexpr std::uint64_t kStallWindowSplits = 2000;
@@ -353,8 +361,13 @@ Trainer::grow(std::size_t target, const ProgressCallback& cb, Statistics& s)
       collapseWorst(s);
     }
     if (static_cast<double>(mesh_.numVertices()) >
-        kEqualizeGrowth * static_cast<double>(last_equalize_vertices_))
+        kEqualizeGrowth * static_cast<double>(last_equalize_vertices_)) {
+      if (params_.topology_learning && mesh_.numVertices() >= unsupported_cut_vertices_ &&
+          static_cast<double>(mesh_.numVertices()) >
+              kAcrossSweepGrowth * static_cast<double>(last_across_vertices_))
+        cutOutAcrossSamples(s);
       equalizeValences(s);
+    }
     if (static_cast<double>(mesh_.numVertices()) >
         kReorderGrowth * static_cast<double>(last_reorder_vertices_))
       reorderForLocality();
@@ -1084,7 +1097,31 @@ Trainer::indexSamples()
   const std::vector<float> radii = sample_index_.neighbourRadii(points, kSpacingStride, kAreaNeighbours);
   surface_area_ = surfaceArea(radii, points.size());
   area_weight_ = areaWeights(radii);
+  block_planes_ = blockPlanes(points);
   samples_indexed_ = true;
+}
+
+std::vector<Trainer::SamplePlane>
+Trainer::blockPlanes(const std::vector<Vec3>& points) const
+{
+  // Per block of samples, around its first one: the plane of the
+  // kPlaneSamples nearest samples, none where they are not flat (an edge, a
+  // thin tube, noise) and nothing can be told.
+  std::vector<SamplePlane> planes(local_spacing_.size());
+  std::vector<std::size_t> nearest;
+  std::vector<Vec3> patch;
+  for (std::size_t b = 0; b < planes.size(); ++b) {
+    sample_index_.nearestK(points[b * kSpacingStride], kPlaneSamples, nearest);
+    if (nearest.size() < static_cast<std::size_t>(kPlaneSamples))
+      continue;
+    patch.clear();
+    for (const std::size_t i : nearest)
+      patch.push_back(points[i]);
+    const PrincipalPlane plane = principalPlane(patch);
+    if (plane.variance[0] <= kPlaneFlatness * plane.variance[1])
+      planes[b] = {plane.normal, plane.normal.dot(plane.centre)};
+  }
+  return planes;
 }
 
 double
@@ -1208,6 +1245,43 @@ Trainer::isSupported(const Vec3& p, float local_edge, const Reach& reach) const
   const float spacing = local_spacing_.empty() ? 0.0f : local_spacing_[nearest / kSpacingStride];
   const float r = std::max(reach.edges * edge, reach.spacings * spacing);
   return d2 <= r * r;
+}
+
+bool
+Trainer::standsAcrossSamples(VertexId v)
+{
+  // The plane of the nearest sample's block, if that sample lies on it (a
+  // block may reach over an edge onto another face).
+  float d2 = 0.0f;
+  const std::size_t nearest = sample_index_.nearest(mesh_.position(v), d2);
+  const SamplePlane& plane = block_planes_[nearest / kSpacingStride];
+  const Vec3& m = plane.normal;
+  if (!(m.squaredNorm() > 0.0f) ||
+      std::abs(m.dot(samples_[nearest].position) - plane.offset) > local_spacing_[nearest / kSpacingStride])
+    return false;
+  const Vec3 n = vertexNormal(v);
+  const float len = n.norm();
+  return len > 0.0f && std::abs(m.dot(n)) < kAcrossMaxCosine * len;
+}
+
+void
+Trainer::cutOutAcrossSamples(Statistics& s)
+{
+  last_across_vertices_ = mesh_.numVertices();
+  std::vector<VertexId> across;
+  for (std::uint32_t i = 0; i < mesh_.vertexCapacity(); ++i) {
+    const VertexId v(i);
+    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v) && !mesh_.isBoundary(v) && standsAcrossSamples(v))
+      across.push_back(v);
+  }
+  const std::uint64_t restarts = s.restarts;
+  for (const VertexId v : across) {
+    // A restart (the network cured away) reuses the slots: stop there.
+    if (s.restarts != restarts)
+      return;
+    if (!mesh_.isDeleted(v) && !mesh_.isIsolated(v))
+      cutOut(v, s);
+  }
 }
 
 void
@@ -1448,6 +1522,7 @@ Trainer::restart()
   }
   boundary_.clear();
   boundary_dirty_ = false;
+  last_across_vertices_ = 0;
   initialize();
 }
 

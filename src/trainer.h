@@ -44,7 +44,9 @@ struct Reach {
  * counter fell below r_min of the mean are collapsed (collapseWorst()), or,
  * with topology learning, cut out when they sit in a degenerate region or off
  * the samples (cutOut()); boundaries are coalesced every few rounds
- * (coalesce()). After growth, settle() trains with decaying rates and a fixed
+ * (coalesce()); each time the mesh grew by 20 %, vertices whose normal stands
+ * across the plane of the samples near them (membranes over narrow gaps, caps
+ * over tubes) are cut out (cutOutAcrossSamples()). After growth, settle() trains with decaying rates and a fixed
  * mesh size; pruneUnsupported(), closeRemainingHoles() and
  * removeShadowComponents() then tidy the topology before the final fit. */
 class Trainer {
@@ -117,6 +119,15 @@ private:
                        std::size_t target_vertices) const;
   void
   indexSamples();
+  /** \brief A plane n . x = offset of the samples; a zero normal = none. */
+  struct SamplePlane {
+    Vec3 normal = Vec3::Zero();
+    float offset = 0.0f;
+  };
+  /** \brief Per block of samples, the plane of the samples around it, none
+   * where they are not flat. */
+  std::vector<SamplePlane>
+  blockPlanes(const std::vector<Vec3>& points) const;
   void
   initialize();
   bool
@@ -235,6 +246,14 @@ private:
   isUnsupported(VertexId v, const Reach& reach) const;
   bool
   isSupported(const Vec3& p, float local_edge, const Reach& reach) const;
+  /** \brief True when v's normal stands more than about 73 degrees off the
+   * plane of the samples nearest to it (where they are flat): v lies across
+   * the sampled surface, on a membrane over a gap or a cap over a tube. */
+  bool
+  standsAcrossSamples(VertexId v);
+  /** \brief Cuts out every interior vertex that stands across the samples. */
+  void
+  cutOutAcrossSamples(Statistics& s);
   void
   coalesce(Statistics& s);
   void
@@ -295,6 +314,7 @@ private:
   std::vector<float> local_spacing_;      // nearest-neighbour distance per block of samples
   float mean_spacing_ = 0.0f;             // mean of the positive block spacings
   std::vector<float> area_weight_;        // per block of samples: the area one sample stands for
+  std::vector<SamplePlane> block_planes_; // per block of samples: their plane, if flat
   double surface_area_ = 0.0;             // estimated area of the sampled surface
   AliasTable draws_;                      // granularity: blocks of samples by density; empty = uniform
   Vec3 viewpoint_ = Vec3::Zero();         // a sheet seed faces this point
@@ -308,6 +328,7 @@ private:
   double error_ms_ = 0.0;                 // running mean squared winner distance
   std::uint64_t steps_ = 0;
   std::size_t last_equalize_vertices_ = 4;
+  std::size_t last_across_vertices_ = 0; // mesh size at the last cutOutAcrossSamples()
   std::size_t last_reorder_vertices_ = 4;
   std::uint64_t check_interval_ = 0;
   std::uint64_t callback_interval_ = 0;

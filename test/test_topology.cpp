@@ -102,14 +102,14 @@ TEST(Topology, DoubleTorusBecomesGenus2)
 {
   // Not yet fully reliable: measured over sampler seeds 7 to 11 at 10,000 and
   // 15,000 vertices, 9 of the 10 runs give genus 2 and one an extra handle at
-  // the junction of the two rings (genus 3). This run is one of the nine.
+  // the junction of the two rings (genus 3); all ten are closed. This run is
+  // one of the nine.
   const Points samples = test::sampleDoubleTorus(30000, 8);
   const TriangleMesh mesh = reconstruct(samples, 10000, true);
   const TopologyReport t = computeTopology(mesh);
   EXPECT_EQ(t.components, 1u);
   EXPECT_EQ(genera(t), std::vector<long>{2});
-  // A late cut-out may leave a small hole (measured: none or one or two).
-  EXPECT_LE(t.boundary_loops, 2u);
+  EXPECT_EQ(t.boundary_loops, 0u);
   expectCleanMesh(samples, mesh);
 }
 

@@ -119,12 +119,16 @@ struct Parameters {
    * in a degenerate region or farther from every sample than about two edge
    * lengths (a membrane over empty space) is cut out and the boundary cured
    * (spike, nasty vertex, needle eye); boundaries that meet are coalesced
-   * (sphere test, corner, long side with zipping, triangular holes). The mesh
-   * then opens real holes, grows handles and splits into separate parts.
-   * After growth, vertices off the samples are pruned and small holes with
-   * samples inside are filled. Default on; off gives one closed genus-0
-   * surface (a membrane spans every opening). Costs about 10 % of the time
-   * and a kd-tree over the samples (about 60 bytes per sample). */
+   * (sphere test, corner, long side with zipping, triangular holes); each
+   * time the mesh grew by 20 %, vertices whose normal stands across the plane
+   * of the samples near them (membranes over narrow gaps, caps over tubes)
+   * are cut out. The mesh then opens real holes, grows handles and splits
+   * into separate parts. After growth, vertices off the samples are pruned
+   * and small holes with samples inside are filled. Default on; off gives one
+   * closed genus-0 surface (a membrane spans every opening). Costs about
+   * 10-30 % of the time (bench/RESULTS.md: zipper bunny 2.24 s on, 1.74 s
+   * off; raw scans 2.93 s, 2.59 s) and a kd-tree over the samples (about 60
+   * bytes per sample). */
   bool topology_learning = true;
 
   /** \brief The surface training starts from. Default automatic: a flat sheet

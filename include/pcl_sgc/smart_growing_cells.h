@@ -47,6 +47,9 @@
  *     and every few rounds coalesceBoundaries: closeSmallHole (triangular
  *       holes), isCoalescingCandidate (the sphere test) -> coalesce: corner face,
  *       or long side (two faces across cb-q, then zip along both boundaries)
+ *   every 20 % of growth, with topology_learning: cutOutAcrossSamples (cut
+ *     out vertices whose normal stands more than ~73 degrees off the plane of
+ *     the samples near them: membranes over narrow gaps, caps over tubes)
  *   whenever the mesh has grown by a fixed factor: equalizeValences sweep
  *                                               (flips towards valence 6)
  * settle:      settle_steps_per_vertex x vertices more steps, learning rates
