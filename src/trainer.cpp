@@ -1398,8 +1398,11 @@ Trainer::fillSampledHoles(Statistics& s)
     for (const VertexId u : loop)
       radius += (mesh_.position(u) - centre).norm();
     radius /= static_cast<float>(loop.size());
-    if (loop.size() > kUnresolvedHoleEdges &&
-        sample_index_.nearestSquaredDistance(centre) > 0.25f * radius * radius)
+    // A hole no wider than the samples' spacing there is below the
+    // sampling's resolution: the centre test cannot tell it from a gap.
+    float d2 = 0.0f;
+    const float spacing = local_spacing_[sample_index_.nearest(centre, d2) / kSpacingStride];
+    if (loop.size() > kUnresolvedHoleEdges && d2 > std::max(0.25f * radius * radius, spacing * spacing))
       continue;
     const std::size_t faces =
         closeSmallHole(mesh_, v, kFinalHoleEdges, [](const Vec3&) { return true; }, true);

@@ -126,8 +126,8 @@ struct Parameters {
    * into separate parts. After growth, vertices off the samples are pruned
    * and small holes with samples inside are filled. Default on; off gives one
    * closed genus-0 surface (a membrane spans every opening). Costs about
-   * 10-30 % of the time (bench/RESULTS.md: zipper bunny 2.24 s on, 1.74 s
-   * off; raw scans 2.93 s, 2.59 s) and a kd-tree over the samples (about 60
+   * 10 % of the time (bench/RESULTS.md: zipper bunny 2.00 s on, 1.79 s
+   * off; raw scans 2.87 s, 2.61 s) and a kd-tree over the samples (about 60
    * bytes per sample). */
   bool topology_learning = true;
 
