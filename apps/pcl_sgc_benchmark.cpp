@@ -50,6 +50,9 @@ printUsage(const char* program)
       "  -granularity_strength X  its strength (default: the library's)\n"
       "  -label TEXT      name of the input in the report\n"
       "  -report FILE     append a Markdown table row to FILE\n"
+      "  -truth MESH      also score the mesh against the true surface MESH along its sharp\n"
+      "                   edges (pcl_sgc::computeFeatureDistances, 30 degrees, band 1)\n"
+      "  -feature_report FILE  with -truth: append a Markdown row of those scores to FILE\n"
       "  -save_samples F  also write the loaded samples to F (binary .pcd), e.g. the merged scans\n"
       "  -save_mesh F     also write the mesh of the timed run to F (.ply, .vtk, .obj or .stl)\n",
       program);
@@ -94,6 +97,37 @@ loadRegisteredScans(const std::string& conf, pcl::sgc::Points& points, std::stri
   return true;
 }
 
+/** Prints (and appends to report_file, unless empty) the distances between
+ * mesh and the true surface in truth_file along its sharp edges. */
+bool
+scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
+                  const pcl::sgc::Points& samples,
+                  const std::string& truth_file,
+                  const std::string& label,
+                  const pcl::sgc::Statistics& stats,
+                  const std::string& report_file)
+{
+  std::string error;
+  pcl::sgc::TriangleMesh truth;
+  if (!pcl::sgc::loadTriangleMesh(truth_file, truth, error)) {
+    pcl::console::print_error("cannot load the true surface: %s\n", error.c_str());
+    return false;
+  }
+  const pcl::sgc::FeatureDistanceReport r =
+      pcl::sgc::computeFeatureDistances(mesh, truth, samples, 30.0, 1.0);
+  std::printf("%s", pcl::sgc::toText(r).c_str());
+  if (report_file.empty())
+    return true;
+  const double h = r.mean_edge_length;
+  char row[512];
+  std::snprintf(row, sizeof(row), "| %s | %zu | %.3g | %.2f | %.2f | %.2f | %.3f | %.2f |\n",
+                label.c_str(), stats.vertices, h, r.max_mesh_to_truth_near_features / h,
+                r.max_feature_to_mesh / h, r.rms_feature_to_mesh / h, r.rms_mesh_to_truth / h,
+                stats.seconds_total);
+  std::ofstream(report_file, std::ios::app) << row;
+  return true;
+}
+
 } // namespace
 
 int
@@ -103,7 +137,8 @@ main(int argc, char** argv)
     printUsage(argv[0]);
     return argc < 2 ? 1 : 0;
   }
-  std::string points_file, conf_file, label, report, save_samples, save_mesh;
+  std::string points_file, conf_file, label, report, save_samples, save_mesh, truth_file,
+      feature_report;
   int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0, topology = -1,
       equalize = -1, sharp = -1, repeat = 3;
   double strength = -1.0;
@@ -123,6 +158,8 @@ main(int argc, char** argv)
   pcl::console::parse_argument(argc, argv, "-report", report);
   pcl::console::parse_argument(argc, argv, "-save_samples", save_samples);
   pcl::console::parse_argument(argc, argv, "-save_mesh", save_mesh);
+  pcl::console::parse_argument(argc, argv, "-truth", truth_file);
+  pcl::console::parse_argument(argc, argv, "-feature_report", feature_report);
 
   pcl::sgc::Points samples;
   std::string error;
@@ -235,6 +272,9 @@ main(int argc, char** argv)
   std::printf("%s", pcl::sgc::toText(eval).c_str());
   std::printf("RMS/size         %.3g\n", rel_rms);
 
+  if (!truth_file.empty() &&
+      !scoreAgainstTruth(mesh, samples, truth_file, label, stats, feature_report))
+    return 1;
   if (!report.empty()) {
     std::ofstream out(report, std::ios::app);
     std::string genera;

@@ -318,11 +318,9 @@ evaluate(const pcl::sgc::Points& samples, MethodResult& result)
     result.error = result.report.message;
     return;
   }
-  pcl::PolygonMesh polygon_mesh;
   pcl::sgc::TriangleMesh mesh;
   std::string error;
-  if (!pcl::sgc::loadPolygonMesh(result.mesh_path, polygon_mesh, error) ||
-      !pcl::sgc::toTriangleMesh(polygon_mesh, mesh, error)) {
+  if (!pcl::sgc::loadTriangleMesh(result.mesh_path, mesh, error)) {
     result.error = "cannot reload the mesh: " + error;
     return;
   }

@@ -4,8 +4,9 @@
  */
 /** \file pcl_sgc_evaluate.cpp
  * Evaluates a triangle mesh against the point cloud it was reconstructed from: topology,
- * triangle quality and two-sided distances (see pcl_sgc/mesh_metrics.h). The report goes to
- * stdout; progress and errors go to stderr, so `-json` output can be piped as is. */
+ * triangle quality and two-sided distances (see pcl_sgc/mesh_metrics.h) and, given the true
+ * surface, the distance to it along its sharp edges. The report goes to stdout; progress and
+ * errors go to stderr, so `-json` output can be piped as is. */
 
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
@@ -23,23 +24,53 @@ void
 printHelp(const char* program)
 {
   pcl::console::print_info("Evaluate a mesh against the point samples it should represent.\n"
-                           "Usage: %s POINTS MESH [-json]\n"
+                           "Usage: %s POINTS MESH [-json] [-truth TRUTH [-feature_angle DEG]]\n"
                            "  POINTS  samples: .pcd, .ply, .xyz or .txt\n"
                            "  MESH    triangle mesh: .ply, .vtk, .obj or .stl\n"
                            "  -json   print the report as one JSON object instead of text\n"
+                           "  -truth TRUTH  also the distance from MESH to the true surface TRUTH (a\n"
+                           "          mesh) near its sharp edges and everywhere (text only)\n"
+                           "  -feature_angle DEG  angle between face normals from which an edge of\n"
+                           "          TRUTH is sharp, (0, 180) (default 30)\n"
                            "  -h      print this help and exit\n",
                            program);
 }
 
-/** The arguments that are neither switches nor switch values (this tool has no valued option). */
-std::vector<std::string>
-positionalArguments(int argc, char** argv)
+bool
+takesValue(const std::string& option)
 {
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i)
-    if (argv[i][0] != '-')
-      positional.emplace_back(argv[i]);
-  return positional;
+  return option == "-truth" || option == "-feature_angle";
+}
+
+/** The arguments that are neither options nor option values; false on an unknown option. */
+bool
+positionalArguments(int argc, char** argv, std::vector<std::string>& positional)
+{
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    if (argument[0] != '-') {
+      positional.push_back(argument);
+    }
+    else if (takesValue(argument)) {
+      ++i;
+    }
+    else if (argument != "-json") {
+      pcl::console::print_error("Unknown option %s (see -h).\n", argument.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+/** Loads the true surface, unless no path is given. */
+bool
+loadTruth(const std::string& truth_path, pcl::sgc::TriangleMesh& truth)
+{
+  std::string error;
+  if (truth_path.empty() || pcl::sgc::loadTriangleMesh(truth_path, truth, error))
+    return true;
+  pcl::console::print_error("Cannot load the true surface: %s\n", error.c_str());
+  return false;
 }
 
 bool
@@ -55,9 +86,7 @@ loadInputs(const std::string& points_path,
     pcl::console::print_error("Cannot load points: %s\n", error.c_str());
     return false;
   }
-  pcl::PolygonMesh polygon_mesh;
-  if (!pcl::sgc::loadPolygonMesh(mesh_path, polygon_mesh, error) ||
-      !pcl::sgc::toTriangleMesh(polygon_mesh, mesh, error)) {
+  if (!pcl::sgc::loadTriangleMesh(mesh_path, mesh, error)) {
     pcl::console::print_error("Cannot load mesh: %s\n", error.c_str());
     return false;
   }
@@ -80,23 +109,31 @@ main(int argc, char** argv)
     printHelp(argv[0]);
     return 0;
   }
-  const std::vector<std::string> positional = positionalArguments(argc, argv);
+  std::vector<std::string> positional;
+  if (!positionalArguments(argc, argv, positional))
+    return 1;
   if (positional.size() != 2) {
     pcl::console::print_error("Expected exactly two arguments, POINTS and MESH (see -h).\n");
     return 1;
   }
   const bool json = pcl::console::find_switch(argc, argv, "-json");
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    if (argument[0] == '-' && argument != "-json") {
-      pcl::console::print_error("Unknown option %s (see -h).\n", argument.c_str());
-      return 1;
-    }
+  std::string truth_path;
+  double feature_angle = 30.0;
+  pcl::console::parse_argument(argc, argv, "-truth", truth_path);
+  pcl::console::parse_argument(argc, argv, "-feature_angle", feature_angle);
+  if (json && !truth_path.empty()) {
+    pcl::console::print_error("-truth prints text only; leave out -json (see -h).\n");
+    return 1;
+  }
+  if (!(feature_angle > 0.0 && feature_angle < 180.0)) {
+    pcl::console::print_error("-feature_angle must lie in (0, 180) (see -h).\n");
+    return 1;
   }
 
   pcl::sgc::Points samples;
   pcl::sgc::TriangleMesh mesh;
-  if (!loadInputs(positional[0], positional[1], samples, mesh))
+  pcl::sgc::TriangleMesh truth;
+  if (!loadTruth(truth_path, truth) || !loadInputs(positional[0], positional[1], samples, mesh))
     return 1;
   if (mesh.triangles.empty()) {
     pcl::console::print_error("Cannot evaluate: the mesh has no triangles.\n");
@@ -110,5 +147,11 @@ main(int argc, char** argv)
   const std::string report =
       json ? pcl::sgc::toJson(evaluation) + "\n" : pcl::sgc::toText(evaluation);
   std::fputs(report.c_str(), stdout);
+  if (!truth_path.empty()) {
+    constexpr double kBandEdges = 1.0;
+    const std::string features = pcl::sgc::toText(
+        pcl::sgc::computeFeatureDistances(mesh, truth, samples, feature_angle, kBandEdges));
+    std::fputs(features.c_str(), stdout);
+  }
   return 0;
 }

@@ -754,6 +754,13 @@ toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::st
 }
 
 bool
+loadTriangleMesh(const std::string& path, TriangleMesh& mesh, std::string& error)
+{
+  pcl::PolygonMesh polygon_mesh;
+  return loadPolygonMesh(path, polygon_mesh, error) && toTriangleMesh(polygon_mesh, mesh, error);
+}
+
+bool
 savePolygonMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error)
 {
   const std::string extension = lowerExtension(path);

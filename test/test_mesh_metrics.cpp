@@ -9,9 +9,11 @@
 #include "procedural_shapes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <vector>
 
 namespace pcl {
@@ -566,6 +568,106 @@ TEST(MeshEvaluation, NonFiniteValuesAreJsonNull)
   const std::string json = toJson(evaluateMesh({}, icosphere(0)));
   EXPECT_NE(json.find("\"rms_samples_to_mesh\":null"), std::string::npos);
   EXPECT_EQ(json.find("nan"), std::string::npos);
+}
+
+/** The origin-centred cube of the given edge, each face an n x n grid of
+ * square cells cut in two, welded along the cube's edges, faces outwards. */
+TriangleMesh
+griddedCube(double edge, int n)
+{
+  TriangleMesh mesh;
+  std::map<std::array<int, 3>, std::uint32_t> index_of;
+  const auto vertex = [&](std::array<int, 3> g) {
+    const auto [it, added] = index_of.emplace(g, static_cast<std::uint32_t>(mesh.vertices.size()));
+    if (added)
+      mesh.vertices.emplace_back(Eigen::Vector3d(g[0], g[1], g[2]) * edge / n -
+                                 Eigen::Vector3d::Constant(0.5 * edge));
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (const int side : {0, n})
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          std::array<std::uint32_t, 4> corner{};
+          const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+          for (int c = 0; c < 4; ++c) {
+            std::array<int, 3> g{};
+            g[axis] = side;
+            g[(axis + 1) % 3] = i + di[c];
+            g[(axis + 2) % 3] = j + dj[c];
+            corner[c] = vertex(g);
+          }
+          if (side == n) {
+            mesh.triangles.push_back({corner[0], corner[1], corner[2]});
+            mesh.triangles.push_back({corner[0], corner[2], corner[3]});
+          }
+          else {
+            mesh.triangles.push_back({corner[0], corner[2], corner[1]});
+            mesh.triangles.push_back({corner[0], corner[3], corner[2]});
+          }
+        }
+  return mesh;
+}
+
+TEST(FeatureDistance, ACubeHasTwelveSharpEdgesAndNoDistanceToItself)
+{
+  const TriangleMesh truth = griddedCube(1.0, 1);
+  ASSERT_EQ(computeTopology(truth).euler_characteristic, 2);
+  const FeatureDistanceReport r =
+      computeFeatureDistances(griddedCube(1.0, 4), truth, sampleCube(5000, 1.0, 1), 30.0, 1.0);
+  EXPECT_EQ(r.feature_edges, 12u);
+  EXPECT_NEAR(r.feature_length, 12.0, 1e-12);
+  EXPECT_GT(r.seen_feature_points, 0u);
+  EXPECT_EQ(r.unseen_feature_points, 0u);
+  EXPECT_LT(r.max_feature_to_mesh, 1e-12);
+  EXPECT_GT(r.mesh_points_near_features, 0u);
+  EXPECT_LT(r.max_mesh_to_truth_near_features, 1e-12);
+  EXPECT_LT(r.max_mesh_to_truth, 1e-12);
+}
+
+TEST(FeatureDistance, ALargerCubeStandsOffByItsFaceAndCornerDistances)
+{
+  // Edge 1.2 around the unit cube: each point of the unit cube's edges is 0.1
+  // from the nearest face, the larger cube's corners are sqrt(3) x 0.1 from
+  // the unit cube's (the farthest of its points).
+  const FeatureDistanceReport r = computeFeatureDistances(
+      griddedCube(1.2, 4), griddedCube(1.0, 1), sampleCube(5000, 1.0, 1), 30.0, 1.0);
+  EXPECT_NEAR(r.max_feature_to_mesh, 0.1, 1e-9);
+  EXPECT_NEAR(r.rms_feature_to_mesh, 0.1, 1e-9);
+  EXPECT_NEAR(r.max_mesh_to_truth_near_features, std::sqrt(3.0) * 0.1, 1e-9);
+  EXPECT_NEAR(r.max_mesh_to_truth, std::sqrt(3.0) * 0.1, 1e-9);
+  EXPECT_NE(toText(r).find("12 sharp edge(s)"), std::string::npos);
+}
+
+TEST(FeatureDistance, FeaturesWithNoSampleNearAreNotScored)
+{
+  // Samples on the face z = 0.5 only: its four edges are seen, the other eight
+  // edges' points away from that face are not.
+  Points top;
+  for (const Eigen::Vector3d& p : sampleCube(20000, 1.0, 2))
+    if (p.z() > 0.5 - 1e-12)
+      top.push_back(p);
+  const FeatureDistanceReport r =
+      computeFeatureDistances(griddedCube(1.0, 4), griddedCube(1.0, 1), top, 30.0, 1.0);
+  EXPECT_GT(r.seen_feature_points, 0u);
+  EXPECT_GT(r.unseen_feature_points, r.seen_feature_points);
+  const FeatureDistanceReport none =
+      computeFeatureDistances(griddedCube(1.0, 4), griddedCube(1.0, 1), {}, 30.0, 1.0);
+  EXPECT_EQ(none.seen_feature_points, 0u);
+  EXPECT_TRUE(std::isnan(none.max_feature_to_mesh));
+  const FeatureDistanceReport empty =
+      computeFeatureDistances({}, griddedCube(1.0, 1), top, 30.0, 1.0);
+  EXPECT_TRUE(std::isnan(empty.max_feature_to_mesh));
+}
+
+TEST(FeatureDistance, NoSharpEdgesOnASphere)
+{
+  const FeatureDistanceReport r = computeFeatureDistances(
+      icosphere(3), icosphere(3), sampleSphere(1000, 1.0, Eigen::Vector3d::Zero(), 3), 30.0, 1.0);
+  EXPECT_EQ(r.feature_edges, 0u);
+  EXPECT_EQ(r.seen_feature_points + r.unseen_feature_points, 0u);
+  EXPECT_TRUE(std::isnan(r.max_feature_to_mesh));
+  EXPECT_TRUE(std::isnan(r.max_mesh_to_truth_near_features));
 }
 
 // ---------------------------------------------------------------------------

@@ -298,10 +298,8 @@ TEST_F(PointIo, MeshRoundTripsInEveryFormat)
       EXPECT_GT(fs::file_size(path(name)), 0u) << name;
       continue;
     }
-    pcl::PolygonMesh loaded;
-    ASSERT_TRUE(loadPolygonMesh(path(name), loaded, error)) << name << ": " << error;
     TriangleMesh back;
-    ASSERT_TRUE(toTriangleMesh(loaded, back, error)) << name << ": " << error;
+    ASSERT_TRUE(loadTriangleMesh(path(name), back, error)) << name << ": " << error;
     expectSameTriangles(mesh, back);
     const TopologyReport t = computeTopology(back);
     EXPECT_TRUE(t.oriented) << name;
@@ -368,6 +366,10 @@ TEST_F(PointIo, LoadMeshFailures)
     std::string error;
     EXPECT_FALSE(loadPolygonMesh(path(name), mesh, error)) << name;
     EXPECT_FALSE(error.empty()) << name;
+    TriangleMesh triangles;
+    std::string triangles_error;
+    EXPECT_FALSE(loadTriangleMesh(path(name), triangles, triangles_error)) << name;
+    EXPECT_FALSE(triangles_error.empty()) << name;
   }
 }
 

@@ -126,6 +126,37 @@ struct DistanceReport {
   double samples_within_tenth_spacing_fraction = 0.0;
 };
 
+/** \brief How closely a mesh follows the sharp edges and corners of a
+ * ground-truth surface (computeFeatureDistances()). Distances in input units. */
+struct FeatureDistanceReport {
+  /** \brief Edges of the truth shared by two faces whose normals differ by
+   * more than the feature angle. */
+  std::size_t feature_edges = 0;
+  double feature_length = 0.0;   ///< total length of those edges
+  double mean_edge_length = 0.0; ///< of the mesh's distinct edges
+  /** \brief Points along the feature edges (their ends and points at most a
+   * quarter of the mesh's mean edge length apart) with a sample within band
+   * mean edge lengths: the scan saw them. */
+  std::size_t seen_feature_points = 0;
+  std::size_t unseen_feature_points = 0; ///< the other points along the feature edges
+  /** \brief Largest distance from a seen feature point to the mesh: how far
+   * the mesh rounds off or misses an edge or corner; NaN when none is seen. */
+  double max_feature_to_mesh = 0.0;
+  double rms_feature_to_mesh = 0.0; ///< RMS of the same distances
+  /** \brief Points of the mesh (its vertices, edge midpoints and face
+   * centroids) within band mean edge lengths of a seen feature point. */
+  std::size_t mesh_points_near_features = 0;
+  /** \brief Largest distance from those mesh points to the truth surface:
+   * how far the mesh stands off the truth along its edges and corners; NaN
+   * when there are none. It cannot exceed band mean edge lengths (the feature
+   * points lie on the truth), so it tells only values below that apart. */
+  double max_mesh_to_truth_near_features = 0.0;
+  double rms_mesh_to_truth_near_features = 0.0; ///< RMS of the same distances
+  /** \brief Largest distance from any mesh point (as above) to the truth surface. */
+  double max_mesh_to_truth = 0.0;
+  double rms_mesh_to_truth = 0.0; ///< RMS of the same distances
+};
+
 /** \brief Everything evaluateMesh() measures. */
 struct MeshEvaluation {
   TopologyReport topology; ///< combinatorial topology
@@ -161,6 +192,33 @@ computeDistances(const Points& samples, const TriangleMesh& mesh);
 /** \brief computeTopology(), computeQuality() and computeDistances() together. */
 MeshEvaluation
 evaluateMesh(const Points& samples, const TriangleMesh& mesh);
+
+/** \brief Distances between the mesh and a ground-truth surface along the
+ * truth's sharp edges and corners, where the scan saw them, and everywhere: a
+ * mesh that rounds a crease off stands away from the truth along it.
+ * \param mesh the mesh to score
+ * \param truth the true surface (oriented faces: a face's normal follows
+ *        its corners' order)
+ * \param samples the points the mesh was made from: a feature point with no
+ *        sample near it is not scored (the scanner did not see it)
+ * \param feature_angle_degrees smallest angle between the normals of a truth
+ *        edge's two faces for the edge to count as sharp, in (0, 180); 30 is
+ *        usual
+ * \param band how near a feature point a sample must be to see it, and a
+ *        mesh point to count as near it, in mean edge lengths of the mesh,
+ *        > 0; 1 is usual
+ * Cost O((mesh points + feature points) log(truth faces + samples)). */
+FeatureDistanceReport
+computeFeatureDistances(const TriangleMesh& mesh,
+                        const TriangleMesh& truth,
+                        const Points& samples,
+                        double feature_angle_degrees,
+                        double band);
+
+/** \brief The feature report as three lines of text; distances also in mean
+ * edge lengths of the mesh. */
+std::string
+toText(const FeatureDistanceReport& report);
 
 /** \brief The evaluation as one JSON object (non-finite numbers written as null). */
 std::string

@@ -52,6 +52,10 @@ loadPolygonMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& er
 bool
 toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::string& error);
 
+/** \brief loadPolygonMesh() then toTriangleMesh(): a mesh file as a TriangleMesh. */
+bool
+loadTriangleMesh(const std::string& path, TriangleMesh& mesh, std::string& error);
+
 /** \brief Save a polygon mesh as .ply (binary), .vtk, .obj or .stl. The mesh is written to a
  * temporary file in the destination directory and renamed into place, so a failure leaves
  * neither a partial file nor a changed destination. Fails on an unknown extension, a missing

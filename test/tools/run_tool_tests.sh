@@ -199,10 +199,17 @@ evaluate_happy)
   expect_success "$EVALUATE" in/sphere.xyz out/sphere.ply -json
   check_json '"topology" in d and "quality" in d and "distance" in d' < stdout.txt ||
     fail "-json output is not the expected JSON object: $(cat stdout.txt)"
+  expect_success "$EVALUATE" in/sphere.xyz out/sphere.ply -truth out/sphere.ply -feature_angle 40
+  grep -q "^truth: 0 sharp edge(s)" stdout.txt || fail "no feature report: $(cat stdout.txt)"
   ;;
 evaluate_fail_missing_mesh)
   sphere_xyz 100 > in/sphere.xyz
   expect_clean_failure "$EVALUATE" in/sphere.xyz out/no_such_mesh.ply
+  expect_success "$RECONSTRUCT" in/sphere.xyz in/sphere.ply -vertices 50 -q
+  expect_clean_failure "$EVALUATE" in/sphere.xyz in/sphere.ply -truth out/no_such_mesh.ply
+  expect_clean_failure "$EVALUATE" in/sphere.xyz in/sphere.ply -truth in/sphere.ply -json
+  expect_clean_failure "$EVALUATE" in/sphere.xyz in/sphere.ply -truth in/sphere.ply \
+    -feature_angle 180
   ;;
 compare_sphere)
   expect_success "$COMPARE" -h
