@@ -54,6 +54,12 @@ constexpr int kFeatureRounds = 2;            // snap and align rounds for sharp 
 constexpr int kFeatureSamples = 128;         // samples that fit and confirm a feature point
 constexpr float kFitMinFaceCosine = 0.5f;    // fit moves keep faces within 60 degrees of the normal
 constexpr double kFitSamplesPerVertex = 3.0; // the fit uses at most this many samples per vertex
+// The fit's moves along the normal may differ between neighbours by about
+// this share of an edge before the samples' noise pulls them together.
+constexpr float kFitOffsetSpread = 0.02f;
+// Samples of a smooth surface lie within about this share of their spacing of
+// their local plane; scatter beyond it is noise.
+constexpr float kSmoothScatter = 0.1f;
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
 // During growth, a vertex beyond this reach spans empty space (a membrane).
 constexpr Reach kGrowthReach{2.0f, 4.0f};
@@ -667,6 +673,11 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
       1.0, static_cast<double>(samples_.size()) /
                (kFitSamplesPerVertex * static_cast<double>(std::max<std::size_t>(mesh_.numVertices(), 1))));
   const auto fitted = static_cast<std::uint32_t>(static_cast<double>(samples_.size()) / stride);
+  // Noisy samples: the moves along the normal since the fit began (offset)
+  // are kept close to the neighbours' by a stiffness of (noise / (spread x
+  // edge))^2 per neighbour, so the mesh follows the samples, not their noise.
+  std::vector<float> stiffness(cap, 0.0f);
+  std::vector<float> offset(cap, 0.0f);
   std::vector<FitFoot> feet;
   for (std::uint32_t round = 0; round < params_.fit_iterations; ++round) {
     for (std::uint32_t i = 0; i < cap; ++i) {
@@ -674,13 +685,16 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
       if (mesh_.isDeleted(v) || mesh_.isIsolated(v))
         continue;
       normals[i] = vertexNormal(v).normalized();
-      reach[i] = kFitMaxMove * mesh_.meanEdgeLength(v);
+      const float edge = mesh_.meanEdgeLength(v);
+      reach[i] = kFitMaxMove * edge;
+      const float spread = kFitOffsetSpread * edge;
+      stiffness[i] = spread > 0.0f ? sample_noise_ * sample_noise_ / (spread * spread) : 0.0f;
     }
     findFeet(stride, fitted, feet);
     const FitIncidence incidence = fitIncidence(feet, cap);
     std::vector<float> moved(cap, 0.0f);
     for (unsigned sweep = 0; sweep < kFitSweepsPerRound; ++sweep)
-      fitSweep(feet, incidence, normals, reach, frozen, moved);
+      fitSweep(feet, incidence, normals, reach, frozen, stiffness, moved, offset);
   }
   s.seconds_fit += seconds(t0, Clock::now());
 }
@@ -786,7 +800,9 @@ Trainer::fitSweep(const std::vector<FitFoot>& feet,
                   const std::vector<Vec3>& normals,
                   const std::vector<float>& reach,
                   const std::vector<char>& frozen,
-                  std::vector<float>& moved)
+                  const std::vector<float>& stiffness,
+                  std::vector<float>& moved,
+                  std::vector<float>& offset)
 {
   for (std::size_t i = 0; i + 1 < incidence.offsets.size(); ++i) {
     if (i < frozen.size() && frozen[i])
@@ -809,21 +825,39 @@ Trainer::fitSweep(const std::vector<FitFoot>& feet,
     // Along the normal, the round's total move stays within reach of where it
     // started; across, a share of the step, within reach: it slides vertices
     // towards samples whose closest point is on an edge (creases, rims).
-    const float along = std::clamp(moved[i] + step.dot(n), -reach[i], reach[i]) - moved[i];
-    moved[i] += along;
+    const VertexId v(static_cast<std::uint32_t>(i));
+    const float wanted = normalMove(v, step.dot(n), weight, stiffness[i], offset);
+    const float along = std::clamp(moved[i] + wanted, -reach[i], reach[i]) - moved[i];
     Vec3 across = kFitTangentialShare * (step - step.dot(n) * n);
     const float across_length = across.norm();
     if (across_length > reach[i])
       across *= reach[i] / across_length;
-    const VertexId v(static_cast<std::uint32_t>(i));
     const Vec3 p = mesh_.position(v);
     if (keepsFaceOrientation(v, p + along * n + across, n))
       mesh_.position(v) = p + along * n + across;
     else if (keepsFaceOrientation(v, p + along * n, n))
       mesh_.position(v) = p + along * n;
     else
-      moved[i] -= along;
+      continue;
+    moved[i] += along;
+    offset[i] += along;
   }
+}
+
+float
+Trainer::normalMove(VertexId v, float step, float weight, float stiffness, const std::vector<float>& offset) const
+{
+  // The d minimising weight (d - step)^2 + stiffness sum_j (offset_v + d - offset_j)^2
+  // over the neighbours j: the samples' pull, held back by the neighbours'.
+  if (!(stiffness > 0.0f))
+    return step;
+  float difference = 0.0f;
+  float degree = 0.0f;
+  mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
+    difference += offset[v.idx] - offset[mesh_.toVertex(h).idx];
+    degree += 1.0f;
+  });
+  return (weight * step - stiffness * difference) / (weight + stiffness * degree);
 }
 
 bool
@@ -1097,17 +1131,20 @@ Trainer::indexSamples()
   const std::vector<float> radii = sample_index_.neighbourRadii(points, kSpacingStride, kAreaNeighbours);
   surface_area_ = surfaceArea(radii, points.size());
   area_weight_ = areaWeights(radii);
-  block_planes_ = blockPlanes(points);
+  std::vector<float> scatter;
+  block_planes_ = blockPlanes(points, scatter);
+  sample_noise_ = sampleNoise(scatter);
   samples_indexed_ = true;
 }
 
 std::vector<Trainer::SamplePlane>
-Trainer::blockPlanes(const std::vector<Vec3>& points) const
+Trainer::blockPlanes(const std::vector<Vec3>& points, std::vector<float>& scatter) const
 {
   // Per block of samples, around its first one: the plane of the
   // kPlaneSamples nearest samples, none where they are not flat (an edge, a
   // thin tube, noise) and nothing can be told.
   std::vector<SamplePlane> planes(local_spacing_.size());
+  scatter.assign(planes.size(), -1.0f);
   std::vector<std::size_t> nearest;
   std::vector<Vec3> patch;
   for (std::size_t b = 0; b < planes.size(); ++b) {
@@ -1118,10 +1155,27 @@ Trainer::blockPlanes(const std::vector<Vec3>& points) const
     for (const std::size_t i : nearest)
       patch.push_back(points[i]);
     const PrincipalPlane plane = principalPlane(patch);
+    scatter[b] = plane.variance[0];
     if (plane.variance[0] <= kPlaneFlatness * plane.variance[1])
       planes[b] = {plane.normal, plane.normal.dot(plane.centre)};
   }
   return planes;
+}
+
+float
+Trainer::sampleNoise(const std::vector<float>& scatter) const
+{
+  std::vector<float> excess;
+  for (std::size_t b = 0; b < scatter.size(); ++b)
+    if (scatter[b] >= 0.0f) {
+      const float smooth = kSmoothScatter * local_spacing_[b];
+      excess.push_back(scatter[b] - smooth * smooth);
+    }
+  if (excess.empty())
+    return 0.0f;
+  const auto middle = excess.begin() + static_cast<std::ptrdiff_t>(excess.size() / 2);
+  std::nth_element(excess.begin(), middle, excess.end());
+  return std::sqrt(std::max(0.0f, *middle));
 }
 
 double

@@ -125,9 +125,15 @@ private:
     float offset = 0.0f;
   };
   /** \brief Per block of samples, the plane of the samples around it, none
-   * where they are not flat. */
+   * where they are not flat; scatter[b] = their variance across it (-1 where
+   * there are too few samples). */
   std::vector<SamplePlane>
-  blockPlanes(const std::vector<Vec3>& points) const;
+  blockPlanes(const std::vector<Vec3>& points, std::vector<float>& scatter) const;
+  /** \brief The samples' noise: the median, over the blocks, of the RMS
+   * distance of the samples from their plane beyond what a smooth surface
+   * sampled at that spacing shows; 0 for clean samples. Internal units. */
+  float
+  sampleNoise(const std::vector<float>& scatter) const;
   void
   initialize();
   bool
@@ -223,7 +229,11 @@ private:
            const std::vector<Vec3>& normals,
            const std::vector<float>& reach,
            const std::vector<char>& frozen,
-           std::vector<float>& moved);
+           const std::vector<float>& stiffness,
+           std::vector<float>& moved,
+           std::vector<float>& offset);
+  float
+  normalMove(VertexId v, float step, float weight, float stiffness, const std::vector<float>& offset) const;
   bool
   keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal) const;
   bool
@@ -315,6 +325,7 @@ private:
   float mean_spacing_ = 0.0f;             // mean of the positive block spacings
   std::vector<float> area_weight_;        // per block of samples: the area one sample stands for
   std::vector<SamplePlane> block_planes_; // per block of samples: their plane, if flat
+  float sample_noise_ = 0.0f;             // sampleNoise(), internal units
   double surface_area_ = 0.0;             // estimated area of the sampled surface
   AliasTable draws_;                      // granularity: blocks of samples by density; empty = uniform
   Vec3 viewpoint_ = Vec3::Zero();         // a sheet seed faces this point

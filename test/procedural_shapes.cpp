@@ -142,6 +142,19 @@ SplitMix64::uniform(double lo, double hi)
 }
 
 Points
+withNoise(Points points, double sigma, std::uint64_t seed)
+{
+  SplitMix64 random(seed);
+  const auto gaussian = [&random] {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - random.uniform()));
+    return radius * std::cos(kTwoPi * random.uniform());
+  };
+  for (Eigen::Vector3d& p : points)
+    p += sigma * Eigen::Vector3d(gaussian(), gaussian(), gaussian());
+  return points;
+}
+
+Points
 sampleSphere(std::size_t n, double radius, const Eigen::Vector3d& center, std::uint64_t seed)
 {
   SplitMix64 rng(seed);

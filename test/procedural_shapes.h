@@ -43,6 +43,11 @@ private:
   std::uint64_t state_;
 };
 
+/** \brief The points moved by Gaussian noise of standard deviation sigma
+ * along each axis (Box-Muller on SplitMix64). */
+Points
+withNoise(Points points, double sigma, std::uint64_t seed);
+
 /** \brief n points uniform on the sphere of given radius and center. */
 Points
 sampleSphere(std::size_t n, double radius, const Eigen::Vector3d& center, std::uint64_t seed);

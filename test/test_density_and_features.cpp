@@ -63,6 +63,30 @@ TEST(Density, LopsidedSphereGetsEvenEdges)
   EXPECT_GT(sparseToDenseEdgeRatio(test::runEngine(samples, p)), 2.0);
 }
 
+/** RMS distance of the points to the sphere of the given radius at the origin. */
+double
+sphereRms(const Points& points, double radius)
+{
+  double squares = 0.0;
+  for (const Eigen::Vector3d& p : points)
+    squares += std::pow(test::sphereDistance(p, Eigen::Vector3d::Zero(), radius), 2);
+  return std::sqrt(squares / static_cast<double>(points.size()));
+}
+
+TEST(Noise, TheMeshOfNoisySamplesLiesCloserToTheSurfaceThanTheSamples)
+{
+  // 20 samples per vertex, noise 0.16 mean edge lengths: the mesh averages
+  // it out (measured 0.30; the fit, unchecked, followed the noise: 1.65).
+  const Points samples =
+      test::withNoise(test::sampleSphere(test::sized(20000, 4000), 1.0, Eigen::Vector3d::Zero(), 4),
+                      0.02, 5);
+  Parameters p;
+  p.target_vertices = test::sized(1000, 200);
+  const TriangleMesh mesh = test::runEngine(samples, p);
+  EXPECT_EQ(computeTopology(mesh).euler_characteristic, 2);
+  EXPECT_LT(sphereRms(mesh.vertices, 1.0), 0.5 * sphereRms(samples, 1.0));
+}
+
 constexpr double kPi = 3.14159265358979323846;
 
 /** Distance from p to the nearest edge line of the unit cube at the origin. */

@@ -171,9 +171,13 @@ struct Parameters {
    * squared distances from the samples to the mesh: each round finds every
    * sample's closest point on the mesh, then runs four Gauss-Seidel sweeps
    * moving each vertex along its normal (at most a quarter of an edge per
-   * round) and by half its least-squares step across it. Range [0, 100],
-   * default 6; 0 = off. Each round costs about one pass over the samples
-   * (thinned to 4 per vertex). */
+   * round) and by half its least-squares step across it. On noisy samples
+   * (scattered about their local planes by more than a tenth of their
+   * spacing) the moves along the normal are kept close to the neighbours'
+   * moves, in proportion to the noise, so the mesh averages the noise out
+   * instead of following it; clean samples are fitted as they are. Range
+   * [0, 100], default 6; 0 = off. Each round costs about one pass over the
+   * samples (thinned to 3 per vertex). */
   std::uint32_t fit_iterations = 6;
 
   /** \brief Steps between two checks of the local Delaunay condition at the
