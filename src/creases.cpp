@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace pcl {
 namespace sgc {
@@ -37,6 +38,17 @@ constexpr float kRoughFit = 0.2f;         // after the first, samples within 0.2
 constexpr float kMinGain = 0.1745f;       // flips must save 10 degrees of bending
 constexpr float kMinFlipAngle = 0.1745f;  // and leave no angle below 10 degrees
 constexpr int kFlipPasses = 4;
+constexpr float kOnPlane = 0.1f;          // a vertex within 0.1 edge lengths of a plane lies on it
+constexpr float kMinSplitGap = 0.2f;
+constexpr int kRansacDraws = 64;          // sample triples tried per plane
+constexpr float kMinRansacShare = 0.1f;   // a plane the samples alone show holds 10 % of them
+
+/** How far samples may lie from the planes they confirm. */
+struct Tolerance {
+  float fine;  // the final test
+  float rough; // the first test, after one refit
+  float reach; // samples a plane is refitted to
+};      // a crease vertex no nearer than 0.2 edge lengths to others
 
 struct RingFace {
   FaceId face;
@@ -92,6 +104,21 @@ isSmooth(const NeuralMesh& mesh, VertexId v, float min_cosine)
     if (normals[i].dot(mean) < half)
       return false;
   return true;
+}
+
+/** True when v's one-ring and its neighbours' are smooth (isSmooth()): no
+ * feature runs through its two-ring. A vertex on a bevel across a crease
+ * has a smooth one-ring but not its neighbours on the crease. */
+bool
+isTwoRingSmooth(const NeuralMesh& mesh, VertexId v, float min_cosine)
+{
+  if (!isSmooth(mesh, v, min_cosine))
+    return false;
+  bool smooth = true;
+  mesh.forEachOutgoing(v, [&](HalfedgeId h) {
+    smooth = smooth && isSmooth(mesh, mesh.toVertex(h), min_cosine);
+  });
+  return smooth;
 }
 
 /** Area-weighted unit mean of the normals closest to `centre` among centres. */
@@ -221,6 +248,30 @@ planeOffset(const NeuralMesh& mesh,
   const auto inliers = std::count_if(heights.begin(), heights.end(),
                                      [&](float h) { return std::abs(h - offset) <= tolerance; });
   return static_cast<float>(inliers) >= kMinInlierShare * static_cast<float>(heights.size());
+}
+
+/** The offset of the plane with unit normal n that most samples lie within
+ * `tolerance` of: the centre of the densest window of their heights. The
+ * samples place a plane where the faces are too uneven to (planeOffset()). */
+float
+densestHeight(const std::vector<Vec3>& samples, const Vec3& n, float tolerance)
+{
+  std::vector<float> h;
+  h.reserve(samples.size());
+  for (const Vec3& s : samples)
+    h.push_back(n.dot(s));
+  std::sort(h.begin(), h.end());
+  std::size_t best_first = 0;
+  std::size_t best_count = 0;
+  for (std::size_t first = 0, last = 0; first < h.size(); ++first) {
+    while (last < h.size() && h[last] <= h[first] + 2.0f * tolerance)
+      ++last;
+    if (last - first > best_count) {
+      best_count = last - first;
+      best_first = first;
+    }
+  }
+  return h.empty() ? 0.0f : 0.5f * (h[best_first] + h[best_first + best_count - 1]);
 }
 
 /** Angle between the unit normals of two faces, radians. */
@@ -435,15 +486,15 @@ cornerPoint(const FeaturePlanes& planes)
   return m.colPivHouseholderQr().solve(Vec3(planes.offsets[0], planes.offsets[1], planes.offsets[2]));
 }
 
-/** The point of the line where the two planes meet nearest to p. */
+/** The point of the line where planes i and j meet nearest to p. */
 Vec3
-creasePoint(const FeaturePlanes& planes, const Vec3& p)
+creasePoint(const FeaturePlanes& planes, const Vec3& p, std::size_t i = 0, std::size_t j = 1)
 {
   // p + l0 n0 + l1 n1 on both planes.
-  const Vec3& n0 = planes.normals[0];
-  const Vec3& n1 = planes.normals[1];
-  const float d0 = planes.offsets[0];
-  const float d1 = planes.offsets[1];
+  const Vec3& n0 = planes.normals[i];
+  const Vec3& n1 = planes.normals[j];
+  const float d0 = planes.offsets[i];
+  const float d1 = planes.offsets[j];
   const float g = n0.dot(n1);
   Eigen::Matrix2f m;
   m << 1.0f, g, g, 1.0f;
@@ -488,6 +539,243 @@ nearestToCorner(const NeuralMesh& mesh, VertexId v, const Vec3& corner)
   return nearest;
 }
 
+/** Distance from p to plane k. */
+float
+planeDistance(const FeaturePlanes& planes, std::size_t k, const Vec3& p)
+{
+  return std::abs(planes.normals[k].dot(p) - planes.offsets[k]);
+}
+
+/** The plane nearest to p. */
+std::size_t
+nearestPlane(const FeaturePlanes& planes, const Vec3& p)
+{
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < planes.normals.size(); ++k)
+    if (planeDistance(planes, k, p) < planeDistance(planes, best, p))
+      best = k;
+  return best;
+}
+
+/** The point of the crease of planes i < j nearest to p: at a corner, of
+ * the ray in which that crease leaves it. */
+Vec3
+featureLinePoint(const FeaturePlanes& planes, std::size_t i, std::size_t j, const Vec3& p)
+{
+  if (planes.normals.size() < 3)
+    return creasePoint(planes, p);
+  const Vec3& ray = planes.rays[i + j - 1]; // pairs (0, 1), (0, 2), (1, 2)
+  return planes.corner + std::max(0.0f, (p - planes.corner).dot(ray)) * ray;
+}
+
+/** True when the edge (a, b) cuts across a crease of the planes: a and b
+ * lie on different planes (within tolerance) and its midpoint on none, with
+ * the crease within planes.reach of the midpoint; `point` is where the edge
+ * should bend, the crease point nearest to the midpoint. */
+bool
+cutsAcross(const FeaturePlanes& planes, const Vec3& a, const Vec3& b, float tolerance, Vec3& point)
+{
+  std::size_t i = nearestPlane(planes, a);
+  std::size_t j = nearestPlane(planes, b);
+  if (i == j || planeDistance(planes, i, a) > tolerance || planeDistance(planes, j, b) > tolerance)
+    return false;
+  const Vec3 mid = 0.5f * (a + b);
+  for (std::size_t k = 0; k < planes.normals.size(); ++k)
+    if (planeDistance(planes, k, mid) <= tolerance)
+      return false;
+  if (i > j)
+    std::swap(i, j);
+  point = featureLinePoint(planes, i, j, mid);
+  return point.allFinite() && (point - mid).norm() <= planes.reach;
+}
+
+/** True when putting a vertex at p on the edge of half-edge h turns none of
+ * the faces it splits by more than 90 degrees and comes no nearer than
+ * kMinSplitGap edge lengths to their corners. */
+bool
+isSplitOk(const NeuralMesh& mesh, HalfedgeId h, const Vec3& p, float edge)
+{
+  for (const HalfedgeId side : {h, NeuralMesh::opposite(h)}) {
+    if (mesh.isBoundary(side))
+      return false;
+    const Vec3& a = mesh.position(mesh.fromVertex(side));
+    const Vec3& b = mesh.position(mesh.toVertex(side));
+    const Vec3& c = mesh.position(mesh.toVertex(mesh.next(side)));
+    const Vec3 n = (b - a).cross(c - a);
+    if ((p - a).cross(c - a).dot(n) <= 0.0f || (b - p).cross(c - p).dot(n) <= 0.0f)
+      return false;
+    for (const Vec3* q : {&a, &b, &c})
+      if ((*q - p).norm() < kMinSplitGap * edge)
+        return false;
+  }
+  return true;
+}
+
+/** Refits the planes (initially `normals` and `offsets`, from groups of
+ * faces with normals faces_normals) to the samples and confirms them
+ * (samplesConfirm()), first within kRoughFit edge lengths, then within
+ * kSampleFit; a corner's third plane is added when the samples show it
+ * (addCornerPlane()). */
+bool
+confirmPlanes(const std::vector<Vec3>& samples,
+              float min_cosine,
+              const Tolerance& tol,
+              std::vector<Vec3> faces_normals,
+              std::vector<Vec3>& normals,
+              std::vector<float>& offsets)
+{
+  // Samples far off every plane after the first fit (a curved or noisy
+  // surface) would not come within the fine tolerance after the others.
+  const std::array<float, 2> tolerance{tol.rough, tol.fine};
+  const std::array<int, 2> rounds{1, kRefineRounds - 1};
+  for (std::size_t stage = 0; stage < tolerance.size(); ++stage) {
+    for (int round = 0; round < rounds[stage]; ++round)
+      refinePlanes(samples, faces_normals, normals, offsets, tol.reach, tol.fine);
+    if (samplesConfirm(samples, normals, offsets, tolerance[stage]))
+      continue;
+    // Near a corner, the faces may show two of its planes and the samples three.
+    if (normals.size() == 3 ||
+        !addCornerPlane(samples, min_cosine, tolerance[stage], normals, offsets))
+      return false;
+    faces_normals.push_back(normals.back());
+    for (int round = 0; round < kRefineRounds - 1; ++round)
+      refinePlanes(samples, faces_normals, normals, offsets, tol.reach, tol.fine);
+    if (!samplesConfirm(samples, normals, offsets, tolerance[stage]))
+      return false;
+  }
+  return true;
+}
+
+/** The feature planes the groups of faces of v's two-ring outline (with
+ * normals faces_normals, from normalGroups()), confirmed by the samples. */
+bool
+facesPlanes(const NeuralMesh& mesh,
+            VertexId v,
+            const std::vector<RingFace>& faces,
+            const std::vector<Vec3>& faces_normals,
+            float min_cosine,
+            const Tolerance& tol,
+            const std::vector<Vec3>& samples,
+            std::vector<Vec3>& normals,
+            std::vector<float>& offsets)
+{
+  const float edge = mesh.meanEdgeLength(v);
+  normals = faces_normals;
+  offsets.resize(normals.size());
+  for (std::size_t k = 0; k < normals.size(); ++k)
+    if (!planeOffset(mesh, v, faces, normals[k], kPlanarity * edge, offsets[k]))
+      offsets[k] = densestHeight(samples, normals[k], tol.rough);
+  return confirmPlanes(samples, min_cosine, tol, faces_normals, normals, offsets);
+}
+
+/** The plane through three of the samples (drawn kRansacDraws times) that
+ * the most samples not yet `taken` lie within tolerance of. False when no
+ * plane holds kMinRansacShare of the samples (any three samples span a
+ * plane). */
+bool
+dominantPlane(const std::vector<Vec3>& samples,
+              const std::vector<char>& taken,
+              float tolerance,
+              std::minstd_rand& rng,
+              Vec3& normal,
+              float& offset)
+{
+  std::uniform_int_distribution<std::size_t> pick(0, samples.size() - 1);
+  std::size_t best = 0;
+  for (int draw = 0; draw < kRansacDraws; ++draw) {
+    const std::size_t i = pick(rng), j = pick(rng), k = pick(rng);
+    if (taken[i] || taken[j] || taken[k])
+      continue;
+    const Vec3 cross = (samples[j] - samples[i]).cross(samples[k] - samples[i]);
+    if (!(cross.squaredNorm() > 0.0f)) // a sample drawn twice
+      continue;
+    const Vec3 n = cross.normalized();
+    const float d = n.dot(samples[i]);
+    std::size_t count = 0;
+    for (std::size_t m = 0; m < samples.size(); ++m)
+      count += !taken[m] && std::abs(n.dot(samples[m]) - d) <= tolerance;
+    if (count > best) {
+      best = count;
+      normal = n;
+      offset = d;
+    }
+  }
+  return static_cast<float>(best) >= kMinRansacShare * static_cast<float>(samples.size());
+}
+
+/** The feature planes the samples alone show where the faces outline none
+ * (they round the feature off): the two planes (RANSAC) that hold the most
+ * samples, more than the feature angle apart, confirmed by the samples,
+ * their crease within tol.reach of p. */
+bool
+samplesPlanes(const std::vector<Vec3>& samples,
+              const Vec3& p,
+              float min_cosine,
+              const Tolerance& tol,
+              std::uint32_t seed,
+              std::vector<Vec3>& normals,
+              std::vector<float>& offsets)
+{
+  if (samples.size() < 2 * kMinPlaneSamples)
+    return false;
+  std::minstd_rand rng(seed + 1);
+  std::vector<char> taken(samples.size(), 0);
+  normals.assign(2, Vec3::Zero());
+  offsets.assign(2, 0.0f);
+  const float tolerance = tol.fine;
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (!dominantPlane(samples, taken, tolerance, rng, normals[k], offsets[k]))
+      return false;
+    for (std::size_t m = 0; m < samples.size(); ++m)
+      taken[m] |= std::abs(normals[k].dot(samples[m]) - offsets[k]) <= tolerance;
+  }
+  if (std::abs(normals[0].dot(normals[1])) > min_cosine)
+    return false;
+  if (!confirmPlanes(samples, min_cosine, tol, normals, normals, offsets))
+    return false;
+  FeaturePlanes planes;
+  planes.normals = {normals[0], normals[1]};
+  planes.offsets = {offsets[0], offsets[1]};
+  return (creasePoint(planes, p) - p).norm() <= tol.reach;
+}
+
+/** An edge (a, b) to split at point; edge is the local edge length. */
+struct Split {
+  VertexId a, b;
+  Vec3 point;
+  float edge;
+};
+
+/** When no vertex lies at the corner of f's planes and f's vertex is the
+ * nearest to it, puts one there: splits the edge of f's faces nearest to
+ * the corner, within the planes' reach, whose split isSplitOk().
+ * \return the vertex added, or an invalid id. */
+VertexId
+splitAtCorner(NeuralMesh& mesh, const FeatureVertex& f)
+{
+  const Vec3& corner = f.planes.corner;
+  const float edge = mesh.meanEdgeLength(f.vertex);
+  if (mesh.isDeleted(f.vertex) || !nearestToCorner(mesh, f.vertex, corner) ||
+      (mesh.position(f.vertex) - corner).norm() < kMinSplitGap * edge)
+    return VertexId();
+  std::vector<std::pair<float, HalfedgeId>> edges;
+  mesh.forEachOutgoing(f.vertex, [&](HalfedgeId h) {
+    for (const HalfedgeId e : {h, mesh.next(h)}) {
+      const Vec3 mid = 0.5f * (mesh.position(mesh.fromVertex(e)) + mesh.position(mesh.toVertex(e)));
+      const float d = (mid - corner).norm();
+      if (d <= f.planes.reach)
+        edges.emplace_back(d, e);
+    }
+  });
+  std::sort(edges.begin(), edges.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d, h] : edges)
+    if (isSplitOk(mesh, h, corner, edge))
+      return mesh.splitEdge(NeuralMesh::edge(h), corner);
+  return VertexId();
+}
+
+
 } // namespace
 
 bool
@@ -497,41 +785,23 @@ findFeaturePlanes(const NeuralMesh& mesh,
                   const NearSamples& near,
                   FeaturePlanes& planes)
 {
-  if (mesh.isDeleted(v) || mesh.isBoundary(v) || isSmooth(mesh, v, min_cosine))
+  if (mesh.isDeleted(v) || mesh.isBoundary(v) || isTwoRingSmooth(mesh, v, min_cosine))
     return false;
   const std::vector<RingFace> faces = twoRingFaces(mesh, v);
   if (faces.size() < 2 * kMinGroupFaces)
     return false;
-  std::vector<Vec3> faces_normals = normalGroups(faces, min_cosine);
+  const std::vector<Vec3> faces_normals = normalGroups(faces, min_cosine);
   if (faces_normals.empty())
     return false;
-  std::vector<Vec3> normals = faces_normals;
   const float edge = mesh.meanEdgeLength(v);
-  std::vector<float> offsets(normals.size());
-  for (std::size_t k = 0; k < normals.size(); ++k)
-    if (!planeOffset(mesh, v, faces, normals[k], kPlanarity * edge, offsets[k]))
-      return false;
+  const Tolerance tol{kSampleFit * edge, kRoughFit * edge, kMaxSnap * edge};
   std::vector<Vec3> samples;
   near(mesh.position(v), samples);
-  // Samples far off every plane after the first fit (a curved or noisy
-  // surface) would not come within the fine tolerance after the others.
-  const std::array<float, 2> tolerance{kRoughFit * edge, kSampleFit * edge};
-  const std::array<int, 2> rounds{1, kRefineRounds - 1};
-  for (std::size_t stage = 0; stage < tolerance.size(); ++stage) {
-    for (int round = 0; round < rounds[stage]; ++round)
-      refinePlanes(samples, faces_normals, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
-    if (samplesConfirm(samples, normals, offsets, tolerance[stage]))
-      continue;
-    // Near a corner, the faces may show two of its planes and the samples three.
-    if (normals.size() == 3 ||
-        !addCornerPlane(samples, min_cosine, tolerance[stage], normals, offsets))
-      return false;
-    faces_normals.push_back(normals.back());
-    for (int round = 0; round < kRefineRounds - 1; ++round)
-      refinePlanes(samples, faces_normals, normals, offsets, kMaxSnap * edge, kSampleFit * edge);
-    if (!samplesConfirm(samples, normals, offsets, tolerance[stage]))
-      return false;
-  }
+  std::vector<Vec3> normals;
+  std::vector<float> offsets;
+  if (!facesPlanes(mesh, v, faces, faces_normals, min_cosine, tol, samples, normals, offsets) &&
+      !samplesPlanes(samples, mesh.position(v), min_cosine, tol, v.idx, normals, offsets))
+    return false;
   planes.normals = normals;
   planes.offsets = offsets;
   planes.rays.clear();
@@ -576,10 +846,14 @@ featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool 
   return targets;
 }
 
-std::vector<VertexId>
+std::vector<FeatureVertex>
 snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near)
 {
-  std::vector<std::pair<VertexId, std::vector<NeuralMesh::Position>>> targets;
+  struct Candidate {
+    FeatureVertex feature;
+    std::vector<NeuralMesh::Position> targets;
+  };
+  std::vector<Candidate> candidates;
   FeaturePlanes planes;
   for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
     const VertexId v(i);
@@ -589,17 +863,53 @@ snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near)
     const bool with_corner = planes.normals.size() == 3 && nearestToCorner(mesh, v, planes.corner);
     std::vector<NeuralMesh::Position> t = featureTargets(planes, mesh.position(v), with_corner);
     if (!t.empty())
-      targets.emplace_back(v, std::move(t));
+      candidates.push_back({{v, planes}, std::move(t)});
   }
-  std::vector<VertexId> moved;
-  for (const auto& [v, candidates] : targets)
-    for (const NeuralMesh::Position& t : candidates)
-      if (keepsFaces(mesh, v, t)) {
-        mesh.position(v) = t;
-        moved.push_back(v);
+  std::vector<FeatureVertex> moved;
+  for (Candidate& c : candidates)
+    for (const NeuralMesh::Position& t : c.targets)
+      if (keepsFaces(mesh, c.feature.vertex, t)) {
+        mesh.position(c.feature.vertex) = t;
+        moved.push_back(std::move(c.feature));
         break;
       }
   return moved;
+}
+
+std::vector<VertexId>
+splitAcrossFeatures(NeuralMesh& mesh, const std::vector<FeatureVertex>& features)
+{
+  std::vector<Split> splits;
+  for (const FeatureVertex& f : features) {
+    const float edge = mesh.meanEdgeLength(f.vertex);
+    mesh.forEachOutgoing(f.vertex, [&](HalfedgeId h) {
+      if (mesh.isBoundary(h))
+        return;
+      // The face's three edges: v's two and the one opposite v.
+      for (const HalfedgeId e : {h, mesh.next(h), mesh.prev(h)}) {
+        const VertexId a = mesh.fromVertex(e);
+        const VertexId b = mesh.toVertex(e);
+        Vec3 point;
+        if (a.idx < b.idx &&
+            cutsAcross(f.planes, mesh.position(a), mesh.position(b), kOnPlane * edge, point))
+          splits.push_back({a, b, point, edge});
+      }
+    });
+  }
+  std::vector<VertexId> added;
+  for (const Split& s : splits) {
+    const HalfedgeId h = mesh.findHalfedge(s.a, s.b);
+    if (!h.valid() || !isSplitOk(mesh, h, s.point, s.edge))
+      continue;
+    added.push_back(mesh.splitEdge(NeuralMesh::edge(h), s.point));
+  }
+  for (const FeatureVertex& f : features)
+    if (f.planes.normals.size() == 3) {
+      const VertexId corner = splitAtCorner(mesh, f);
+      if (corner.valid())
+        added.push_back(corner);
+    }
+  return added;
 }
 
 std::size_t

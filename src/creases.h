@@ -53,12 +53,29 @@ findFeaturePlanes(const NeuralMesh& mesh,
 std::vector<NeuralMesh::Position>
 featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool with_corner);
 
+/** \brief A vertex put onto a sharp feature, and the feature's planes. */
+struct FeatureVertex {
+  VertexId vertex;
+  FeaturePlanes planes;
+};
+
 /** \brief Moves every vertex with feature planes onto the first of its
  * feature targets (computed on the mesh as it was) that folds none of its
  * faces over; a corner goes to the vertex of its one-ring nearest to it.
- * \return the vertices moved. */
-std::vector<VertexId>
+ * \return the vertices moved, with their planes. */
+std::vector<FeatureVertex>
 snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near);
+
+/** \brief Splits the edges of the faces at the given feature vertices that
+ * cut across a crease of their planes (their ends on two planes within 0.1
+ * edge lengths, their midpoint on neither) at the crease point nearest to
+ * their midpoint, within the planes' reach: a face whose corners lie on
+ * both sides of a crease with no edge along it would cut the crease off.
+ * An edge is not split when that would fold one of its faces or put the
+ * new vertex within 0.2 edge lengths of their corners.
+ * \return the vertices added (on the creases). */
+std::vector<VertexId>
+splitAcrossFeatures(NeuralMesh& mesh, const std::vector<FeatureVertex>& features);
 
 /** \brief Flips the edges at the given vertices that cut across a sharp
  * feature, so that edges run along it: an edge is flipped when that lowers

@@ -294,10 +294,13 @@ Trainer::train(std::size_t target_vertices,
       removeShadowComponents(stats);
     }
     // Vertices put onto sharp features stay there during the fit.
-    std::vector<char> on_feature(mesh_.vertexCapacity(), 0);
-    if (params_.sharp_features)
-      for (const VertexId v : sharpenFeatures(stats))
+    std::vector<char> on_feature;
+    if (params_.sharp_features) {
+      const std::vector<VertexId> features = sharpenFeatures(stats);
+      on_feature.assign(mesh_.vertexCapacity(), 0);
+      for (const VertexId v : features)
         on_feature[v.idx] = 1;
+    }
     fitToSamples(on_feature, stats);
     restoreDelaunay(on_feature, stats);
     if (params_.sharp_features)
@@ -714,10 +717,18 @@ Trainer::sharpenFeatures(Statistics& s)
   };
   std::vector<VertexId> all;
   for (int round = 0; round < kFeatureRounds; ++round) {
-    const std::vector<VertexId> moved = snapToFeatures(mesh_, featureCosine(), near);
+    const std::vector<FeatureVertex> features = snapToFeatures(mesh_, featureCosine(), near);
+    std::vector<VertexId> moved;
+    for (const FeatureVertex& f : features)
+      moved.push_back(f.vertex);
     s.feature_vertices += moved.size();
     s.flips += alignEdgesWithFeatures(mesh_, moved);
+    const std::vector<VertexId> added = splitAcrossFeatures(mesh_, features);
+    for (const VertexId v : added)
+      registerVertex(v, counters_.mean());
+    s.splits += added.size();
     all.insert(all.end(), moved.begin(), moved.end());
+    all.insert(all.end(), added.begin(), added.end());
   }
   return all;
 }
