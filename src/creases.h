@@ -35,8 +35,11 @@ struct FeaturePlanes {
  * the samples near v confirm the planes: all but 2 % of them lie within 0.05
  * edge lengths of one of them, and each plane holds some of them (a curved or
  * noisy surface leaves some samples off every plane when there are enough
- * of them: the trainer passes about a hundred). reach is half a mean edge
- * length.
+ * of them: the trainer passes about a hundred). Where the faces round the
+ * feature off too much for that, the two planes that hold the most samples
+ * (RANSAC, each a tenth of them, their crease within reach of v) are
+ * confirmed the same way. A vertex is tested when a feature runs through
+ * its one-ring or a neighbour's. reach is half a mean edge length.
  * \param min_cosine cosine of the feature angle, in (-1, 1). */
 bool
 findFeaturePlanes(const NeuralMesh& mesh,
