@@ -4,6 +4,7 @@
  */
 #include "creases.h"
 
+#include "random.h"
 #include "seed_surface.h"
 
 #include <Eigen/Dense>
@@ -12,7 +13,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <random>
 
 namespace pcl {
 namespace sgc {
@@ -39,8 +39,9 @@ constexpr float kMinGain = 0.1745f;       // flips must save 10 degrees of bendi
 constexpr float kMinFlipAngle = 0.1745f;  // and leave no angle below 10 degrees
 constexpr int kFlipPasses = 4;
 constexpr float kOnPlane = 0.1f;          // a vertex within 0.1 edge lengths of a plane lies on it
-constexpr float kMinSplitGap = 0.2f;
+constexpr float kMinSplitGap = 0.2f;      // a crease vertex no nearer than 0.2 edge lengths to others
 constexpr int kRansacDraws = 64;          // sample triples tried per plane
+constexpr std::size_t kPreviewStride = 4; // RANSAC counts every 4th sample before all
 constexpr float kMinRansacShare = 0.1f;   // a plane the samples alone show holds 10 % of them
 
 /** How far samples may lie from the planes they confirm. */
@@ -48,7 +49,7 @@ struct Tolerance {
   float fine;  // the final test
   float rough; // the first test, after one refit
   float reach; // samples a plane is refitted to
-};      // a crease vertex no nearer than 0.2 edge lengths to others
+};
 
 struct RingFace {
   FaceId face;
@@ -668,6 +669,22 @@ facesPlanes(const NeuralMesh& mesh,
   return confirmPlanes(samples, min_cosine, tol, faces_normals, normals, offsets);
 }
 
+/** The samples not taken, of every stride-th one, within tolerance of the
+ * plane n . x = d. */
+std::size_t
+countOnPlane(const std::vector<Vec3>& samples,
+             const std::vector<char>& taken,
+             const Vec3& n,
+             float d,
+             float tolerance,
+             std::size_t stride)
+{
+  std::size_t count = 0;
+  for (std::size_t m = 0; m < samples.size(); m += stride)
+    count += !taken[m] && std::abs(n.dot(samples[m]) - d) <= tolerance;
+  return count;
+}
+
 /** The plane through three of the samples (drawn kRansacDraws times) that
  * the most samples not yet `taken` lie within tolerance of. False when no
  * plane holds kMinRansacShare of the samples (any three samples span a
@@ -676,14 +693,16 @@ bool
 dominantPlane(const std::vector<Vec3>& samples,
               const std::vector<char>& taken,
               float tolerance,
-              std::minstd_rand& rng,
+              Random& random,
               Vec3& normal,
               float& offset)
 {
-  std::uniform_int_distribution<std::size_t> pick(0, samples.size() - 1);
+  const auto count_of_samples = static_cast<std::uint32_t>(samples.size());
   std::size_t best = 0;
   for (int draw = 0; draw < kRansacDraws; ++draw) {
-    const std::size_t i = pick(rng), j = pick(rng), k = pick(rng);
+    const std::uint32_t i = random.index(count_of_samples);
+    const std::uint32_t j = random.index(count_of_samples);
+    const std::uint32_t k = random.index(count_of_samples);
     if (taken[i] || taken[j] || taken[k])
       continue;
     const Vec3 cross = (samples[j] - samples[i]).cross(samples[k] - samples[i]);
@@ -691,9 +710,12 @@ dominantPlane(const std::vector<Vec3>& samples,
       continue;
     const Vec3 n = cross.normalized();
     const float d = n.dot(samples[i]);
-    std::size_t count = 0;
-    for (std::size_t m = 0; m < samples.size(); ++m)
-      count += !taken[m] && std::abs(n.dot(samples[m]) - d) <= tolerance;
+    // Every kPreviewStride-th sample first: most planes through three
+    // samples hold too few of them to be worth counting in full.
+    const std::size_t preview = kPreviewStride * countOnPlane(samples, taken, n, d, tolerance, kPreviewStride);
+    if (static_cast<float>(preview) < kMinRansacShare * static_cast<float>(samples.size()))
+      continue;
+    const std::size_t count = countOnPlane(samples, taken, n, d, tolerance, 1);
     if (count > best) {
       best = count;
       normal = n;
@@ -718,13 +740,13 @@ samplesPlanes(const std::vector<Vec3>& samples,
 {
   if (samples.size() < 2 * kMinPlaneSamples)
     return false;
-  std::minstd_rand rng(seed + 1);
+  Random random(seed + 1);
   std::vector<char> taken(samples.size(), 0);
   normals.assign(2, Vec3::Zero());
   offsets.assign(2, 0.0f);
   const float tolerance = tol.fine;
   for (std::size_t k = 0; k < 2; ++k) {
-    if (!dominantPlane(samples, taken, tolerance, rng, normals[k], offsets[k]))
+    if (!dominantPlane(samples, taken, tolerance, random, normals[k], offsets[k]))
       return false;
     for (std::size_t m = 0; m < samples.size(); ++m)
       taken[m] |= std::abs(normals[k].dot(samples[m]) - offsets[k]) <= tolerance;
@@ -774,7 +796,6 @@ splitAtCorner(NeuralMesh& mesh, const FeatureVertex& f)
       return mesh.splitEdge(NeuralMesh::edge(h), corner);
   return VertexId();
 }
-
 
 } // namespace
 

@@ -718,6 +718,8 @@ Trainer::sharpenFeatures(Statistics& s)
   std::vector<VertexId> all;
   for (int round = 0; round < kFeatureRounds; ++round) {
     const std::vector<FeatureVertex> features = snapToFeatures(mesh_, featureCosine(), near);
+    if (features.empty())
+      break; // the mesh is as it was: another round would find none either
     std::vector<VertexId> moved;
     for (const FeatureVertex& f : features)
       moved.push_back(f.vertex);
