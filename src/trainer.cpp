@@ -39,10 +39,10 @@ constexpr double kErrorMemory = 1e-4;       // weight of one step in the running
 // Granularity adaption: curvature is measured over the samples within the
 // radius of a disc holding this many target vertices (about 3 edge lengths,
 // the scale of the flat-to-curved metric), from at least kCurvatureMinSamples
-// samples (at most kCurvatureMaxSamples of them).
+// samples; dense inputs are thinned to about kCurvatureSamples per disc.
 constexpr double kCurvatureVertices = 32.0;
 constexpr unsigned kCurvatureMinSamples = 8;
-constexpr unsigned kCurvatureMaxSamples = 512;
+constexpr double kCurvatureSamples = 128.0;
 constexpr double kMaxDensityRatio = 8.0;     // curvature density within [1/8, 8] of the median
 constexpr double kMaxVerticesPerSample = 1.2; // denser vertices starve: no sample left to win
 constexpr int kDensityCapRounds = 8;          // rounds of the cap (each renormalises)
@@ -670,12 +670,10 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
   const std::size_t cap = mesh_.vertexCapacity();
   std::vector<Vec3> normals(cap, Vec3::Zero());
   std::vector<float> reach(cap, 0.0f);
-  // Dense inputs are thinned to about kFitSamplesPerVertex samples per vertex,
-  // evenly along the Morton curve.
-  const double stride = std::max(
-      1.0, static_cast<double>(samples_.size()) /
-               (kFitSamplesPerVertex * static_cast<double>(std::max<std::size_t>(mesh_.numVertices(), 1))));
-  const auto fitted = static_cast<std::uint32_t>(static_cast<double>(samples_.size()) / stride);
+  // Dense inputs are thinned to about kFitSamplesPerVertex samples per vertex.
+  const double rate =
+      std::min(1.0, kFitSamplesPerVertex * static_cast<double>(mesh_.numVertices()) /
+                        static_cast<double>(samples_.size()));
   // Noisy samples: the moves along the normal since the fit began (offset)
   // are kept close to the neighbours' by a stiffness of (noise / (spread x
   // edge))^2 per neighbour, so the mesh follows the samples, not their noise.
@@ -693,7 +691,7 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
       const float spread = kFitOffsetSpread * edge;
       stiffness[i] = spread > 0.0f ? sample_noise_ * sample_noise_ / (spread * spread) : 0.0f;
     }
-    findFeet(stride, fitted, feet);
+    findFeet(rate, feet);
     const FitIncidence incidence = fitIncidence(feet, cap);
     std::vector<float> moved(cap, 0.0f);
     for (unsigned sweep = 0; sweep < kFitSweepsPerRound; ++sweep)
@@ -752,14 +750,27 @@ Trainer::restoreDelaunay(const std::vector<char>& on_feature, Statistics& s)
 }
 
 void
-Trainer::findFeet(double stride, std::uint32_t count, std::vector<FitFoot>& feet)
+Trainer::findFeet(double rate, std::vector<FitFoot>& feet)
 {
+  // Each block of samples gives that share of its samples, evenly along the
+  // Morton curve, and where granularity adaption makes the mesh finer than
+  // without, that many times more: each vertex keeps its samples (a fine
+  // mesh fitted to a subset strays from the samples left out). Fractions of
+  // a sample carry over to the next block.
   feet.clear();
-  feet.reserve(count);
   FitFoot foot;
-  for (std::uint32_t k = 0; k < count; ++k)
-    if (findFoot(static_cast<std::uint32_t>(static_cast<double>(k) * stride), foot))
-      feet.push_back(foot);
+  double carry = 0.0;
+  for (std::size_t b = 0; b < local_spacing_.size(); ++b) {
+    const std::size_t count = blockSamples(b);
+    const double share =
+        fit_density_.empty() ? rate : std::min(1.0, rate * std::max(1.0, fit_density_[b]));
+    carry += share * static_cast<double>(count);
+    const auto taken = std::min(count, static_cast<std::size_t>(carry));
+    carry -= static_cast<double>(taken);
+    for (std::size_t j = 0; j < taken; ++j)
+      if (findFoot(static_cast<std::uint32_t>(b * kSpacingStride + j * count / taken), foot))
+        feet.push_back(foot);
+  }
 }
 
 bool
@@ -1208,40 +1219,75 @@ Trainer::prepareGranularity(std::size_t target_vertices)
 {
   if (!params_.granularity_adaption || target_vertices == 0) {
     draws_.build({});
+    fit_density_.clear();
     return;
   }
   const double radius =
       std::sqrt(surface_area_ * kCurvatureVertices / (kPi * static_cast<double>(target_vertices)));
   std::vector<double> density =
-      curvatureDensity(surfaceVariations(static_cast<float>(radius)), params_.granularity_strength);
+      curvatureDensity(surfaceVariations(static_cast<float>(radius), target_vertices),
+                       params_.granularity_strength);
   // The counters equalize, per vertex, the wins times their gain.
   std::vector<double> gain(density.size(), 1.0);
   if (params_.equalize_density)
     gain.assign(area_weight_.begin(), area_weight_.end());
   capVerticesPerSample(density, gain, target_vertices);
+  fit_density_ = relativeVertexDensity(density, gain);
   // A block is drawn in proportion to its density times its sample count.
   for (std::size_t b = 0; b < density.size(); ++b)
     density[b] *= static_cast<double>(blockSamples(b));
   draws_.build(density);
 }
 
+std::vector<double>
+Trainer::relativeVertexDensity(const std::vector<double>& density,
+                               const std::vector<double>& gain) const
+{
+  // Vertices per sample go with density times gain, and without adaption
+  // with the gain alone: their ratio, at the same number of vertices.
+  double adapted = 0.0;
+  double uniform = 0.0;
+  for (std::size_t b = 0; b < density.size(); ++b) {
+    const auto count = static_cast<double>(blockSamples(b));
+    adapted += count * density[b] * gain[b];
+    uniform += count * gain[b];
+  }
+  PCL_SGC_ASSERT(adapted > 0.0 && uniform > 0.0);
+  std::vector<double> relative(density.size());
+  for (std::size_t b = 0; b < density.size(); ++b)
+    relative[b] = density[b] * uniform / adapted;
+  return relative;
+}
+
 std::vector<float>
-Trainer::surfaceVariations(float radius) const
+Trainer::surfaceVariations(float radius, std::size_t target_vertices) const
 {
   // Per block of samples, around its first one: the variance across the
   // samples' principal plane over their total variance, about (curvature x
   // radius)^2 / 4 on a smooth surface, whatever the sampling and the mesh.
+  // All samples within the radius count: the nearest few of them would make
+  // a smaller disc where the sampling is dense, which looks flatter. Dense
+  // inputs are thinned evenly along the Morton curve first.
+  const double per_disc = static_cast<double>(samples_.size()) * kCurvatureVertices /
+                          static_cast<double>(target_vertices);
+  const auto stride = static_cast<std::size_t>(std::max(1.0, per_disc / kCurvatureSamples));
+  std::vector<Vec3> thinned;
+  thinned.reserve(samples_.size() / stride + 1);
+  for (std::size_t i = 0; i < samples_.size(); i += stride)
+    thinned.push_back(samples_[i].position);
+  SampleIndex index;
+  index.build(thinned);
   std::vector<float> variation(area_weight_.size(), -1.0f);
   std::vector<std::size_t> near;
   std::vector<Vec3> patch;
   for (std::size_t b = 0; b < variation.size(); ++b) {
-    sample_index_.withinRadius(samples_[b * kSpacingStride].position, radius, kCurvatureMaxSamples,
-                               near);
+    index.withinRadius(samples_[b * kSpacingStride].position, radius,
+                       std::numeric_limits<unsigned>::max(), near);
     if (near.size() < kCurvatureMinSamples)
       continue;
     patch.clear();
     for (const std::size_t i : near)
-      patch.push_back(samples_[i].position);
+      patch.push_back(thinned[i]);
     const Vec3 variance = principalPlane(patch).variance;
     const float total = variance.sum();
     if (total > 0.0f)

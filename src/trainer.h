@@ -105,9 +105,11 @@ private:
   void
   prepareGranularity(std::size_t target_vertices);
   /** \brief Per block of samples, the samples' surface variation within
-   * radius (smallest over total principal variance); -1 where too few. */
+   * radius (smallest over total principal variance); -1 where too few. The
+   * samples are thinned to about kCurvatureSamples per disc holding
+   * kCurvatureVertices of the target_vertices. */
   std::vector<float>
-  surfaceVariations(float radius) const;
+  surfaceVariations(float radius, std::size_t target_vertices) const;
   /** \brief Relative vertex density per block from its surface variation. */
   static std::vector<double>
   curvatureDensity(const std::vector<float>& variation, double strength);
@@ -117,6 +119,10 @@ private:
   capVerticesPerSample(std::vector<double>& density,
                        const std::vector<double>& gain,
                        std::size_t target_vertices) const;
+  /** \brief Per block, the vertices per sample that density and gain give
+   * over those the gain alone gives (no adaption), at equal vertex count. */
+  std::vector<double>
+  relativeVertexDensity(const std::vector<double>& density, const std::vector<double>& gain) const;
   void
   indexSamples();
   /** \brief A plane n . x = offset of the samples; a zero normal = none. */
@@ -217,8 +223,11 @@ private:
     std::vector<std::uint32_t> offsets;
     std::vector<std::uint32_t> entries;
   };
+  /** \brief The feet of the fit's samples: per block of samples, the share
+   * rate (0..1] of them, times the block's fit_density_ where that is above
+   * 1 (at most all of them). */
   void
-  findFeet(double stride, std::uint32_t count, std::vector<FitFoot>& feet);
+  findFeet(double rate, std::vector<FitFoot>& feet);
   bool
   findFoot(std::uint32_t sample_index, FitFoot& foot);
   static FitIncidence
@@ -328,6 +337,7 @@ private:
   float sample_noise_ = 0.0f;             // sampleNoise(), internal units
   double surface_area_ = 0.0;             // estimated area of the sampled surface
   AliasTable draws_;                      // granularity: blocks of samples by density; empty = uniform
+  std::vector<double> fit_density_;       // granularity: per block, relative vertex density; empty = 1
   Vec3 viewpoint_ = Vec3::Zero();         // a sheet seed faces this point
   bool seeded_sheet_ = false;             // the network started as a flat sheet
   float mean_edge_length_ = 0.0f;         // over all edges, at the last valence sweep

@@ -58,6 +58,17 @@ TEST(Density, LopsidedSphereGetsEvenEdges)
   EXPECT_GT(ratio, 1.0 / 1.5);
   EXPECT_GT(evaluateMesh(samples, mesh).quality.delaunay_fraction, 0.95);
 
+  // Granularity adaption measures curvature, the same everywhere: it does
+  // not make either side finer.
+  p.granularity_adaption = true;
+  const TriangleMesh adapted = test::runEngine(samples, p);
+  const double adapted_ratio = sparseToDenseEdgeRatio(adapted);
+  std::printf("sparse/dense side edge ratio: adaption off %.3f, on %.3f\n", ratio, adapted_ratio);
+  EXPECT_LT(adapted_ratio, 1.5);
+  EXPECT_GT(adapted_ratio, 1.0 / 1.5);
+  EXPECT_GT(evaluateMesh(samples, adapted).quality.delaunay_fraction, 0.95);
+  p.granularity_adaption = false;
+
   // Without equalization the vertex density follows the sample density.
   p.equalize_density = false;
   EXPECT_GT(sparseToDenseEdgeRatio(test::runEngine(samples, p)), 2.0);

@@ -11,6 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <functional>
 
 namespace pcl {
@@ -226,6 +229,40 @@ TEST(Trainer, GranularityAdaptionPutsShorterEdgesWhereCurved)
   const double on = ratio(true);
   std::printf("flat/curved edge ratio: adaption off %.3f, on %.3f\n", off, on);
   EXPECT_GT(on, off + 0.05);
+}
+
+TEST(Trainer, GranularityAdaptionFitsTheCurvedPartsCloser)
+{
+  // 10 samples per vertex: the fit uses a share of them, and where adaption
+  // makes the mesh finer a larger one, so its finer edges bring it closer to
+  // the samples there (the most curved quarter of them, by the ellipsoid's
+  // Gaussian curvature 1 / (a b c)^2 / (x^2/a^4 + y^2/b^4 + z^2/c^4)^2).
+  const Eigen::Vector3d radii(2.0, 1.0, 0.4);
+  const Points samples = test::sampleEllipsoid(20000, radii, 9);
+  std::vector<std::pair<double, std::size_t>> ranked;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector3d q = samples[i].cwiseQuotient(radii.cwiseProduct(radii));
+    ranked.emplace_back(-1.0 / q.squaredNorm(), i); // ascending = more curved first
+  }
+  std::sort(ranked.begin(), ranked.end());
+  Points curved;
+  for (std::size_t k = 0; k < ranked.size() / 4; ++k)
+    curved.push_back(samples[ranked[k].second]);
+  const auto curvedRms = [&](bool adaption) {
+    Parameters p;
+    p.target_vertices = 2000;
+    p.granularity_adaption = adaption;
+    const std::vector<double> d = distancesToMesh(curved, test::runEngine(samples, p));
+    double sum = 0.0;
+    for (const double x : d)
+      sum += x * x;
+    return std::sqrt(sum / static_cast<double>(d.size()));
+  };
+  const double off = curvedRms(false);
+  const double on = curvedRms(true);
+  std::printf("RMS distance of the most curved quarter of the samples: adaption off %.3g, on %.3g\n",
+              off, on);
+  EXPECT_LT(on, 0.8 * off);
 }
 
 } // namespace

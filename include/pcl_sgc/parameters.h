@@ -87,16 +87,18 @@ struct Parameters {
 
   /** \brief Granularity adaption (§2.2.4): the mesh gets more vertices where
    * the surface is curved and fewer where it is flat. The curvature is
-   * measured once, from the samples, at a fixed scale (their surface
-   * variation within about 3 target edge lengths), not from the mesh's
-   * one-ring as in the paper: a one-ring curvature shrinks as its region is
-   * refined and so undoes its own effect. Samples are then drawn in
+   * measured once, from the samples, at a fixed scale (the surface
+   * variation of all samples within about 3 target edge lengths), not from
+   * the mesh's one-ring as in the paper: a one-ring curvature shrinks as its
+   * region is refined and so undoes its own effect. Samples are then drawn in
    * proportion to the vertex density wanted there (see granularity_strength),
    * nowhere more than about 1.2 vertices per sample (a vertex without a
-   * sample to win starves). Off = uniform resolution (or following the
-   * samples, see equalize_density). Default off: on a mesh nearly as dense as
-   * its samples the flat regions lose the vertices that sat on samples, so
-   * the RMS distance to the samples grows (README, Limitations). */
+   * sample to win starves), and the final fit uses that many more samples
+   * where the mesh is finer. Off = uniform resolution (or following the
+   * samples, see equalize_density). Default off: where the flattest parts
+   * are not flat at the scale of the edges (the zipper bunny), their longer
+   * edges cost more RMS distance to the samples than the curved parts'
+   * shorter ones gain (README, Limitations). */
   bool granularity_adaption = false;
 
   /** \brief The mesh resolution follows the surface, not the sampling: a
@@ -110,10 +112,14 @@ struct Parameters {
   /** \brief Exponent of the granularity adaption: the relative vertex
    * density is (surface variation / its median)^strength, within [1/8, 8],
    * i.e. about curvature^(2 strength), edges about curvature^-strength.
-   * Range [0, 100], default 1; 0 = uniform, values above about 3 only
+   * Range [0, 100], default 0.6; 0 = uniform, values above about 3 only
    * saturate the [1/8, 8] range. Larger = finer curved and coarser flat
-   * regions, a larger RMS distance to the samples in the flat ones. */
-  double granularity_strength = 1.0;
+   * regions, a larger RMS distance to the samples in the flat ones. The
+   * smallest RMS is near 1/3 (error-optimal density goes with
+   * curvature^(2/3)), where the flattest quarter's edges are only about
+   * 1.5 times as long as the most curved quarter's; 0.6 gives about 2 times
+   * (README, Limitations, has the measurements). */
+  double granularity_strength = 0.6;
 
   /** \brief Topology learning (§2.2.2, §2.2.3): before a collapse, a vertex
    * in a degenerate region or farther from every sample than about two edge

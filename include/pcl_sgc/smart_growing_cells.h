@@ -353,7 +353,7 @@ public:
     return parameters_.granularity_adaption;
   }
 
-  /** \brief Exponent of the granularity adaption, [0, 100], default 1
+  /** \brief Exponent of the granularity adaption, [0, 100], default 0.6
    * (Parameters::granularity_strength). */
   void
   setGranularityStrength(double value)
