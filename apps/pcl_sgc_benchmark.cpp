@@ -285,12 +285,13 @@ main(int argc, char** argv)
     char row[1024];
     std::snprintf(row, sizeof(row),
                   "| %s | %zu | %zu | %.2f | %ld | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.2e | "
-                  "%.1f %% | %.2f %% | %zu | %s | %zu |\n",
+                  "%.2f | %.1f %% | %.2f %% | %zu | %s | %zu |\n",
                   label.c_str(), stats.samples, stats.vertices, stats.seconds_total, peak_mb,
                   100.0 * eval.quality.delaunay_fraction,
                   100.0 * eval.quality.min_angle_30_fraction,
                   100.0 * eval.quality.valence6_fraction,
                   100.0 * eval.quality.valence_outside_5_7_fraction, rel_rms,
+                  eval.quality.flat_to_curved_edge_ratio,
                   100.0 * eval.distance.samples_within_tenth_spacing_fraction, 100.0 * exact,
                   eval.topology.components, genera.c_str(), eval.topology.boundary_loops);
     out << row;

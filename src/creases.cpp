@@ -27,7 +27,7 @@ constexpr float kPlanarity = 0.25f;       // group vertices within 0.25 edge len
 constexpr float kMinInlierShare = 0.7f;   // ... at least 70 % of them
 constexpr float kMaxSnap = 0.5f;          // feature point within half an edge length
 constexpr float kMaxCornerSnap = 0.75f;   // a corner within three quarters of one
-constexpr float kSampleFit = 0.05f;       // samples near it within 0.05 edge lengths of a plane
+constexpr float kSampleFit = kFeatureSampleFit; // samples near it within 0.05 edge lengths of a plane
 constexpr float kMaxOffShare = 0.02f;     // but for 2 % of them (the edge of the set may reach a
                                           // corner's third plane, too few to fit)
 constexpr std::size_t kMinPlaneSamples = 3; // ... and at least 3 on each plane

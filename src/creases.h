@@ -13,6 +13,11 @@
 namespace pcl {
 namespace sgc {
 
+/** \brief How near a plane, in mean edge lengths, the samples near a
+ * feature must lie to confirm it (findFeaturePlanes()): samples whose noise
+ * exceeds this confirm no feature. */
+constexpr float kFeatureSampleFit = 0.05f;
+
 /** \brief Writes the samples nearest to a point (about a hundred). */
 using NearSamples = std::function<void(const NeuralMesh::Position&, std::vector<NeuralMesh::Position>&)>;
 

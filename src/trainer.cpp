@@ -705,7 +705,10 @@ Trainer::sharpenFeatures(Statistics& s)
 {
   // Vertices onto the creases and corners their faces outline, then edges
   // along them; a second round catches vertices whose neighbourhood only
-  // became planar after the first.
+  // became planar after the first. Samples noisier than the planes'
+  // tolerance confirm none: no search.
+  if (sample_noise_ > kFeatureSampleFit * mean_edge_length_)
+    return {};
   std::vector<std::size_t> indices;
   const NearSamples near = [&](const Vec3& p, std::vector<Vec3>& out) {
     sample_index_.nearestK(p, kFeatureSamples, indices);
