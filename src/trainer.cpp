@@ -853,9 +853,9 @@ Trainer::fitSweep(const std::vector<FitFoot>& feet,
     // started; across, a share of the step, within reach: it slides vertices
     // towards samples whose closest point is on an edge (creases, rims).
     const VertexId v(static_cast<std::uint32_t>(i));
-    const float wanted = normalMove(v, step.dot(n), weight, stiffness[i], offset);
-    const float along = std::clamp(moved[i] + wanted, -reach[i], reach[i]) - moved[i];
-    Vec3 across = kFitTangentialShare * (step - step.dot(n) * n);
+    const FitMove move = fitMove(v, step, n, weight, stiffness[i], offset);
+    const float along = std::clamp(moved[i] + move.along, -reach[i], reach[i]) - moved[i];
+    Vec3 across = move.across;
     const float across_length = across.norm();
     if (across_length > reach[i])
       across *= reach[i] / across_length;
@@ -871,20 +871,30 @@ Trainer::fitSweep(const std::vector<FitFoot>& feet,
   }
 }
 
-float
-Trainer::normalMove(VertexId v, float step, float weight, float stiffness, const std::vector<float>& offset) const
+Trainer::FitMove
+Trainer::fitMove(VertexId v,
+                 const Vec3& step,
+                 const Vec3& n,
+                 float weight,
+                 float stiffness,
+                 const std::vector<float>& offset) const
 {
-  // The d minimising weight (d - step)^2 + stiffness sum_j (offset_v + d - offset_j)^2
-  // over the neighbours j: the samples' pull, held back by the neighbours'.
+  // Along n, the d minimising weight (d - step.n)^2 + stiffness sum_j
+  // (offset_v + d - offset_j)^2 over the neighbours j: the samples' pull, held
+  // back by the neighbours'. Across, a share of the step, as far as the
+  // samples are trusted there: weight / (weight + stiffness x neighbours).
+  const float normal_step = step.dot(n);
+  const Vec3 tangential = kFitTangentialShare * (step - normal_step * n);
   if (!(stiffness > 0.0f))
-    return step;
+    return {normal_step, tangential};
   float difference = 0.0f;
   float degree = 0.0f;
   mesh_.forEachOutgoing(v, [&](HalfedgeId h) {
     difference += offset[v.idx] - offset[mesh_.toVertex(h).idx];
     degree += 1.0f;
   });
-  return (weight * step - stiffness * difference) / (weight + stiffness * degree);
+  const float total = weight + stiffness * degree;
+  return {(weight * normal_step - stiffness * difference) / total, (weight / total) * tangential};
 }
 
 bool

@@ -241,8 +241,18 @@ private:
            const std::vector<float>& stiffness,
            std::vector<float>& moved,
            std::vector<float>& offset);
-  float
-  normalMove(VertexId v, float step, float weight, float stiffness, const std::vector<float>& offset) const;
+  /** \brief A fit move: along the vertex normal, and across it. */
+  struct FitMove {
+    float along;
+    Vec3 across;
+  };
+  FitMove
+  fitMove(VertexId v,
+          const Vec3& step,
+          const Vec3& n,
+          float weight,
+          float stiffness,
+          const std::vector<float>& offset) const;
   bool
   keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal) const;
   bool
