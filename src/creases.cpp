@@ -867,8 +867,33 @@ featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool 
   return targets;
 }
 
+std::vector<char>
+twoRings(const NeuralMesh& mesh, const std::vector<VertexId>& vertices)
+{
+  std::vector<char> mark(mesh.vertexCapacity(), 0);
+  std::vector<VertexId> ring = vertices;
+  for (const VertexId v : ring)
+    mark[v.idx] = 1;
+  for (int step = 0; step < 2; ++step) {
+    std::vector<VertexId> next;
+    for (const VertexId v : ring)
+      mesh.forEachOutgoing(v, [&](HalfedgeId h) {
+        const VertexId u = mesh.toVertex(h);
+        if (!mark[u.idx]) {
+          mark[u.idx] = 1;
+          next.push_back(u);
+        }
+      });
+    ring.swap(next);
+  }
+  return mark;
+}
+
 std::vector<FeatureVertex>
-snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near)
+snapToFeatures(NeuralMesh& mesh,
+               float min_cosine,
+               const NearSamples& near,
+               const std::vector<char>& tested)
 {
   struct Candidate {
     FeatureVertex feature;
@@ -878,7 +903,8 @@ snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near)
   FeaturePlanes planes;
   for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
     const VertexId v(i);
-    if (!findFeaturePlanes(mesh, v, min_cosine, near, planes))
+    if ((!tested.empty() && (i >= tested.size() || !tested[i])) ||
+        !findFeaturePlanes(mesh, v, min_cosine, near, planes))
       continue;
     // One vertex per corner: the one nearest to it.
     const bool with_corner = planes.normals.size() == 3 && nearestToCorner(mesh, v, planes.corner);

@@ -70,9 +70,18 @@ struct FeatureVertex {
 /** \brief Moves every vertex with feature planes onto the first of its
  * feature targets (computed on the mesh as it was) that folds none of its
  * faces over; a corner goes to the vertex of its one-ring nearest to it.
+ * \param tested per vertex slot, 1 where to look; empty = everywhere
  * \return the vertices moved, with their planes. */
 std::vector<FeatureVertex>
-snapToFeatures(NeuralMesh& mesh, float min_cosine, const NearSamples& near);
+snapToFeatures(NeuralMesh& mesh,
+               float min_cosine,
+               const NearSamples& near,
+               const std::vector<char>& tested);
+
+/** \brief Per vertex slot, 1 for the given vertices and those within two
+ * edges of them. */
+std::vector<char>
+twoRings(const NeuralMesh& mesh, const std::vector<VertexId>& vertices);
 
 /** \brief Splits the edges of the faces at the given feature vertices that
  * cut across a crease of their planes (their ends on two planes within 0.1

@@ -295,16 +295,18 @@ Trainer::train(std::size_t target_vertices,
     }
     // Vertices put onto sharp features stay there during the fit.
     std::vector<char> on_feature;
+    std::vector<VertexId> features;
     if (params_.sharp_features) {
-      const std::vector<VertexId> features = sharpenFeatures(stats);
+      features = sharpenFeatures(stats, {});
       on_feature.assign(mesh_.vertexCapacity(), 0);
       for (const VertexId v : features)
         on_feature[v.idx] = 1;
     }
     fitToSamples(on_feature, stats);
     restoreDelaunay(on_feature, stats);
-    if (params_.sharp_features)
-      sharpenFeatures(stats);
+    // The fit settles the faces next to the features: they may show more.
+    if (!features.empty())
+      sharpenFeatures(stats, features);
   }
   stats.steps += steps_ - steps_before;
   stats.sheet_seed = seeded_sheet_;
@@ -701,12 +703,13 @@ Trainer::fitToSamples(const std::vector<char>& frozen, Statistics& s)
 }
 
 std::vector<VertexId>
-Trainer::sharpenFeatures(Statistics& s)
+Trainer::sharpenFeatures(Statistics& s, const std::vector<VertexId>& around)
 {
-  // Vertices onto the creases and corners their faces outline, then edges
-  // along them; a second round catches vertices whose neighbourhood only
-  // became planar after the first. Samples noisier than the planes'
-  // tolerance confirm none: no search.
+  // Vertices onto the creases and corners their faces outline (everywhere,
+  // or within two edges of `around`), then edges along them; a second round
+  // catches vertices within two edges of those changed whose neighbourhood
+  // only became planar then. Samples noisier than the planes' tolerance
+  // confirm none: no search.
   if (sample_noise_ > kFeatureSampleFit * mean_edge_length_)
     return {};
   std::vector<std::size_t> indices;
@@ -717,8 +720,9 @@ Trainer::sharpenFeatures(Statistics& s)
       out.push_back(samples_[i].position);
   };
   std::vector<VertexId> all;
+  std::vector<char> tested = around.empty() ? std::vector<char>() : twoRings(mesh_, around);
   for (int round = 0; round < kFeatureRounds; ++round) {
-    const std::vector<FeatureVertex> features = snapToFeatures(mesh_, featureCosine(), near);
+    const std::vector<FeatureVertex> features = snapToFeatures(mesh_, featureCosine(), near, tested);
     if (features.empty())
       break; // the mesh is as it was: another round would find none either
     std::vector<VertexId> moved;
@@ -732,6 +736,9 @@ Trainer::sharpenFeatures(Statistics& s)
     s.splits += added.size();
     all.insert(all.end(), moved.begin(), moved.end());
     all.insert(all.end(), added.begin(), added.end());
+    std::vector<VertexId> changed = moved;
+    changed.insert(changed.end(), added.begin(), added.end());
+    tested = twoRings(mesh_, changed);
   }
   return all;
 }

@@ -207,7 +207,7 @@ private:
   void
   restoreDelaunay(const std::vector<char>& on_feature, Statistics& s);
   std::vector<VertexId>
-  sharpenFeatures(Statistics& s);
+  sharpenFeatures(Statistics& s, const std::vector<VertexId>& around);
   float
   featureCosine() const;
   bool

@@ -180,8 +180,9 @@ struct Parameters {
    * round) and by half its least-squares step across it. On noisy samples
    * (scattered about their local planes by more than a tenth of their
    * spacing) the moves along the normal are kept close to the neighbours'
-   * moves, in proportion to the noise, so the mesh averages the noise out
-   * instead of following it; clean samples are fitted as they are. Range
+   * moves, in proportion to the noise, and the moves across it shrink alike,
+   * so the mesh averages the noise out instead of following it; clean
+   * samples are fitted as they are. Range
    * [0, 100], default 6; 0 = off. Each round costs about one pass over the
    * samples (thinned to 3 per vertex). */
   std::uint32_t fit_iterations = 6;
