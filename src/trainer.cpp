@@ -51,7 +51,8 @@ constexpr unsigned kFitSweepsPerRound = 4; // Gauss-Seidel sweeps per assignment
 constexpr float kFitMaxMove = 0.25f; // largest normal move per fit round, in mean edge lengths
 constexpr float kFitTangentialShare = 0.5f; // share of the tangential least-squares step taken
 constexpr int kFeatureRounds = 2;            // snap and align rounds for sharp features
-constexpr int kFeatureSamples = 128;         // samples that fit and confirm a feature point
+constexpr int kFeatureSamples = 128;
+constexpr std::size_t kMaxDuplicateFactor = 8; // nearest-sample queries grow at most 8-fold past duplicates         // samples that fit and confirm a feature point
 constexpr float kFitMinFaceCosine = 0.5f;    // fit moves keep faces within 60 degrees of the normal
 constexpr double kFitSamplesPerVertex = 3.0; // the fit uses at most this many samples per vertex
 // The fit's moves along the normal may differ between neighbours by about
@@ -714,10 +715,7 @@ Trainer::sharpenFeatures(Statistics& s, const std::vector<VertexId>& around)
     return {};
   std::vector<std::size_t> indices;
   const NearSamples near = [&](const Vec3& p, std::vector<Vec3>& out) {
-    sample_index_.nearestK(p, kFeatureSamples, indices);
-    out.clear();
-    for (const std::size_t i : indices)
-      out.push_back(samples_[i].position);
+    nearestDistinctSamples(p, kFeatureSamples, indices, out);
   };
   std::vector<VertexId> all;
   std::vector<char> tested = around.empty() ? std::vector<char>() : twoRings(mesh_, around);
@@ -741,6 +739,37 @@ Trainer::sharpenFeatures(Statistics& s, const std::vector<VertexId>& around)
     tested = twoRings(mesh_, changed);
   }
   return all;
+}
+
+void
+Trainer::nearestDistinctSamples(const Vec3& p,
+                                std::size_t k,
+                                std::vector<std::size_t>& indices,
+                                std::vector<Vec3>& out) const
+{
+  // Exact duplicates tell nothing more: with them, the k nearest samples
+  // would cover a smaller patch, where a curved surface passes for planes.
+  // The samples come nearest first, so a duplicate lies within the run of
+  // samples at its distance that starts at run_start in out.
+  out.clear();
+  for (std::size_t wanted = k; out.size() < k; wanted *= 2) {
+    sample_index_.nearestK(p, static_cast<int>(wanted), indices);
+    out.clear();
+    std::size_t run_start = 0;
+    float run_d2 = -1.0f;
+    for (std::size_t j = 0; j < indices.size() && out.size() < k; ++j) {
+      const Vec3& q = samples_[indices[j]].position;
+      const float d2 = (q - p).squaredNorm();
+      if (d2 != run_d2) {
+        run_start = out.size();
+        run_d2 = d2;
+      }
+      if (std::find(out.begin() + static_cast<std::ptrdiff_t>(run_start), out.end(), q) == out.end())
+        out.push_back(q);
+    }
+    if (indices.size() < wanted || wanted >= kMaxDuplicateFactor * k)
+      break;
+  }
 }
 
 float

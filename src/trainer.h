@@ -208,6 +208,13 @@ private:
   restoreDelaunay(const std::vector<char>& on_feature, Statistics& s);
   std::vector<VertexId>
   sharpenFeatures(Statistics& s, const std::vector<VertexId>& around);
+  /** \brief Into out, the k samples nearest to p with distinct positions
+   * (fewer where the samples run out); indices is scratch. */
+  void
+  nearestDistinctSamples(const Vec3& p,
+                         std::size_t k,
+                         std::vector<std::size_t>& indices,
+                         std::vector<Vec3>& out) const;
   float
   featureCosine() const;
   bool

@@ -89,10 +89,10 @@ TEST(Noise, TheMeshOfNoisySamplesLiesCloserToTheSurfaceThanTheSamples)
   // 20 samples per vertex, noise 0.16 mean edge lengths: the mesh averages
   // it out (measured 0.30; the fit, unchecked, followed the noise: 1.65).
   const Points samples =
-      test::withNoise(test::sampleSphere(test::sized(20000, 4000), 1.0, Eigen::Vector3d::Zero(), 4),
+      test::withNoise(test::sampleSphere(test::sized(20000, 8000), 1.0, Eigen::Vector3d::Zero(), 4),
                       0.02, 5);
   Parameters p;
-  p.target_vertices = test::sized(1000, 200);
+  p.target_vertices = test::sized(1000, 400);
   const TriangleMesh mesh = test::runEngine(samples, p);
   EXPECT_EQ(computeTopology(mesh).euler_characteristic, 2);
   EXPECT_LT(sphereRms(mesh.vertices, 1.0), 0.5 * sphereRms(samples, 1.0));
