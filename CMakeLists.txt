@@ -42,7 +42,6 @@ add_library(pcl_sgc
   src/trainer.cpp
   src/engine.cpp
   src/mesh_metrics.cpp
-  src/feature_distance.cpp
   src/point_io.cpp
   src/smart_growing_cells.cpp
 )

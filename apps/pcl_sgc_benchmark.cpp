@@ -114,7 +114,7 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
     return false;
   }
   const pcl::sgc::FeatureDistanceReport r =
-      pcl::sgc::computeFeatureDistances(mesh, truth, samples, 30.0, 1.0);
+      pcl::sgc::computeFeatureDistances(mesh, truth, samples);
   std::printf("%s", pcl::sgc::toText(r).c_str());
   if (report_file.empty())
     return true;

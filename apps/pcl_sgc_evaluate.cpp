@@ -148,9 +148,8 @@ main(int argc, char** argv)
       json ? pcl::sgc::toJson(evaluation) + "\n" : pcl::sgc::toText(evaluation);
   std::fputs(report.c_str(), stdout);
   if (!truth_path.empty()) {
-    constexpr double kBandEdges = 1.0;
-    const std::string features = pcl::sgc::toText(
-        pcl::sgc::computeFeatureDistances(mesh, truth, samples, feature_angle, kBandEdges));
+    const std::string features =
+        pcl::sgc::toText(pcl::sgc::computeFeatureDistances(mesh, truth, samples, feature_angle));
     std::fputs(features.c_str(), stdout);
   }
   return 0;

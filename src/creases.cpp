@@ -27,7 +27,6 @@ constexpr float kPlanarity = 0.25f;       // group vertices within 0.25 edge len
 constexpr float kMinInlierShare = 0.7f;   // ... at least 70 % of them
 constexpr float kMaxSnap = 0.5f;          // feature point within half an edge length
 constexpr float kMaxCornerSnap = 0.75f;   // a corner within three quarters of one
-constexpr float kSampleFit = kFeatureSampleFit; // samples near it within 0.05 edge lengths of a plane
 constexpr float kMaxOffShare = 0.02f;     // but for 2 % of them (the edge of the set may reach a
                                           // corner's third plane, too few to fit)
 constexpr std::size_t kMinPlaneSamples = 3; // ... and at least 3 on each plane
@@ -220,9 +219,9 @@ normalGroups(const std::vector<RingFace>& faces, float min_cosine)
 /** Offset of the plane with unit normal n through the vertices of the faces
  * within 20 degrees of n (v excluded): their median height. False for fewer
  * than kMinGroupFaces such faces, and unless most of those vertices
- * (kMinInlierShare) lie within tolerance of it: the cheap test that spares
- * the vertices of noisy or curved regions the samples' fit (refinePlanes()),
- * which places the plane. */
+ * (kMinInlierShare) lie within tolerance of it; where it fails, the samples
+ * give the offset (densestHeight()), and the samples' fit (refinePlanes())
+ * places the plane either way. */
 bool
 planeOffset(const NeuralMesh& mesh,
             VertexId v,
@@ -487,15 +486,22 @@ cornerPoint(const FeaturePlanes& planes)
   return m.colPivHouseholderQr().solve(Vec3(planes.offsets[0], planes.offsets[1], planes.offsets[2]));
 }
 
-/** The point of the line where planes i and j meet nearest to p. */
+/** The point of the ray from origin in unit direction ray nearest to p. */
 Vec3
-creasePoint(const FeaturePlanes& planes, const Vec3& p, std::size_t i = 0, std::size_t j = 1)
+pointOnRay(const Vec3& origin, const Vec3& ray, const Vec3& p)
+{
+  return origin + std::max(0.0f, (p - origin).dot(ray)) * ray;
+}
+
+/** The point of the line where the two planes meet nearest to p. */
+Vec3
+creasePoint(const FeaturePlanes& planes, const Vec3& p)
 {
   // p + l0 n0 + l1 n1 on both planes.
-  const Vec3& n0 = planes.normals[i];
-  const Vec3& n1 = planes.normals[j];
-  const float d0 = planes.offsets[i];
-  const float d1 = planes.offsets[j];
+  const Vec3& n0 = planes.normals[0];
+  const Vec3& n1 = planes.normals[1];
+  const float d0 = planes.offsets[0];
+  const float d1 = planes.offsets[1];
   const float g = n0.dot(n1);
   Eigen::Matrix2f m;
   m << 1.0f, g, g, 1.0f;
@@ -565,8 +571,7 @@ featureLinePoint(const FeaturePlanes& planes, std::size_t i, std::size_t j, cons
 {
   if (planes.normals.size() < 3)
     return creasePoint(planes, p);
-  const Vec3& ray = planes.rays[i + j - 1]; // pairs (0, 1), (0, 2), (1, 2)
-  return planes.corner + std::max(0.0f, (p - planes.corner).dot(ray)) * ray;
+  return pointOnRay(planes.corner, planes.rays[i + j - 1], p); // pairs (0, 1), (0, 2), (1, 2)
 }
 
 /** True when the edge (a, b) cuts across a crease of the planes: a and b
@@ -615,7 +620,7 @@ isSplitOk(const NeuralMesh& mesh, HalfedgeId h, const Vec3& p, float edge)
 /** Refits the planes (initially `normals` and `offsets`, from groups of
  * faces with normals faces_normals) to the samples and confirms them
  * (samplesConfirm()), first within kRoughFit edge lengths, then within
- * kSampleFit; a corner's third plane is added when the samples show it
+ * kFeatureSampleFit; a corner's third plane is added when the samples show it
  * (addCornerPlane()). */
 bool
 confirmPlanes(const std::vector<Vec3>& samples,
@@ -776,8 +781,10 @@ VertexId
 splitAtCorner(NeuralMesh& mesh, const FeatureVertex& f)
 {
   const Vec3& corner = f.planes.corner;
+  if (mesh.isDeleted(f.vertex))
+    return VertexId();
   const float edge = mesh.meanEdgeLength(f.vertex);
-  if (mesh.isDeleted(f.vertex) || !nearestToCorner(mesh, f.vertex, corner) ||
+  if (!nearestToCorner(mesh, f.vertex, corner) ||
       (mesh.position(f.vertex) - corner).norm() < kMinSplitGap * edge)
     return VertexId();
   std::vector<std::pair<float, HalfedgeId>> edges;
@@ -815,7 +822,7 @@ findFeaturePlanes(const NeuralMesh& mesh,
   if (faces_normals.empty())
     return false;
   const float edge = mesh.meanEdgeLength(v);
-  const Tolerance tol{kSampleFit * edge, kRoughFit * edge, kMaxSnap * edge};
+  const Tolerance tol{kFeatureSampleFit * edge, kRoughFit * edge, kMaxSnap * edge};
   std::vector<Vec3> samples;
   near(mesh.position(v), samples);
   std::vector<Vec3> normals;
@@ -851,7 +858,7 @@ featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool 
     if (with_corner)
       keep(corner, kMaxCornerSnap / kMaxSnap * planes.reach);
     for (const Vec3& ray : planes.rays)
-      creases.push_back(corner + std::max(0.0f, (p - corner).dot(ray)) * ray);
+      creases.push_back(pointOnRay(corner, ray, p));
   }
   else
     creases.push_back(creasePoint(planes, p));

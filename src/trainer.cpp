@@ -50,9 +50,9 @@ constexpr float kValenceFlipMaxAngleSum = 3.14159265f + 0.35f; // pi + 20 degree
 constexpr unsigned kFitSweepsPerRound = 4; // Gauss-Seidel sweeps per assignment of the samples
 constexpr float kFitMaxMove = 0.25f; // largest normal move per fit round, in mean edge lengths
 constexpr float kFitTangentialShare = 0.5f; // share of the tangential least-squares step taken
-constexpr int kFeatureRounds = 2;            // snap and align rounds for sharp features
-constexpr int kFeatureSamples = 128;
-constexpr std::size_t kMaxDuplicateFactor = 8; // nearest-sample queries grow at most 8-fold past duplicates         // samples that fit and confirm a feature point
+constexpr int kFeatureRounds = 2;            // snap, align and split rounds for sharp features
+constexpr int kFeatureSamples = 128;         // samples that fit and confirm a feature point
+constexpr std::size_t kMaxDuplicateFactor = 8; // nearest-sample queries grow at most 8-fold past duplicates
 constexpr float kFitMinFaceCosine = 0.5f;    // fit moves keep faces within 60 degrees of the normal
 constexpr double kFitSamplesPerVertex = 3.0; // the fit uses at most this many samples per vertex
 // The fit's moves along the normal may differ between neighbours by about
@@ -732,11 +732,11 @@ Trainer::sharpenFeatures(Statistics& s, const std::vector<VertexId>& around)
     for (const VertexId v : added)
       registerVertex(v, counters_.mean());
     s.splits += added.size();
-    all.insert(all.end(), moved.begin(), moved.end());
-    all.insert(all.end(), added.begin(), added.end());
     std::vector<VertexId> changed = moved;
     changed.insert(changed.end(), added.begin(), added.end());
-    tested = twoRings(mesh_, changed);
+    all.insert(all.end(), changed.begin(), changed.end());
+    if (round + 1 < kFeatureRounds)
+      tested = twoRings(mesh_, changed);
   }
   return all;
 }

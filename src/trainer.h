@@ -206,6 +206,11 @@ private:
   fitToSamples(const std::vector<char>& frozen, Statistics& s);
   void
   restoreDelaunay(const std::vector<char>& on_feature, Statistics& s);
+  /** \brief Puts vertices onto the sharp features the samples confirm
+   * (snapToFeatures(), then alignEdgesWithFeatures() and
+   * splitAcrossFeatures()), searching everywhere when around is empty, else
+   * within two edges of the vertices in around. \return the vertices put on
+   * features, moved or added. */
   std::vector<VertexId>
   sharpenFeatures(Statistics& s, const std::vector<VertexId>& around);
   /** \brief Into out, the k samples nearest to p with distinct positions
@@ -248,11 +253,16 @@ private:
            const std::vector<float>& stiffness,
            std::vector<float>& moved,
            std::vector<float>& offset);
-  /** \brief A fit move: along the vertex normal, and across it. */
+  /** \brief A fit move: along the vertex normal, and across it (fitMove()). */
   struct FitMove {
     float along;
     Vec3 across;
   };
+  /** \brief The fit's move of v for its least-squares step (internal
+   * units) along its unit normal n, where weight (> 0) is the sum of its
+   * samples' squared barycentric weights and stiffness (>= 0, in the same
+   * units, per neighbour; 0 for clean samples) holds its offset (its normal
+   * moves since the fit began) close to its neighbours'. */
   FitMove
   fitMove(VertexId v,
           const Vec3& step,

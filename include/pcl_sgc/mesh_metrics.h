@@ -207,13 +207,14 @@ evaluateMesh(const Points& samples, const TriangleMesh& mesh);
  * \param band how near a feature point a sample must be to see it, and a
  *        mesh point to count as near it, in mean edge lengths of the mesh,
  *        > 0; 1 is usual
- * Cost O((mesh points + feature points) log(truth faces + samples)). */
+ * The defaults, 30 degrees and a band of 1, are what pcl_sgc_evaluate and
+ * pcl_sgc_benchmark use. Cost O((mesh points + feature points) log(truth faces + samples)). */
 FeatureDistanceReport
 computeFeatureDistances(const TriangleMesh& mesh,
                         const TriangleMesh& truth,
                         const Points& samples,
-                        double feature_angle_degrees,
-                        double band);
+                        double feature_angle_degrees = 30.0,
+                        double band = 1.0);
 
 /** \brief The feature report as three lines of text; distances also in mean
  * edge lengths of the mesh. */

@@ -88,7 +88,8 @@ struct Parameters {
   /** \brief Granularity adaption (§2.2.4): the mesh gets more vertices where
    * the surface is curved and fewer where it is flat. The curvature is
    * measured once, from the samples, at a fixed scale (the surface
-   * variation of all samples within about 3 target edge lengths), not from
+   * variation of the samples within about 3 target edge lengths, thinned to
+   * about 128 per disc on dense inputs), not from
    * the mesh's one-ring as in the paper: a one-ring curvature shrinks as its
    * region is refined and so undoes its own effect. Samples are then drawn in
    * proportion to the vertex density wanted there (see granularity_strength),
