@@ -1321,22 +1321,29 @@ Trainer::surfaceVariations(float radius, std::size_t target_vertices) const
                           static_cast<double>(target_vertices);
   const auto stride = static_cast<std::size_t>(std::max(1.0, per_disc / kCurvatureSamples));
   std::vector<Vec3> thinned;
-  thinned.reserve(samples_.size() / stride + 1);
-  for (std::size_t i = 0; i < samples_.size(); i += stride)
-    thinned.push_back(samples_[i].position);
-  SampleIndex index;
-  index.build(thinned);
+  SampleIndex thinned_index;
+  const SampleIndex* index = &sample_index_; // unthinned: the samples' own index
+  if (stride > 1) {
+    thinned.reserve(samples_.size() / stride + 1);
+    for (std::size_t i = 0; i < samples_.size(); i += stride)
+      thinned.push_back(samples_[i].position);
+    thinned_index.build(thinned);
+    index = &thinned_index;
+  }
+  const auto position = [&](std::size_t i) -> const Vec3& {
+    return stride > 1 ? thinned[i] : samples_[i].position;
+  };
   std::vector<float> variation(area_weight_.size(), -1.0f);
   std::vector<std::size_t> near;
   std::vector<Vec3> patch;
   for (std::size_t b = 0; b < variation.size(); ++b) {
-    index.withinRadius(samples_[b * kSpacingStride].position, radius,
-                       std::numeric_limits<unsigned>::max(), near);
+    index->withinRadius(samples_[b * kSpacingStride].position, radius,
+                        std::numeric_limits<unsigned>::max(), near);
     if (near.size() < kCurvatureMinSamples)
       continue;
     patch.clear();
     for (const std::size_t i : near)
-      patch.push_back(thinned[i]);
+      patch.push_back(position(i));
     const Vec3 variance = principalPlane(patch).variance;
     const float total = variance.sum();
     if (total > 0.0f)
