@@ -37,6 +37,7 @@ constexpr float kRoughFit = 0.2f;         // after the first, samples within 0.2
 constexpr float kMinGain = 0.1745f;       // flips must save 10 degrees of bending
 constexpr float kMinFlipAngle = 0.1745f;  // and leave no angle below 10 degrees
 constexpr int kFlipPasses = 4;
+constexpr float kMinSnapAngle = 0.0873f;  // a snap leaves no angle below 5 degrees
 constexpr float kOnPlane = 0.1f;          // a vertex within 0.1 edge lengths of a plane lies on it
 constexpr float kMinSplitGap = 0.2f;      // a crease vertex no nearer than 0.2 edge lengths to others
 constexpr int kRansacDraws = 64;          // sample triples tried per plane
@@ -337,7 +338,11 @@ flipIfLessBent(NeuralMesh& mesh, EdgeId e)
                        bendOrZero(f2, m_ad) + bendOrZero(f2, m_db);
   const float after = bend(g1, g2) + bendOrZero(g1, m_ca) + bendOrZero(g1, m_ad) +
                       bendOrZero(g2, m_bc) + bendOrZero(g2, m_db);
-  if (after > before - kMinGain)
+  // A sliver's normal, and so the bending it shows, is noise: it is flipped
+  // away unless that bends the faces by kMinGain more.
+  const bool sliver =
+      smallestAngle(a, b, c) < kMinFlipAngle || smallestAngle(b, a, d) < kMinFlipAngle;
+  if (after > before + (sliver ? kMinGain : -kMinGain))
     return false;
   // No fold: each new face agrees with the old pair.
   const Vec3 old = f1 + f2;
@@ -351,7 +356,10 @@ flipIfLessBent(NeuralMesh& mesh, EdgeId e)
   return true;
 }
 
-/** True when moving v to p turns none of its faces by more than 90 degrees. */
+/** True when moving v to p turns none of its faces by more than 90 degrees
+ * and leaves none with an angle below kMinSnapAngle that had none: a vertex
+ * moved onto the crease that two corners of its face lie on would flatten
+ * the face to a line, whose normal is noise. */
 bool
 keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p)
 {
@@ -359,7 +367,9 @@ keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p)
   return mesh.allFacesAt(v, [&](VertexId ia, VertexId ib) {
     const Vec3& a = mesh.position(ia);
     const Vec3& b = mesh.position(ib);
-    return (a - q).cross(b - q).dot((a - p).cross(b - p)) > 0.0f;
+    const float angle = smallestAngle(p, a, b);
+    return (a - q).cross(b - q).dot((a - p).cross(b - p)) > 0.0f &&
+           (angle >= kMinSnapAngle || angle >= smallestAngle(q, a, b));
   });
 }
 

@@ -69,7 +69,8 @@ struct FeatureVertex {
 
 /** \brief Moves every vertex with feature planes onto the first of its
  * feature targets (computed on the mesh as it was) that folds none of its
- * faces over; a corner goes to the vertex of its one-ring nearest to it.
+ * faces over and leaves none with an angle below 5 degrees that had none; a
+ * corner goes to the vertex of its one-ring nearest to it.
  * \param tested per vertex slot, 1 where to look; empty = everywhere
  * \return the vertices moved, with their planes. */
 std::vector<FeatureVertex>
@@ -98,7 +99,9 @@ splitAcrossFeatures(NeuralMesh& mesh, const std::vector<FeatureVertex>& features
  * feature, so that edges run along it: an edge is flipped when that lowers
  * the sum of the angles between the normals of adjacent faces over it and
  * its four neighbouring edges (a data-dependent triangulation) by more than
- * 10 degrees, without folding a face or making an angle below 10 degrees.
+ * 10 degrees, or, when one of its faces has an angle below 10 degrees (a
+ * sliver, whose normal is noise), adds no more than 10 degrees to it; never
+ * folding a face or making an angle below 10 degrees.
  * \return the number of flips. */
 std::size_t
 alignEdgesWithFeatures(NeuralMesh& mesh, const std::vector<VertexId>& vertices);

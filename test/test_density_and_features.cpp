@@ -110,12 +110,13 @@ cubeEdgeDistance(const Eigen::Vector3d& p)
 }
 
 struct CreaseReport {
-  double length = 0.0;       // total length of the mesh edges lying on cube edges
-  double median_bend = 0.0;  // median angle between the face normals at them, degrees
+  double length = 0.0;             // total length of the mesh edges along cube edges
+  double largest_bend_error = 0.0; // largest |angle between their face normals - 90|, degrees
 };
 
-/** The mesh edges whose two ends lie within a twentieth of the mean edge
- * length of a cube edge. */
+/** The mesh edges along a cube edge: their two ends and their midpoint lie
+ * within a twentieth of the mean edge length of one (an edge between two
+ * cube edges at a corner lies in a face, and its midpoint does not). */
 CreaseReport
 creaseReport(const TriangleMesh& mesh, double mean_edge)
 {
@@ -127,19 +128,16 @@ creaseReport(const TriangleMesh& mesh, double mean_edge)
       normals[std::minmax(t[k], t[(k + 1) % 3])].push_back(n.normalized());
   }
   CreaseReport r;
-  std::vector<double> bends;
+  const double near = 0.05 * mean_edge;
   for (const auto& [e, n] : normals) {
     const Eigen::Vector3d& a = mesh.vertices[e.first];
     const Eigen::Vector3d& b = mesh.vertices[e.second];
-    if (n.size() != 2 || cubeEdgeDistance(a) > 0.05 * mean_edge ||
-        cubeEdgeDistance(b) > 0.05 * mean_edge)
+    if (n.size() != 2 || cubeEdgeDistance(a) > near || cubeEdgeDistance(b) > near ||
+        cubeEdgeDistance(0.5 * (a + b)) > near)
       continue;
     r.length += (a - b).norm();
-    bends.push_back(std::acos(std::clamp(n[0].dot(n[1]), -1.0, 1.0)) * 180.0 / kPi);
-  }
-  if (!bends.empty()) {
-    std::nth_element(bends.begin(), bends.begin() + bends.size() / 2, bends.end());
-    r.median_bend = bends[bends.size() / 2];
+    const double bend = std::acos(std::clamp(n[0].dot(n[1]), -1.0, 1.0)) * 180.0 / kPi;
+    r.largest_bend_error = std::max(r.largest_bend_error, std::abs(bend - 90.0));
   }
   return r;
 }
@@ -181,10 +179,12 @@ TEST(SharpFeatures, CubeEdgesBecomeCreases)
     return;
   EXPECT_GT(on.quality.delaunay_fraction, 0.95);
   // The twelve unit edges are (mostly: not at the corners) traced by mesh
-  // edges, bent by about 90 degrees.
+  // edges, each bent by 90 degrees, give or take 15.
   const CreaseReport crease_on = creaseReport(sharp, on.quality.mean_edge_length);
+  std::printf("along the cube edges: %.2f long, bent by 90 +- %.1f degrees\n", crease_on.length,
+              crease_on.largest_bend_error);
   EXPECT_GT(crease_on.length, 0.7 * 12.0);
-  EXPECT_NEAR(crease_on.median_bend, 90.0, 15.0);
+  EXPECT_LT(crease_on.largest_bend_error, 15.0);
   // Along the edges and at the corners too, the mesh stays within half an
   // edge length of the cube.
   const double worst_on = largestCubeDistance(sharp);
