@@ -64,12 +64,24 @@ WinnerIndex::candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh)
   const pcl::PointXYZ q(p.x(), p.y(), p.z());
   std::vector<int>& idx = impl_->found_idx;
   std::vector<float>& dist = impl_->found_dist;
+  // The live candidate nearest to p where it is now: a slot freed by a
+  // collapse may since hold a vertex anywhere on the mesh, and a greedy walk
+  // from the far side of an object ends at a local minimum there.
   const int found = impl_->tree.nearestKSearch(q, kCandidates, idx, dist);
+  VertexId best;
+  float best_d2 = std::numeric_limits<float>::infinity();
   for (int i = 0; i < found; ++i) {
     const VertexId v = impl_->ids[static_cast<std::size_t>(idx[i])];
-    if (!mesh.isDeleted(v))
-      return v;
+    if (mesh.isDeleted(v))
+      continue;
+    const float d2 = (mesh.position(v) - p).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = v;
+    }
   }
+  if (best.valid())
+    return best;
   rebuild(mesh);
   impl_->tree.nearestKSearch(q, 1, idx, dist);
   return impl_->ids[static_cast<std::size_t>(idx[0])];

@@ -36,8 +36,8 @@ public:
   /** \brief True when the vertex count drifted by more than the rebuild factor. */
   bool
   isStale(const NeuralMesh& mesh) const;
-  /** \brief A live vertex near p according to the snapshot (rebuilding it if
-   * every candidate it knows was deleted). */
+  /** \brief A live vertex near p: of the snapshot's 8 nearest to p, the live
+   * one nearest to p now (rebuilding the snapshot if all were deleted). */
   VertexId
   candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh);
   /** \brief Greedy descent from start to a vertex none of whose neighbours is

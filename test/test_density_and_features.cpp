@@ -202,6 +202,23 @@ TEST(SharpFeatures, CubeEdgesBecomeCreases)
   EXPECT_LT(on.distance.rms_samples_to_mesh, 0.7 * off.distance.rms_samples_to_mesh);
 }
 
+TEST(SharpFeatures, ASparselySampledCubeHasNoDents)
+{
+  // Six samples per vertex: before the winner lookup checked where a reused
+  // vertex slot is now, a few samples won a vertex on the opposite face and
+  // pulled it through the cube, leaving dents of almost an edge length.
+  const Points samples = test::sampleCube(test::sized(60000, 20000), 1.0, 1);
+  Parameters p;
+  p.target_vertices = test::sized(10000, 3300);
+  const TriangleMesh mesh = test::runEngine(samples, p);
+  const MeshEvaluation e = evaluateMesh(samples, mesh);
+  EXPECT_EQ(e.topology.euler_characteristic, 2);
+  EXPECT_EQ(e.topology.boundary_loops, 0u);
+  const double worst = largestCubeDistance(mesh) / e.quality.mean_edge_length;
+  std::printf("largest distance to the cube: %.3f mean edge lengths\n", worst);
+  EXPECT_LT(worst, 0.5);
+}
+
 TEST(SharpFeatures, SmoothSurfacesHaveNone)
 {
   Parameters p;

@@ -82,6 +82,29 @@ TEST(WinnerIndex, StaleSnapshotStillGivesLiveVertices)
   }
 }
 
+TEST(WinnerIndex, ASlotReusedFarAwayIsNoCandidate)
+{
+  // A collapse frees the slot of the vertex nearest to p, a split on the far
+  // side of the sphere takes it: the snapshot still lists the slot at p. A
+  // walk from there would end at the point of the far side nearest to p, two
+  // radii away, and train that vertex through the sphere.
+  NeuralMesh mesh = sphereMesh(3);
+  WinnerIndex index;
+  index.rebuild(mesh);
+  const Eigen::Vector3f p(0.0f, 0.0f, 1.0f);
+  const VertexId nearest = index.candidate(p, mesh);
+  ASSERT_TRUE(mesh.isCollapseOk(mesh.halfedge(nearest)));
+  mesh.collapse(mesh.halfedge(nearest));
+  const VertexId far_vertex = WinnerIndex::bruteForce(mesh, -p);
+  const EdgeId far_edge = NeuralMesh::edge(mesh.halfedge(far_vertex));
+  const VertexId reused = mesh.splitEdge(far_edge, mesh.position(far_vertex));
+  ASSERT_EQ(reused, nearest); // the freed slot was taken
+  ASSERT_EQ(mesh.validate(), "");
+  const VertexId found = index.candidate(p, mesh);
+  EXPECT_NE(found, reused);
+  EXPECT_LT((mesh.position(found) - p).norm(), 0.5f);
+}
+
 } // namespace
 } // namespace sgc
 } // namespace pcl
