@@ -96,8 +96,10 @@ TEST(WinnerIndex, ASlotReusedFarAwayIsNoCandidate)
   ASSERT_TRUE(mesh.isCollapseOk(mesh.halfedge(nearest)));
   mesh.collapse(mesh.halfedge(nearest));
   const VertexId far_vertex = WinnerIndex::bruteForce(mesh, -p);
-  const EdgeId far_edge = NeuralMesh::edge(mesh.halfedge(far_vertex));
-  const VertexId reused = mesh.splitEdge(far_edge, mesh.position(far_vertex));
+  const HalfedgeId far_edge = mesh.halfedge(far_vertex);
+  const VertexId reused =
+      mesh.splitEdge(NeuralMesh::edge(far_edge),
+                     0.5f * (mesh.position(far_vertex) + mesh.position(mesh.toVertex(far_edge))));
   ASSERT_EQ(reused, nearest); // the freed slot was taken
   ASSERT_EQ(mesh.validate(), "");
   const VertexId found = index.candidate(p, mesh);
