@@ -359,18 +359,41 @@ flipIfLessBent(NeuralMesh& mesh, EdgeId e)
 /** True when moving v to p turns none of its faces by more than 90 degrees
  * and leaves none with an angle below kMinSnapAngle that had none: a vertex
  * moved onto the crease that two corners of its face lie on would flatten
- * the face to a line, whose normal is noise. */
+ * the face to a line, whose normal is noise. Faces at `except` (a vertex v
+ * is merged into) are not checked. */
 bool
-keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p)
+keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p, VertexId except = VertexId())
 {
   const Vec3& q = mesh.position(v);
   return mesh.allFacesAt(v, [&](VertexId ia, VertexId ib) {
+    if (ia == except || ib == except)
+      return true;
     const Vec3& a = mesh.position(ia);
     const Vec3& b = mesh.position(ib);
     const float angle = smallestAngle(p, a, b);
     return (a - q).cross(b - q).dot((a - p).cross(b - p)) > 0.0f &&
            (angle >= kMinSnapAngle || angle >= smallestAngle(q, a, b));
   });
+}
+
+/** Merges v into the neighbour that lies where v should go (within
+ * kMinSplitGap edge lengths of target): a vertex that cannot move onto its
+ * crease because a face would flatten there sits next to a crease vertex. */
+bool
+mergeIntoNeighbourAt(NeuralMesh& mesh, VertexId v, const Vec3& target)
+{
+  const float gap = kMinSplitGap * mesh.meanEdgeLength(v);
+  HalfedgeId merge;
+  mesh.forEachOutgoing(v, [&](HalfedgeId h) {
+    const VertexId b = mesh.toVertex(h);
+    if (!merge.valid() && (mesh.position(b) - target).norm() < gap && mesh.isCollapseOk(h) &&
+        keepsFaces(mesh, v, mesh.position(b), b))
+      merge = h;
+  });
+  if (!merge.valid())
+    return false;
+  mesh.collapse(merge);
+  return true;
 }
 
 /** True when the samples lie on the planes (n_k, offset_k): each (all but
@@ -910,7 +933,8 @@ std::vector<FeatureVertex>
 snapToFeatures(NeuralMesh& mesh,
                float min_cosine,
                const NearSamples& near,
-               const std::vector<char>& tested)
+               const std::vector<char>& tested,
+               std::vector<VertexId>& merged)
 {
   struct Candidate {
     FeatureVertex feature;
@@ -930,13 +954,19 @@ snapToFeatures(NeuralMesh& mesh,
       candidates.push_back({{v, planes}, std::move(t)});
   }
   std::vector<FeatureVertex> moved;
-  for (Candidate& c : candidates)
-    for (const NeuralMesh::Position& t : c.targets)
-      if (keepsFaces(mesh, c.feature.vertex, t)) {
-        mesh.position(c.feature.vertex) = t;
-        moved.push_back(std::move(c.feature));
-        break;
-      }
+  for (Candidate& c : candidates) {
+    const VertexId v = c.feature.vertex;
+    if (mesh.isDeleted(v))
+      continue;
+    const auto fits = [&](const NeuralMesh::Position& t) { return keepsFaces(mesh, v, t); };
+    const auto t = std::find_if(c.targets.begin(), c.targets.end(), fits);
+    if (t != c.targets.end()) {
+      mesh.position(v) = *t;
+      moved.push_back(std::move(c.feature));
+    } else if (mergeIntoNeighbourAt(mesh, v, c.targets.front())) {
+      merged.push_back(v);
+    }
+  }
   return moved;
 }
 

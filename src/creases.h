@@ -70,14 +70,19 @@ struct FeatureVertex {
 /** \brief Moves every vertex with feature planes onto the first of its
  * feature targets (computed on the mesh as it was) that folds none of its
  * faces over and leaves none with an angle below 5 degrees that had none; a
- * corner goes to the vertex of its one-ring nearest to it.
+ * corner goes to the vertex of its one-ring nearest to it. A vertex that no
+ * target fits is merged into its neighbour within 0.2 edge lengths of its
+ * first target, if any (collapsing their edge flips no face): it would
+ * flatten a face with that neighbour.
  * \param tested per vertex slot, 1 where to look; empty = everywhere
+ * \param merged the vertices merged away are appended
  * \return the vertices moved, with their planes. */
 std::vector<FeatureVertex>
 snapToFeatures(NeuralMesh& mesh,
                float min_cosine,
                const NearSamples& near,
-               const std::vector<char>& tested);
+               const std::vector<char>& tested,
+               std::vector<VertexId>& merged);
 
 /** \brief Per vertex slot, 1 for the given vertices and those within two
  * edges of them. */

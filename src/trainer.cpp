@@ -720,9 +720,14 @@ Trainer::sharpenFeatures(Statistics& s, const std::vector<VertexId>& around)
   std::vector<VertexId> all;
   std::vector<char> tested = around.empty() ? std::vector<char>() : twoRings(mesh_, around);
   for (int round = 0; round < kFeatureRounds; ++round) {
-    const std::vector<FeatureVertex> features = snapToFeatures(mesh_, featureCosine(), near, tested);
+    std::vector<VertexId> merged;
+    const std::vector<FeatureVertex> features =
+        snapToFeatures(mesh_, featureCosine(), near, tested, merged);
+    for (const VertexId v : merged)
+      counters_.erase(v);
+    s.collapses += merged.size();
     if (features.empty())
-      break; // the mesh is as it was: another round would find none either
+      break; // nothing moved or was added: another round would test nothing
     std::vector<VertexId> moved;
     for (const FeatureVertex& f : features)
       moved.push_back(f.vertex);
@@ -738,6 +743,9 @@ Trainer::sharpenFeatures(Statistics& s, const std::vector<VertexId>& around)
     if (round + 1 < kFeatureRounds)
       tested = twoRings(mesh_, changed);
   }
+  // A later round may have merged a vertex an earlier one moved.
+  all.erase(std::remove_if(all.begin(), all.end(), [&](VertexId v) { return mesh_.isDeleted(v); }),
+            all.end());
   return all;
 }
 

@@ -202,18 +202,41 @@ TEST(SharpFeatures, CubeEdgesBecomeCreases)
   EXPECT_LT(on.distance.rms_samples_to_mesh, 0.7 * off.distance.rms_samples_to_mesh);
 }
 
+TEST(SharpFeatures, CubeEdgesBendByNinetyDegreesWhateverTheSeed)
+{
+  // Seed 3 left, before vertices that could not reach the crease were merged
+  // into the crease vertex next to them, one edge by a corner bent by 127
+  // degrees.
+  if (PCL_SGC_EXPENSIVE_CHECKS_ENABLED)
+    return;
+  const Points samples = test::sampleCube(60000, 1.0, 1);
+  for (const std::uint64_t seed : {2, 3, 4}) {
+    Parameters p;
+    p.target_vertices = 5000;
+    p.seed = seed;
+    const TriangleMesh mesh = test::runEngine(samples, p);
+    const double mean_edge = evaluateMesh(samples, mesh).quality.mean_edge_length;
+    const CreaseReport crease = creaseReport(mesh, mean_edge);
+    EXPECT_GT(crease.length, 0.7 * 12.0) << "seed " << seed;
+    EXPECT_LT(crease.largest_bend_error, 15.0) << "seed " << seed;
+  }
+}
+
 TEST(SharpFeatures, ASparselySampledCubeHasNoDents)
 {
   // Six samples per vertex: before the winner lookup checked where a reused
   // vertex slot is now, a few samples won a vertex on the opposite face and
   // pulled it through the cube, leaving dents of almost an edge length.
-  const Points samples = test::sampleCube(test::sized(60000, 20000), 1.0, 1);
+  const Points samples = test::sampleCube(test::sized(60000, 12000), 1.0, 1);
   Parameters p;
-  p.target_vertices = test::sized(10000, 3300);
+  p.target_vertices = test::sized(10000, 2000);
   const TriangleMesh mesh = test::runEngine(samples, p);
   const MeshEvaluation e = evaluateMesh(samples, mesh);
   EXPECT_EQ(e.topology.euler_characteristic, 2);
   EXPECT_EQ(e.topology.boundary_loops, 0u);
+  // The smaller run of the expensive-checks build checks validity only.
+  if (PCL_SGC_EXPENSIVE_CHECKS_ENABLED)
+    return;
   const double worst = largestCubeDistance(mesh) / e.quality.mean_edge_length;
   std::printf("largest distance to the cube: %.3f mean edge lengths\n", worst);
   EXPECT_LT(worst, 0.5);
