@@ -7,6 +7,7 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace pcl {
@@ -14,6 +15,27 @@ namespace sgc {
 namespace {
 constexpr double kRebuildFactor = 1.25;
 constexpr int kCandidates = 8;
+
+/** The live vertex among id(0) .. id(count - 1) nearest to p; invalid when
+ * all are deleted. */
+template <class Id>
+VertexId
+nearestLive(const NeuralMesh& mesh, const Eigen::Vector3f& p, std::size_t count, Id id)
+{
+  VertexId best;
+  float best_d2 = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < count; ++i) {
+    const VertexId v = id(i);
+    if (mesh.isDeleted(v))
+      continue;
+    const float d2 = (mesh.position(v) - p).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = v;
+    }
+  }
+  return best;
+}
 } // namespace
 
 struct WinnerIndex::Impl {
@@ -68,18 +90,10 @@ WinnerIndex::candidate(const Eigen::Vector3f& p, const NeuralMesh& mesh)
   // collapse may since hold a vertex anywhere on the mesh, and a greedy walk
   // from the far side of an object ends at a local minimum there.
   const int found = impl_->tree.nearestKSearch(q, kCandidates, idx, dist);
-  VertexId best;
-  float best_d2 = std::numeric_limits<float>::infinity();
-  for (int i = 0; i < found; ++i) {
-    const VertexId v = impl_->ids[static_cast<std::size_t>(idx[i])];
-    if (mesh.isDeleted(v))
-      continue;
-    const float d2 = (mesh.position(v) - p).squaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = v;
-    }
-  }
+  const VertexId best =
+      nearestLive(mesh, p, static_cast<std::size_t>(std::max(found, 0)), [&](std::size_t i) {
+        return impl_->ids[static_cast<std::size_t>(idx[i])];
+      });
   if (best.valid())
     return best;
   rebuild(mesh);
@@ -117,19 +131,9 @@ WinnerIndex::walk(const NeuralMesh& mesh,
 VertexId
 WinnerIndex::bruteForce(const NeuralMesh& mesh, const Eigen::Vector3f& p)
 {
-  VertexId best;
-  float best_d = std::numeric_limits<float>::infinity();
-  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
-    const VertexId v(i);
-    if (mesh.isDeleted(v))
-      continue;
-    const float d = (mesh.position(v) - p).squaredNorm();
-    if (d < best_d) {
-      best_d = d;
-      best = v;
-    }
-  }
-  return best;
+  return nearestLive(mesh, p, mesh.vertexCapacity(), [](std::size_t i) {
+    return VertexId(static_cast<std::uint32_t>(i));
+  });
 }
 
 } // namespace sgc
