@@ -24,42 +24,53 @@ include(PclSgcDependencies)
 include(PclSgcWarnings)
 
 # ---------------------------------------------------------------------------
-# The library: a non-template engine compiled once, plus explicit
-# instantiations of the pcl::SmartGrowingCells facade for common point types.
-add_library(pcl_sgc
+# Three libraries (src/README.md maps the folders):
+#   pcl_sgc       the engine (mesh kernel, spatial search, the learning loop,
+#                 topology and refinement phases) compiled once, plus explicit
+#                 instantiations of the pcl::SmartGrowingCells facade;
+#   pcl_sgc_io    point-cloud and mesh files (guarded loaders, atomic writers);
+#   pcl_sgc_eval  mesh quality, topology and distance metrics.
+# Each is exported as pcl_sgc::pcl_sgc, pcl_sgc::io and pcl_sgc::eval.
+function(pcl_sgc_add_library name export_name)
+  add_library(${name} ${ARGN})
+  add_library(pcl_sgc::${export_name} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${export_name})
+  target_compile_features(${name} PUBLIC cxx_std_17)
+  set_target_properties(${name} PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+  target_link_libraries(${name} PUBLIC ${PCL_LIBRARIES})
+  target_compile_definitions(${name} PUBLIC ${PCL_DEFINITIONS})
+  if(PCL_SGC_EXPENSIVE_CHECKS)
+    target_compile_definitions(${name} PUBLIC PCL_SGC_EXPENSIVE_CHECKS=1)
+  endif()
+  pcl_sgc_set_warnings(${name})
+  pcl_sgc_apply_sanitizers(${name})
+endfunction()
+
+pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/assert.cpp
   src/parameters.cpp
-  src/neural_mesh.cpp
-  src/signal_counters.cpp
-  src/winner_index.cpp
-  src/ring_cache.cpp
-  src/sample_index.cpp
-  src/alias_table.cpp
-  src/cut_out.cpp
-  src/coalescing.cpp
-  src/seed_surface.cpp
-  src/creases.cpp
-  src/trainer.cpp
+  src/mesh/neural_mesh.cpp
+  src/mesh/ring_cache.cpp
+  src/spatial/sample_index.cpp
+  src/spatial/winner_index.cpp
+  src/learning/signal_counters.cpp
+  src/learning/alias_table.cpp
+  src/learning/seed_surface.cpp
+  src/learning/trainer.cpp
+  src/topology/cut_out.cpp
+  src/topology/coalescing.cpp
+  src/refinement/discontinuity_vertices.cpp
   src/engine.cpp
-  src/mesh_metrics.cpp
-  src/point_io.cpp
   src/smart_growing_cells.cpp
 )
-add_library(pcl_sgc::pcl_sgc ALIAS pcl_sgc)
-target_compile_features(pcl_sgc PUBLIC cxx_std_17)
-set_target_properties(pcl_sgc PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_include_directories(pcl_sgc PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(pcl_sgc SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_link_libraries(pcl_sgc PUBLIC ${PCL_LIBRARIES})
-target_compile_definitions(pcl_sgc PUBLIC ${PCL_DEFINITIONS})
-if(PCL_SGC_EXPENSIVE_CHECKS)
-  target_compile_definitions(pcl_sgc PUBLIC PCL_SGC_EXPENSIVE_CHECKS=1)
-endif()
-pcl_sgc_set_warnings(pcl_sgc)
-pcl_sgc_apply_sanitizers(pcl_sgc)
+pcl_sgc_add_library(pcl_sgc_io io src/io/point_io.cpp)
+pcl_sgc_add_library(pcl_sgc_eval eval src/eval/mesh_metrics.cpp)
 
 # ---------------------------------------------------------------------------
 if(PCL_SGC_BUILD_APPS)

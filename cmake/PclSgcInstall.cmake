@@ -1,7 +1,7 @@
 # Installs headers, the library and an exported pcl_sgc:: package configuration.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS pcl_sgc EXPORT pcl_sgcTargets
+install(TARGETS pcl_sgc pcl_sgc_io pcl_sgc_eval EXPORT pcl_sgcTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

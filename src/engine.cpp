@@ -2,8 +2,8 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "morton.h"
-#include "trainer.h"
+#include "util/morton.h"
+#include "learning/trainer.h"
 
 #include <pcl_sgc/engine.h>
 

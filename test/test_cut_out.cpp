@@ -2,8 +2,8 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "coalescing.h"
-#include "cut_out.h"
+#include "topology/coalescing.h"
+#include "topology/cut_out.h"
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
 

@@ -4,11 +4,11 @@
  */
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
-#include "random.h"
-#include "ring_cache.h"
+#include "util/random.h"
+#include "mesh/ring_cache.h"
 
 #include <pcl_sgc/mesh_metrics.h>
-#include <pcl_sgc/neural_mesh.h>
+#include "mesh/neural_mesh.h"
 
 #include <gtest/gtest.h>
 

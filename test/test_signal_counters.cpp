@@ -2,9 +2,9 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "alias_table.h"
-#include "random.h"
-#include "signal_counters.h"
+#include "learning/alias_table.h"
+#include "util/random.h"
+#include "learning/signal_counters.h"
 
 #include <gtest/gtest.h>
 

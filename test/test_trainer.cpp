@@ -4,7 +4,7 @@
  */
 #include "procedural_shapes.h"
 #include "run_engine.h"
-#include "trainer.h"
+#include "learning/trainer.h"
 
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>

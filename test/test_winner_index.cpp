@@ -4,8 +4,8 @@
  */
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
-#include "random.h"
-#include "winner_index.h"
+#include "util/random.h"
+#include "spatial/winner_index.h"
 
 #include <gtest/gtest.h>
 

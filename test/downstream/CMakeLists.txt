@@ -10,4 +10,4 @@ find_package(pcl_sgc REQUIRED)
 message(STATUS "pcl_sgc ${pcl_sgc_VERSION} from ${pcl_sgc_DIR}")
 
 add_executable(pcl_sgc_downstream main.cpp)
-target_link_libraries(pcl_sgc_downstream PRIVATE pcl_sgc::pcl_sgc)
+target_link_libraries(pcl_sgc_downstream PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval)

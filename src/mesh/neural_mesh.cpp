@@ -2,7 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_sgc/neural_mesh.h>
+#include "mesh/neural_mesh.h"
 
 #include <Eigen/Geometry>
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <pcl_sgc/assert.h>
-#include <pcl_sgc/prefetch.h>
+#include "util/prefetch.h"
 #include <pcl_sgc/types.h>
 
 #include <Eigen/Core>

@@ -2,7 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "ring_cache.h"
+#include "mesh/ring_cache.h"
 
 namespace pcl {
 namespace sgc {

@@ -4,9 +4,9 @@
  */
 #pragma once
 
-#include "ring_cache.h"
+#include "mesh/ring_cache.h"
 
-#include <pcl_sgc/neural_mesh.h>
+#include "mesh/neural_mesh.h"
 
 #include <memory>
 

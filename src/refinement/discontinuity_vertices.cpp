@@ -2,10 +2,10 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "creases.h"
+#include "refinement/discontinuity_vertices.h"
 
-#include "random.h"
-#include "seed_surface.h"
+#include "util/random.h"
+#include "learning/seed_surface.h"
 
 #include <Eigen/Dense>
 

@@ -2,7 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "signal_counters.h"
+#include "learning/signal_counters.h"
 
 #include <algorithm>
 #include <cmath>

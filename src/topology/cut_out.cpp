@@ -2,7 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "cut_out.h"
+#include "topology/cut_out.h"
 
 #include <Eigen/Geometry>
 

@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include <pcl_sgc/neural_mesh.h>
+#include "mesh/neural_mesh.h"
 #include <pcl_sgc/parameters.h>
 
 #include <vector>

@@ -2,15 +2,15 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "trainer.h"
+#include "learning/trainer.h"
 
-#include "closest_point.h"
-#include "coalescing.h"
-#include "creases.h"
-#include "cut_out.h"
-#include "huge_pages.h"
-#include "morton.h"
-#include "seed_surface.h"
+#include "mesh/closest_point.h"
+#include "topology/coalescing.h"
+#include "refinement/discontinuity_vertices.h"
+#include "topology/cut_out.h"
+#include "util/huge_pages.h"
+#include "util/morton.h"
+#include "learning/seed_surface.h"
 
 #include <Eigen/Geometry>
 

@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include "random.h"
+#include "util/random.h"
 
 #include <cstdint>
 #include <vector>

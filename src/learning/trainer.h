@@ -4,16 +4,16 @@
  */
 #pragma once
 
-#include "alias_table.h"
-#include "random.h"
-#include "ring_cache.h"
-#include "sample_index.h"
-#include "seed_surface.h"
-#include "signal_counters.h"
-#include "winner_index.h"
+#include "learning/alias_table.h"
+#include "util/random.h"
+#include "mesh/ring_cache.h"
+#include "spatial/sample_index.h"
+#include "learning/seed_surface.h"
+#include "learning/signal_counters.h"
+#include "spatial/winner_index.h"
 
 #include <pcl_sgc/engine.h>
-#include <pcl_sgc/neural_mesh.h>
+#include "mesh/neural_mesh.h"
 #include <pcl_sgc/parameters.h>
 
 #include <array>

@@ -4,8 +4,8 @@
  */
 #pragma once
 
-#include <pcl_sgc/neural_mesh.h>
-#include <pcl_sgc/prefetch.h>
+#include "mesh/neural_mesh.h"
+#include "util/prefetch.h"
 
 #include <cstdint>
 #include <vector>

@@ -2,7 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "seed_surface.h"
+#include "learning/seed_surface.h"
 
 #include <Eigen/Eigenvalues>
 
