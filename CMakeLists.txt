@@ -57,15 +57,25 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/parameters.cpp
   src/mesh/neural_mesh.cpp
   src/mesh/ring_cache.cpp
+  src/mesh/delaunay_flips.cpp
   src/spatial/sample_index.cpp
   src/spatial/winner_index.cpp
+  src/spatial/sample_set.cpp
   src/learning/signal_counters.cpp
   src/learning/alias_table.cpp
   src/learning/seed_surface.cpp
+  src/learning/network.cpp
+  src/learning/seeding.cpp
+  src/learning/adaption.cpp
   src/learning/trainer.cpp
   src/topology/cut_out.cpp
   src/topology/coalescing.cpp
+  src/topology/topology_learning.cpp
+  src/topology/cleanup.cpp
   src/refinement/discontinuity_vertices.cpp
+  src/refinement/sharp_features.cpp
+  src/refinement/granularity.cpp
+  src/refinement/least_squares_fit.cpp
   src/engine.cpp
   src/smart_growing_cells.cpp
 )

@@ -4,6 +4,8 @@
  */
 #include "refinement/discontinuity_vertices.h"
 
+#include "mesh/predicates.h"
+
 #include "util/random.h"
 #include "learning/seed_surface.h"
 
@@ -344,9 +346,7 @@ flipIfLessBent(NeuralMesh& mesh, EdgeId e)
       smallestAngle(a, b, c) < kMinFlipAngle || smallestAngle(b, a, d) < kMinFlipAngle;
   if (after > before + (sliver ? kMinGain : -kMinGain))
     return false;
-  // No fold: each new face agrees with the old pair.
-  const Vec3 old = f1 + f2;
-  if (g1.dot(old) <= 0.0f || g2.dot(old) <= 0.0f)
+  if (!flipKeepsFacing(f1, f2, g1, g2))
     return false;
   if (smallestAngle(d, c, a) < kMinFlipAngle || smallestAngle(c, d, b) < kMinFlipAngle)
     return false;
@@ -365,14 +365,9 @@ bool
 keepsFaces(const NeuralMesh& mesh, VertexId v, const Vec3& p, VertexId except = VertexId())
 {
   const Vec3& q = mesh.position(v);
-  return mesh.allFacesAt(v, [&](VertexId ia, VertexId ib) {
-    if (ia == except || ib == except)
-      return true;
-    const Vec3& a = mesh.position(ia);
-    const Vec3& b = mesh.position(ib);
+  return moveKeepsFaces(mesh, v, q, p, 0.0f, except, [&](const Vec3& a, const Vec3& b) {
     const float angle = smallestAngle(p, a, b);
-    return (a - q).cross(b - q).dot((a - p).cross(b - p)) > 0.0f &&
-           (angle >= kMinSnapAngle || angle >= smallestAngle(q, a, b));
+    return angle >= kMinSnapAngle || angle >= smallestAngle(q, a, b);
   });
 }
 
