@@ -67,6 +67,8 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/learning/network.cpp
   src/learning/seeding.cpp
   src/learning/adaption.cpp
+  src/learning/winner_search.cpp
+  src/learning/vertex_split_collapse.cpp
   src/learning/trainer.cpp
   src/topology/cut_out.cpp
   src/topology/coalescing.cpp

@@ -6,8 +6,9 @@
 
 #include "learning/adaption.h"
 #include "learning/seeding.h"
+#include "learning/vertex_split_collapse.h"
+#include "learning/winner_search.h"
 #include "mesh/delaunay_flips.h"
-#include "mesh/predicates.h"
 #include "refinement/least_squares_fit.h"
 #include "refinement/sharp_features.h"
 #include "topology/cleanup.h"
@@ -28,7 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
-constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (2 edges)^2
 constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
 constexpr double kUnsupportedCutShare = 0.1; // share of the target before support cut-outs
@@ -45,39 +45,11 @@ constexpr std::uint64_t kSettleCoalescingChunks = 8;
 constexpr std::uint64_t kGrowthBudget = 20; // growth steps allowed, in steps_per_split per target vertex
 constexpr double kEqualizeGrowth = 1.1; // valence sweep each time the mesh grew by 10 %
 constexpr double kReorderGrowth = 1.2;  // memory re-layout each time the mesh grew by 20 %
-constexpr float kCollapseMinCosine = 0.25f; // a collapse turns no remaining face by 75 degrees or more
 
 double
 seconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
-}
-
-/** Moving fromVertex(h) onto toVertex(h) flips no remaining face. */
-bool
-collapseKeepsFaces(const NeuralMesh& mesh, HalfedgeId h)
-{
-  const VertexId v0 = mesh.fromVertex(h);
-  const VertexId v1 = mesh.toVertex(h);
-  return moveKeepsFaces(mesh, v0, mesh.position(v0), mesh.position(v1), kCollapseMinCosine, v1);
-}
-
-/** Valence deviation from 6 at the vertices whose valence collapsing h changes. */
-int
-collapseIrregularity(const NeuralMesh& mesh, HalfedgeId h)
-{
-  const VertexId v0 = mesh.fromVertex(h);
-  const VertexId v1 = mesh.toVertex(h);
-  const int merged = static_cast<int>(mesh.valence(v0) + mesh.valence(v1)) - 4;
-  int score = (merged - 6) * (merged - 6);
-  const HalfedgeId o = NeuralMesh::opposite(h);
-  for (const HalfedgeId side : {h, o}) {
-    if (mesh.isBoundary(side))
-      continue;
-    const int val = static_cast<int>(mesh.valence(mesh.toVertex(mesh.next(side)))) - 1;
-    score += (val - 6) * (val - 6);
-  }
-  return score;
 }
 
 } // namespace
@@ -188,7 +160,7 @@ Trainer::grow(std::size_t target, const ProgressCallback& cb, Statistics& s)
     }
     for (std::uint32_t i = 0; i < params_.steps_per_split; ++i)
       step(eps_w, eps_n, s);
-    splitBest(s);
+    splitBest(net_, s);
     if (++window_splits == kStallWindowSplits) {
       if (isStalled(window_vertices))
         reactToStall(s);
@@ -306,14 +278,14 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
       granularity_.empty() ? rng_.index(static_cast<std::uint32_t>(samples_.size()))
                            : granularity_.draw(samples_, rng_);
   detail::prefetch(&samples_[sample_after_next_]);
-  prefetchRemembered(samples_[next_sample_].memory);
+  prefetchRemembered(net_, samples_[next_sample_].memory);
   const Vec3 sample = samples_[si].position;
-  const VertexId w = findWinner(sample, si);
+  const VertexId w = findWinner(net_, samples_, sample, si);
   net_.counters.prefetch(w);
   if (timed)
     t1 = Clock::now();
   if (check_interval_ != 0 && steps_ % check_interval_ == 0)
-    checkWinner(w, sample, s);
+    checkWinner(net_, w, sample, s);
   const float d2 = (net_.mesh.position(w) - sample).squaredNorm();
   error_ms_ += kErrorMemory * (d2 - error_ms_);
   adapt(net_, w, sample, eps_winner, eps_neighbour);
@@ -338,54 +310,6 @@ Trainer::step(float eps_winner, float eps_neighbour, Statistics& s)
   }
 }
 
-VertexId
-Trainer::findWinner(const Vec3& sample, std::uint32_t sample_index)
-{
-  net_.rings.fit(net_.mesh);
-  const std::uint64_t key = samples_[sample_index].memory;
-  const VertexId remembered(static_cast<std::uint32_t>(key & 0xffffffffu));
-  VertexId start = net_.isRemembered(key) ? remembered : VertexId();
-  // Samples are in spatial (Morton) order, so a neighbour's memory is a good
-  // start for a sample drawn for the first time.
-  if (!start.valid() && sample_index > 0 && net_.isRemembered(samples_[sample_index - 1].memory))
-    start = VertexId(static_cast<std::uint32_t>(samples_[sample_index - 1].memory & 0xffffffffu));
-  if (!start.valid())
-    return WinnerIndex::walk(net_.mesh, net_.rings, net_.index.candidate(sample, net_.mesh), sample);
-  // The remembered winner may have drifted far since: a result much farther
-  // from the sample than the local edge length is checked against the kd-tree.
-  const VertexId w = WinnerIndex::walk(net_.mesh, net_.rings, start, sample);
-  const float d2 = (net_.mesh.position(w) - sample).squaredNorm();
-  // The walk has just read w's ring: its first edge is halfedge(w)'s.
-  const RingCache::Ring* ring = net_.rings.get(net_.mesh, w);
-  const float edge2 = ring != nullptr && ring->size > 0
-                          ? (net_.mesh.position(ring->ids[0]) - net_.mesh.position(w)).squaredNorm()
-                          : net_.mesh.edgeLengthSquared(net_.mesh.halfedge(w));
-  if (d2 <= kSuspiciousDistance * edge2)
-    return w;
-  const VertexId other = WinnerIndex::walk(net_.mesh, net_.rings, net_.index.candidate(sample, net_.mesh), sample);
-  return (net_.mesh.position(other) - sample).squaredNorm() < d2 ? other : w;
-}
-
-void
-Trainer::prefetchRemembered(std::uint64_t key) const
-{
-  const auto v = static_cast<std::uint32_t>(key & 0xffffffffu);
-  if (v >= net_.mesh.vertexCapacity())
-    return;
-  detail::prefetch(&net_.generation[v]);
-  net_.mesh.prefetch(VertexId(v));
-}
-
-void
-Trainer::checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const
-{
-  const VertexId exact = WinnerIndex::bruteForce(net_.mesh, sample);
-  ++s.winner_checks;
-  if ((net_.mesh.position(winner) - sample).squaredNorm() <=
-      (net_.mesh.position(exact) - sample).squaredNorm())
-    ++s.winner_exact;
-}
-
 void
 Trainer::refine(Statistics& s)
 {
@@ -402,7 +326,7 @@ Trainer::refine(Statistics& s)
   LeastSquaresFit fit(
       net_.mesh, samples_, granularity_.fitDensity(),
       [&](std::uint32_t i) {
-        const VertexId w = findWinner(samples_[i].position, i);
+        const VertexId w = findWinner(net_, samples_, samples_[i].position, i);
         samples_[i].memory = net_.memoryKey(w);
         return w;
       },
@@ -463,33 +387,6 @@ Trainer::reorderForLocality()
 }
 
 void
-Trainer::splitBest(Statistics& s)
-{
-  const auto t0 = Clock::now();
-  const VertexId v = net_.counters.best();
-  HalfedgeId longest;
-  float longest_len = -1.0f;
-  net_.mesh.forEachOutgoing(v, [&](HalfedgeId h) {
-    const float len = net_.mesh.edgeLengthSquared(h);
-    if (len > longest_len) {
-      longest_len = len;
-      longest = h;
-    }
-  });
-  const Vec3 mid = 0.5f * (net_.mesh.position(v) + net_.mesh.position(net_.mesh.toVertex(longest)));
-  const bool on_boundary = net_.mesh.isBoundary(NeuralMesh::edge(longest));
-  const VertexId m = net_.mesh.splitEdge(NeuralMesh::edge(longest), mid);
-  if (on_boundary)
-    net_.boundary.push_back(m);
-  const double half = 0.5 * net_.counters.value(v);
-  net_.counters.set(v, half);
-  net_.addVertex(m, half);
-  flipAround(m, s);
-  ++s.splits;
-  s.seconds_split += seconds(t0, Clock::now());
-}
-
-void
 Trainer::collapseWorst(Statistics& s)
 {
   const auto t0 = Clock::now();
@@ -509,7 +406,7 @@ Trainer::collapseWorst(Statistics& s)
       cutOut(net_, v, params_, s);
     else if (collapses == max_collapses)
       break;
-    else if (collapseVertex(v, s))
+    else if (collapseVertex(net_, v, params_, s))
       ++collapses;
     else
       net_.counters.set(v, net_.counters.mean());
@@ -523,34 +420,6 @@ Trainer::collapseWorst(Statistics& s)
   s.seconds_collapse += seconds(t0, Clock::now());
 }
 
-bool
-Trainer::collapseVertex(VertexId v, Statistics& s)
-{
-  HalfedgeId best;
-  int best_score = 0;
-  net_.mesh.forEachOutgoing(v, [&](HalfedgeId h) {
-    if (!net_.mesh.isCollapseOk(h) || !collapseKeepsFaces(net_.mesh, h))
-      return;
-    const int score = collapseIrregularity(net_.mesh, h);
-    if (!best.valid() || score < best_score) {
-      best = h;
-      best_score = score;
-    }
-  });
-  if (!best.valid())
-    return false;
-  const VertexId keep = net_.mesh.toVertex(best);
-  net_.counters.erase(v);
-  net_.mesh.collapse(best);
-  if (net_.mesh.isBoundary(keep)) {
-    net_.boundary.push_back(keep); // listed already unless v was the boundary vertex
-    cure(net_, {keep}, params_, s); // a collapse along a boundary can leave a spike
-  }
-  if (!net_.mesh.isDeleted(keep))
-    flipAround(keep, s);
-  ++s.collapses;
-  return true;
-}
 
 void
 Trainer::restart()

@@ -103,13 +103,6 @@ private:
   step(float eps_winner, float eps_neighbour, Statistics& s);
   void
   refine(Statistics& s);
-  VertexId
-  findWinner(const Vec3& sample, std::uint32_t sample_index);
-  /** \brief Cache hint for the vertex a memory key names, valid or not. */
-  void
-  prefetchRemembered(std::uint64_t memory_key) const;
-  void
-  checkWinner(VertexId winner, const Vec3& sample, Statistics& s) const;
   void
   flipAround(VertexId v, Statistics& s);
   void
@@ -117,11 +110,7 @@ private:
   void
   reorderForLocality();
   void
-  splitBest(Statistics& s);
-  void
   collapseWorst(Statistics& s);
-  bool
-  collapseVertex(VertexId v, Statistics& s);
   bool
   isStalled(std::size_t window_start_vertices) const;
   void
