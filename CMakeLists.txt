@@ -74,6 +74,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/topology/coalescing.cpp
   src/topology/topology_learning.cpp
   src/topology/cleanup.cpp
+  src/refinement/feature_planes.cpp
   src/refinement/discontinuity_vertices.cpp
   src/refinement/sharp_features.cpp
   src/refinement/granularity.cpp

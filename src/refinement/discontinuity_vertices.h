@@ -5,6 +5,7 @@
 #pragma once
 
 #include "mesh/neural_mesh.h"
+#include "refinement/feature_planes.h"
 
 #include <cstddef>
 #include <functional>
@@ -12,54 +13,6 @@
 
 namespace pcl {
 namespace sgc {
-
-/** \brief How near a plane, in mean edge lengths, the samples near a
- * feature must lie to confirm it (findFeaturePlanes()): samples whose noise
- * exceeds this confirm no feature. */
-constexpr float kFeatureSampleFit = 0.05f;
-
-/** \brief Writes the samples nearest to a point (about a hundred). */
-using NearSamples = std::function<void(const NeuralMesh::Position&, std::vector<NeuralMesh::Position>&)>;
-
-/** \brief The planes of a sharp feature: two (a crease) or three (a corner). */
-struct FeaturePlanes {
-  std::vector<NeuralMesh::Position> normals; ///< unit normals n_k
-  std::vector<float> offsets;                ///< the planes are n_k . x = offsets[k]
-  /** \brief At a corner, the unit directions in which the creases of planes
-   * (0, 1), (0, 2) and (1, 2) leave it; empty for a crease. */
-  std::vector<NeuralMesh::Position> rays;
-  NeuralMesh::Position corner = NeuralMesh::Position::Zero(); ///< where three planes meet
-  float reach = 0.0f; ///< how far a vertex may move onto them
-};
-
-/** \brief Whether an interior vertex lies on a sharp feature, and its planes:
- * the faces of its two-ring fall into two (a crease) or three (a corner)
- * groups of faces whose normals differ by more than the feature angle, the
- * groups' planes are fitted to the samples near v that lie on one of them
- * only (a third plane is added when the samples off two lie on one), and
- * the samples near v confirm the planes: all but 2 % of them lie within 0.05
- * edge lengths of one of them, and each plane holds some of them (a curved or
- * noisy surface leaves some samples off every plane when there are enough
- * of them: the trainer passes about a hundred). Where the faces round the
- * feature off too much for that, the two planes that hold the most samples
- * (RANSAC, each a tenth of them, their crease within reach of v) are
- * confirmed the same way. A vertex is tested when a feature runs through
- * its one-ring or a neighbour's. reach is half a mean edge length.
- * \param min_cosine cosine of the feature angle, in (-1, 1). */
-bool
-findFeaturePlanes(const NeuralMesh& mesh,
-                  VertexId v,
-                  float min_cosine,
-                  const NearSamples& near,
-                  FeaturePlanes& planes);
-
-/** \brief Where a vertex at p on the feature may go, best first: the corner
- * (when with_corner), the points of the creases nearest to p (at a corner, of
- * the crease rays), then the projections of p onto the planes, nearest
- * first; only those within planes.reach of p (the corner: within 1.5 x
- * planes.reach). */
-std::vector<NeuralMesh::Position>
-featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool with_corner);
 
 /** \brief A vertex put onto a sharp feature, and the feature's planes. */
 struct FeatureVertex {
