@@ -70,7 +70,17 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/smart_growing_cells.cpp
 )
 pcl_sgc_add_library(pcl_sgc_io io src/io/point_io.cpp)
-pcl_sgc_add_library(pcl_sgc_eval eval src/eval/mesh_metrics.cpp)
+pcl_sgc_add_library(pcl_sgc_eval eval
+  src/eval/edge_table.cpp
+  src/eval/statistics.cpp
+  src/eval/nearest_points.cpp
+  src/eval/topology_metrics.cpp
+  src/eval/quality_metrics.cpp
+  src/eval/granularity.cpp
+  src/eval/distance_metrics.cpp
+  src/eval/feature_distances.cpp
+  src/eval/mesh_metrics.cpp
+)
 
 # ---------------------------------------------------------------------------
 if(PCL_SGC_BUILD_APPS)
