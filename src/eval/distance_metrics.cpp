@@ -182,12 +182,16 @@ closestPointOnTriangle(const Eigen::Vector3d& p,
   const Eigen::Vector3d n = (b - a).cross(c - a);
   const double n2 = n.squaredNorm();
   if (n2 > 1e-20 * (b - a).squaredNorm() * (c - a).squaredNorm()) {
-    const Eigen::Vector3d q = p - n * (n.dot(p - a) / n2);
-    if (n.dot((b - a).cross(q - a)) >= 0.0 && n.dot((c - b).cross(q - b)) >= 0.0 &&
-        n.dot((a - c).cross(q - c)) >= 0.0)
-      return q;
+    const Eigen::Vector3d w = closestPointBarycentric(p, a, b, c);
+    // In the face's own region the point is p's projection onto the plane: computed
+    // from the weights it would lose precision as 1 / sin^2 of the smallest angle
+    // (2.7e-10 instead of 1.5e-14 for points on a sliver of the ABC truth mesh).
+    if ((w.array() > 0.0).all())
+      return p - n * (n.dot(p - a) / n2);
+    return a + w.y() * (b - a) + w.z() * (c - a);
   }
-  // Outside the triangle (or degenerate): the closest point lies on the boundary.
+  // Degenerate: closestPointBarycentric() may fall back to a corner there (enough for
+  // the engine's fit), but a distance must be exact, so take the nearest of the edges.
   const Eigen::Vector3d candidates[] = {closestPointOnSegment(p, a, b),
                                         closestPointOnSegment(p, b, c),
                                         closestPointOnSegment(p, c, a)};
