@@ -7,9 +7,10 @@
 
 #include "eval/edge_table.h"
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <cstdint>
-#include <numeric>
 #include <utility>
 
 namespace pcl {
@@ -19,57 +20,23 @@ using namespace eval;
 
 namespace {
 
-/** Union-find with path halving and union by size. */
-class DisjointSets {
-public:
-  explicit DisjointSets(std::size_t n) : parent_(n), size_(n, 1)
-  {
-    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
-  }
-
-  std::size_t
-  find(std::size_t x)
-  {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
-    }
-    return x;
-  }
-
-  void
-  unite(std::size_t a, std::size_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a == b)
-      return;
-    if (size_[a] < size_[b])
-      std::swap(a, b);
-    parent_[b] = a;
-    size_[a] += size_[b];
-  }
-
-private:
-  std::vector<std::size_t> parent_;
-  std::vector<std::size_t> size_;
-};
+using UnionFind = boost::disjoint_sets_with_storage<>;
 
 std::size_t
 countNonManifoldVertices(const std::vector<Triangle>& faces, const EdgeTable& table)
 {
-  DisjointSets corners(3 * faces.size());
+  UnionFind corners(3 * faces.size());
   for (const auto& [begin, end] : table.groups) {
     for (std::size_t i = begin + 1; i < end; ++i) {
-      corners.unite(cornerOfLow(table.half_edges[begin]), cornerOfLow(table.half_edges[i]));
-      corners.unite(cornerOfHigh(table.half_edges[begin]), cornerOfHigh(table.half_edges[i]));
+      corners.union_set(cornerOfLow(table.half_edges[begin]), cornerOfLow(table.half_edges[i]));
+      corners.union_set(cornerOfHigh(table.half_edges[begin]), cornerOfHigh(table.half_edges[i]));
     }
   }
   std::vector<std::pair<std::uint32_t, std::size_t>> vertex_fans;
   vertex_fans.reserve(3 * faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (std::size_t k = 0; k < 3; ++k)
-      vertex_fans.emplace_back(faces[f][k], corners.find(3 * f + k));
+      vertex_fans.emplace_back(faces[f][k], corners.find_set(3 * f + k));
   std::sort(vertex_fans.begin(), vertex_fans.end());
   vertex_fans.erase(std::unique(vertex_fans.begin(), vertex_fans.end()), vertex_fans.end());
   std::size_t non_manifold = 0;
@@ -97,7 +64,7 @@ boundaryLoopsPerComponent(const EdgeTable& table,
                           const std::vector<std::size_t>& component_of_vertex,
                           std::size_t component_count)
 {
-  DisjointSets boundary(vertex_count);
+  UnionFind boundary(vertex_count);
   std::vector<bool> on_boundary(vertex_count, false);
   std::vector<std::uint32_t> boundary_edges;
   for (std::size_t g = 0; g < table.groups.size(); ++g) {
@@ -105,7 +72,7 @@ boundaryLoopsPerComponent(const EdgeTable& table,
     if (end - begin != 1)
       continue;
     const HalfEdge& h = table.half_edges[begin];
-    boundary.unite(edgeLow(h), edgeHigh(h));
+    boundary.union_set(edgeLow(h), edgeHigh(h));
     on_boundary[edgeLow(h)] = on_boundary[edgeHigh(h)] = true;
     boundary_edges.push_back(edgeLow(h));
   }
@@ -117,7 +84,7 @@ boundaryLoopsPerComponent(const EdgeTable& table,
     if (!on_boundary[v])
       continue;
     --cycles[component_of_vertex[v]];
-    if (boundary.find(v) == v)
+    if (boundary.find_set(v) == v)
       ++cycles[component_of_vertex[v]];
   }
   return {cycles.begin(), cycles.end()};
@@ -157,10 +124,10 @@ computeTopology(const TriangleMesh& mesh)
   const EdgeTable table = buildEdgeTable(faces);
   const std::vector<bool> referenced = referencedVertices(faces, n);
 
-  DisjointSets connectivity(n);
+  UnionFind connectivity(n);
   for (const Triangle& t : faces) {
-    connectivity.unite(t[0], t[1]);
-    connectivity.unite(t[0], t[2]);
+    connectivity.union_set(t[0], t[1]);
+    connectivity.union_set(t[0], t[2]);
   }
   std::vector<std::size_t> component_of_vertex(n, 0);
   std::vector<std::size_t> component_of_root(n, n);
@@ -170,7 +137,7 @@ computeTopology(const TriangleMesh& mesh)
       ++report.unreferenced_vertices;
       continue;
     }
-    std::size_t& id = component_of_root[connectivity.find(v)];
+    std::size_t& id = component_of_root[connectivity.find_set(v)];
     if (id == n)
       id = component_count++;
     component_of_vertex[v] = id;
