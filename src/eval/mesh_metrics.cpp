@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -43,24 +44,38 @@ writeTopologyJson(std::ostream& os, const TopologyReport& t)
   os << "]}";
 }
 
+/** Writes "name":value for each field, comma-separated; a comma also before the
+ * first field unless opening is set. */
+void
+writeNumberFields(std::ostream& os,
+                  std::initializer_list<std::pair<const char*, double>> fields,
+                  bool opening)
+{
+  for (const auto& [name, value] : fields) {
+    os << (opening ? "" : ",") << "\"" << name << "\":";
+    writeNumber(os, value);
+    opening = false;
+  }
+}
+
 void
 writeQualityJson(std::ostream& os, const QualityReport& q)
 {
-  os << "{\"delaunay_fraction\":";
-  writeNumber(os, q.delaunay_fraction);
-  os << ",\"min_angle_30_fraction\":";
-  writeNumber(os, q.min_angle_30_fraction);
+  os << "{";
+  writeNumberFields(os,
+                    {{"delaunay_fraction", q.delaunay_fraction},
+                     {"min_angle_30_fraction", q.min_angle_30_fraction}},
+                    true);
   os << ",\"valence_histogram\":[";
   for (std::size_t i = 0; i < q.valence_histogram.size(); ++i)
     os << (i ? "," : "") << q.valence_histogram[i];
-  os << "],\"valence6_fraction\":";
-  writeNumber(os, q.valence6_fraction);
-  os << ",\"valence_outside_5_7_fraction\":";
-  writeNumber(os, q.valence_outside_5_7_fraction);
-  os << ",\"mean_edge_length\":";
-  writeNumber(os, q.mean_edge_length);
-  os << ",\"flat_to_curved_edge_ratio\":";
-  writeNumber(os, q.flat_to_curved_edge_ratio);
+  os << "]";
+  writeNumberFields(os,
+                    {{"valence6_fraction", q.valence6_fraction},
+                     {"valence_outside_5_7_fraction", q.valence_outside_5_7_fraction},
+                     {"mean_edge_length", q.mean_edge_length},
+                     {"flat_to_curved_edge_ratio", q.flat_to_curved_edge_ratio}},
+                    false);
   os << ",\"degenerate_faces\":" << q.degenerate_faces
      << ",\"duplicate_faces\":" << q.duplicate_faces << "}";
 }
@@ -68,21 +83,17 @@ writeQualityJson(std::ostream& os, const QualityReport& q)
 void
 writeDistanceJson(std::ostream& os, const DistanceReport& d)
 {
-  const std::pair<const char*, double> fields[] = {
-      {"rms_samples_to_mesh", d.rms_samples_to_mesh},
-      {"max_samples_to_mesh", d.max_samples_to_mesh},
-      {"rms_mesh_to_samples", d.rms_mesh_to_samples},
-      {"max_mesh_to_samples", d.max_mesh_to_samples},
-      {"bbox_longest_edge", d.bbox_longest_edge},
-      {"mean_sample_spacing", d.mean_sample_spacing},
-      {"samples_within_tenth_spacing_fraction", d.samples_within_tenth_spacing_fraction}};
   os << "{";
-  bool first = true;
-  for (const auto& [name, value] : fields) {
-    os << (first ? "" : ",") << "\"" << name << "\":";
-    writeNumber(os, value);
-    first = false;
-  }
+  writeNumberFields(os,
+                    {{"rms_samples_to_mesh", d.rms_samples_to_mesh},
+                     {"max_samples_to_mesh", d.max_samples_to_mesh},
+                     {"rms_mesh_to_samples", d.rms_mesh_to_samples},
+                     {"max_mesh_to_samples", d.max_mesh_to_samples},
+                     {"bbox_longest_edge", d.bbox_longest_edge},
+                     {"mean_sample_spacing", d.mean_sample_spacing},
+                     {"samples_within_tenth_spacing_fraction",
+                      d.samples_within_tenth_spacing_fraction}},
+                    true);
   os << "}";
 }
 
