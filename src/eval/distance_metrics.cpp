@@ -41,12 +41,14 @@ closestPointOnSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const 
 
 /** Bounding-volume hierarchy over triangles answering exact closest-surface-distance queries.
  *
- * Kept hand-written rather than VTK's vtkStaticCellLocator: on the 35,947
- * points of bun_zipper.ply against a 59,914-face reconstruction of it, the
- * locator's FindClosestPoint took 720-1,040 ms where this tree takes 280-300
- * ms, and 5,090-5,610 ms against 1,250-1,420 ms on the 67,240 faces of
- * happy_vrip_res3.ply; its vtkTriangle::EvaluatePosition also rounds
- * differently (470 of the 35,947 distances differed, by up to 2.6e-17). */
+ * Kept hand-written rather than VTK's vtkStaticCellLocator, which is 3-8
+ * times slower here and rounds differently. Measured (same process, same
+ * points, alternating): the 35,947 points of bun_zipper.ply against a
+ * 59,914-face reconstruction of it, 98-118 ms for this tree against 352-390 ms
+ * for BuildLocator() + FindClosestPoint() per point; against the 67,240
+ * faces of happy_vrip_res3.ply, 284-361 ms against 2,404-3,192 ms. The
+ * locator's vtkTriangle::EvaluatePosition changed 500 (bunny) and 2,474
+ * (buddha) of the 35,947 distances, by up to 2.7e-17. */
 class TriangleBvh {
 public:
   TriangleBvh(const Points& vertices, const std::vector<Triangle>& faces)
