@@ -27,22 +27,25 @@ namespace sgc {
  *     grow(): until the target vertex count
  *       steps_per_split x step():
  *         draw a sample (uniform or Granularity::draw())
- *         findWinner()                           remembered winner, walk, kd-tree
+ *         findWinner()                           learning/winner_search
  *         adapt()                                learning/adaption
  *         SignalCounters::decayAll() / add()     learning/signal_counters
  *         flipAround()                           mesh/delaunay_flips
- *       splitBest()                              vertex split
- *       every splits_per_collapse: collapseWorst()
- *         cutOut() | collapseVertex()            topology/topology_learning, edge collapse
+ *       splitBest()                              learning/vertex_split_collapse
+ *       every splits_per_collapse: collapseWorst():
+ *         cutOut() or collapseVertex()           topology/topology_learning,
+ *                                                learning/vertex_split_collapse
  *         coalesceNetwork()                      topology/topology_learning
  *       each 10 % growth: cutOutAcrossSamples(), equalizeValences()
  *       each 20 % growth: reorderForLocality()
- *       a stalled window: reactToStall()          restart, or topology learning off
+ *       a stalled window: reactToStall()         restart, or topology learning off
  *     settle(): steps with decaying rates at a fixed mesh size
  *     pruneUnsupported(), closeRemainingHoles(),
  *     removeShadowComponents()                   topology/cleanup
- *     sharpenFeatures()                          refinement/sharp_features
- *     LeastSquaresFit::run(), restoreDelaunay()  refinement/least_squares_fit
+ *     refine(): sharpenFeatures()                refinement/sharp_features
+ *       LeastSquaresFit::run()                   refinement/least_squares_fit
+ *       restoreDelaunay()                        mesh/delaunay_flips
+ *       sharpenFeatures() again near the features
  */
 class Trainer {
 public:
@@ -101,6 +104,7 @@ private:
   report(const ProgressCallback& cb, std::size_t target, bool settling, double fraction);
   void
   step(float eps_winner, float eps_neighbour, Statistics& s);
+  /** \brief Discontinuity vertices, the final fit and Delaunay flips. */
   void
   refine(Statistics& s);
   void
