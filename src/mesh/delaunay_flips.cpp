@@ -51,12 +51,11 @@ flipIfNotDelaunay(NeuralMesh& mesh, EdgeId e)
 {
   if (mesh.isDeleted(e) || mesh.isBoundary(e))
     return false;
-  const HalfedgeId h = NeuralMesh::halfedge(e, 0);
-  const HalfedgeId o = NeuralMesh::halfedge(e, 1);
-  const Vec3& a = mesh.position(mesh.fromVertex(h));
-  const Vec3& b = mesh.position(mesh.toVertex(h));
-  const Vec3& c = mesh.position(mesh.toVertex(mesh.next(h)));
-  const Vec3& d = mesh.position(mesh.toVertex(mesh.next(o)));
+  const EdgeDiamond q = edgeDiamond(mesh, e);
+  const Vec3& a = mesh.position(q.a);
+  const Vec3& b = mesh.position(q.b);
+  const Vec3& c = mesh.position(q.c);
+  const Vec3& d = mesh.position(q.d);
   // Two acute opposite angles (the common case) keep the edge without the
   // cotangents' square roots.
   if ((a - c).dot(b - c) >= 0.0f && (b - d).dot(a - d) >= 0.0f)
@@ -74,10 +73,8 @@ flipIfMoreRegular(NeuralMesh& mesh, EdgeId e)
 {
   if (mesh.isDeleted(e) || mesh.isBoundary(e))
     return false;
-  const HalfedgeId h = NeuralMesh::halfedge(e, 0);
-  const HalfedgeId o = NeuralMesh::halfedge(e, 1);
-  const std::array<VertexId, 4> v{mesh.fromVertex(h), mesh.toVertex(h),
-                                  mesh.toVertex(mesh.next(h)), mesh.toVertex(mesh.next(o))};
+  const EdgeDiamond q = edgeDiamond(mesh, e);
+  const std::array<VertexId, 4> v{q.a, q.b, q.c, q.d};
   const std::array<int, 4> change{-1, -1, 1, 1};
   int before = 0;
   int after = 0;

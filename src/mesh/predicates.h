@@ -37,6 +37,22 @@ angleAt(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3
   return std::atan2(u.cross(v).norm(), u.dot(v));
 }
 
+/** \brief The four corners of the faces at an interior edge e: a -> b is
+ * halfedge(e, 0), c the corner of its face opposite the edge, d that of the
+ * other face; a flip turns a-b into c-d. */
+struct EdgeDiamond {
+  VertexId a, b, c, d;
+};
+
+inline EdgeDiamond
+edgeDiamond(const NeuralMesh& mesh, EdgeId e)
+{
+  const HalfedgeId h = NeuralMesh::halfedge(e, 0);
+  const HalfedgeId o = NeuralMesh::halfedge(e, 1);
+  return {mesh.fromVertex(h), mesh.toVertex(h), mesh.toVertex(mesh.next(h)),
+          mesh.toVertex(mesh.next(o))};
+}
+
 /** \brief Flipping the edge between faces with normals f1 and f2 into faces
  * with normals g1 and g2 folds nothing over: each new face agrees with the
  * old pair (the normals may be unnormalised: area weighted). */

@@ -72,10 +72,11 @@ flipIfLessBent(NeuralMesh& mesh, EdgeId e)
     return false;
   const HalfedgeId h = NeuralMesh::halfedge(e, 0);
   const HalfedgeId o = NeuralMesh::halfedge(e, 1);
-  const Vec3& a = mesh.position(mesh.fromVertex(h));
-  const Vec3& b = mesh.position(mesh.toVertex(h));
-  const Vec3& c = mesh.position(mesh.toVertex(mesh.next(h)));
-  const Vec3& d = mesh.position(mesh.toVertex(mesh.next(o)));
+  const EdgeDiamond q = edgeDiamond(mesh, e);
+  const Vec3& a = mesh.position(q.a);
+  const Vec3& b = mesh.position(q.b);
+  const Vec3& c = mesh.position(q.c);
+  const Vec3& d = mesh.position(q.d);
   const Vec3 f1 = (b - a).cross(c - a).normalized();
   const Vec3 f2 = (a - b).cross(d - b).normalized();
   const Vec3 g1 = (c - d).cross(a - d).normalized(); // (d, c, a)
