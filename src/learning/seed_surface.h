@@ -22,7 +22,15 @@ struct PrincipalPlane {
   Eigen::Vector3f variance;
 };
 
-/** \brief Principal plane of points (at least one). */
+/** \brief Principal plane of points (at least one).
+ *
+ * Hand-written rather than pcl::computeMeanAndCovarianceMatrix +
+ * pcl::eigen33: the callers hold small patches as Eigen vectors (a
+ * pcl::PointCloud would be a copy per patch, once per block of samples and
+ * per feature test), and the two-pass double-precision covariance here is
+ * what every mesh so far was made with: PCL's one-pass covariance rounds
+ * differently, which changes the seed and the crease planes' last bits and
+ * so the meshes. */
 PrincipalPlane
 principalPlane(const std::vector<Eigen::Vector3f>& points);
 
