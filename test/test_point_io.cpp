@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -309,6 +310,39 @@ TEST_F(PointIo, MeshRoundTripsInEveryFormat)
     }
   }
   EXPECT_EQ(entryCount(), 4u); // no temporary file left behind
+}
+
+TEST_F(PointIo, MeshHeadersAreCheckedBeforeTheReaders)
+{
+  const pcl::PolygonMesh mesh = toPolygonMesh(icosphere(1));
+  std::string error;
+  ASSERT_TRUE(savePolygonMesh(path("m.stl"), mesh, error)) << error;
+  ASSERT_TRUE(savePolygonMesh(path("m.ply"), mesh, error)) << error;
+  const auto readBytes = [&](const std::string& name) {
+    std::ifstream in(path(name), std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  // A binary STL that ends three triangles in, a PLY that ends 10 bytes after its header,
+  // and a file that is not PLY at all.
+  writeText("short.stl", readBytes("m.stl").substr(0, 84 + 50 * 3));
+  const std::string ply = readBytes("m.ply");
+  const std::size_t body = ply.find("end_header\n") + std::string("end_header\n").size();
+  writeText("short.ply", ply.substr(0, body + 10));
+  writeText("not_ply.ply", "garbage\n");
+  for (const char* name : {"short.stl", "short.ply", "not_ply.ply"}) {
+    pcl::PolygonMesh back;
+    EXPECT_FALSE(loadPolygonMesh(path(name), back, error)) << name;
+    EXPECT_EQ(error.rfind(path(name) + ": ", 0), 0u) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
+TEST(PointIoNames, LowerCaseExtension)
+{
+  EXPECT_EQ(lowerCaseExtension("dir/Mesh.PLY"), ".ply");
+  EXPECT_EQ(lowerCaseExtension("cloud.xyz"), ".xyz");
+  EXPECT_EQ(lowerCaseExtension("dir.d/mesh"), "");
+  EXPECT_EQ(lowerCaseExtension("dir/.ply"), ""); // a hidden file's name, no extension
 }
 
 TEST_F(PointIo, SaveFailuresLeaveNothingBehind)

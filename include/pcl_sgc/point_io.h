@@ -19,6 +19,11 @@
 namespace pcl {
 namespace sgc {
 
+/** \brief The extension of the file name of path in lower case, with its dot (".ply"), or
+ * empty when the name has none: what the functions below choose the file format by. */
+std::string
+lowerCaseExtension(const std::string& path);
+
 /** \brief Load a point cloud.
  *  - .pcd: ascii, binary or binary_compressed;
  *  - .ply: the vertex element only (faces of a mesh PLY are ignored);
@@ -41,7 +46,9 @@ bool
 loadPoints(const std::string& path, Points& points, std::string& error);
 
 /** \brief Load a polygon mesh from .ply (PCL's PLY reader), .vtk, .obj or .stl.
- * Fails on a missing or empty file, an unknown extension, a reader failure or no vertex. */
+ * Fails on a missing or empty file, an unknown extension, a PLY header promising more data
+ * than the file holds, a binary STL shorter than its triangle count says, a reader failure
+ * or no vertex. */
 bool
 loadPolygonMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error);
 

@@ -3,15 +3,12 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_sgc/point_io.h>
+#include "io_detail.h"
 #include <pcl/common/io.h>
-#include <pcl/console/print.h>
-#include <pcl/io/obj_io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
-#include <pcl/io/vtk_lib_io.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -19,19 +16,17 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace pcl {
 namespace sgc {
-namespace {
 
 namespace fs = std::filesystem;
 
 std::string
-lowerExtension(const std::string& path)
+lowerCaseExtension(const std::string& path)
 {
   std::string extension = fs::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) {
@@ -40,6 +35,8 @@ lowerExtension(const std::string& path)
   return extension;
 }
 
+namespace detail {
+
 bool
 fail(std::string& error, const std::string& path, const std::string& reason)
 {
@@ -47,7 +44,6 @@ fail(std::string& error, const std::string& path, const std::string& reason)
   return false;
 }
 
-/** The file exists, is a regular file and is not empty. */
 bool
 checkReadableFile(const std::string& path, std::string& error)
 {
@@ -61,28 +57,6 @@ checkReadableFile(const std::string& path, std::string& error)
   return true;
 }
 
-/** Runs a call into one of PCL's readers, which throw on some malformed input (e.g.
- * std::out_of_range from PCDReader::readHeader on a header line without a value, or
- * std::bad_alloc on absurd element counts): an exception becomes a failure. */
-template <typename Read>
-bool
-guardedRead(Read read)
-{
-  try {
-    return read();
-  }
-  catch (...) {
-    return false;
-  }
-}
-
-std::uint64_t
-pointCount(const pcl::PCLPointCloud2& cloud)
-{
-  return std::uint64_t{cloud.width} * cloud.height;
-}
-
-/** The cloud has points and its data buffer holds all of them. */
 bool
 checkCloudSize(const std::string& path, const pcl::PCLPointCloud2& cloud, std::string& error)
 {
@@ -97,6 +71,12 @@ checkCloudSize(const std::string& path, const pcl::PCLPointCloud2& cloud, std::s
                     std::to_string(cloud.data.size()) + " bytes were read");
   return true;
 }
+
+} // namespace detail
+
+using namespace detail; // the helpers of io_detail.h
+
+namespace {
 
 /** The leading integer of a header token as PCL would read it into an unsigned field: a
  * negative number counts as huge (it would wrap), no digits as 0. Saturates at 2^62. */
@@ -288,67 +268,6 @@ plyTypeSize(const std::string& type)
   return 1;
 }
 
-/** Before PCL parses a PLY header (it allocates the vertex buffer from the element count):
- * every element's declared instances must fit in the file, at one byte per property for
- * ascii and at their fixed size (a list at least its count) for binary. */
-bool
-checkPlyDeclaredSize(const std::string& path, std::string& error)
-{
-  std::uint64_t header_bytes = 0;
-  bool found_end = false;
-  const auto lines = headerLines(path, "end_header", false, header_bytes, found_end);
-  // PCL's PLY parser reads uninitialised memory on some files that are not PLY at all
-  // (e.g. a single byte): only a file that starts with the magic line and has a complete
-  // header is handed to it.
-  if (lines.empty() || lines[0] != std::vector<std::string>{"ply"})
-    return fail(error, path, "not a PLY file (the first line is not 'ply')");
-  if (!found_end)
-    return fail(error, path, "PLY header without end_header");
-  bool binary = false;
-  struct Element {
-    std::uint64_t count = 0;
-    std::uint64_t properties = 0;
-    std::uint64_t bytes = 0;
-    bool vertex = false;
-  };
-  std::vector<Element> elements;
-  for (const auto& tokens : lines) {
-    if (tokens.empty())
-      continue;
-    if (tokens[0] == "format" && tokens.size() > 1)
-      binary = tokens[1].rfind("binary", 0) == 0;
-    else if (tokens[0] == "element") {
-      elements.emplace_back();
-      elements.back().count = tokens.size() > 2 ? headerNumber(tokens[2]) : 0;
-      elements.back().vertex = tokens.size() > 1 && tokens[1] == "vertex";
-    }
-    else if (tokens[0] == "property" && !elements.empty() && tokens.size() > 1) {
-      Element& e = elements.back();
-      // PCL's reader asserts (aborts) on malformed list contents in the vertex
-      // element; a point cloud's vertices need none.
-      if (e.vertex && tokens[1] == "list")
-        return fail(error, path, "PLY vertex element with a list property is not supported");
-      ++e.properties;
-      e.bytes += plyTypeSize(tokens[1] == "list" && tokens.size() > 2 ? tokens[2] : tokens[1]);
-    }
-  }
-  std::error_code ec;
-  const std::uint64_t file_size = fs::file_size(path, ec);
-  const std::uint64_t body = file_size > header_bytes ? file_size - header_bytes : 0;
-  std::uint64_t needed = 0;
-  for (const Element& e : elements) {
-    const std::uint64_t per_instance = binary ? std::max<std::uint64_t>(e.bytes, 1)
-                                              : std::max<std::uint64_t>(e.properties, 1);
-    needed = std::min(needed + saturatingProduct(e.count, per_instance), std::uint64_t{1} << 62);
-  }
-  if (needed > body)
-    return fail(error,
-                path,
-                "PLY header declares elements of at least " + std::to_string(needed) +
-                    " bytes, more than the " + std::to_string(body) + " bytes of data");
-  return true;
-}
-
 /** For binary and binary_compressed PCD files: the file is long enough for what the header
  * promises (PCL reads these through a memory map and must not run past the end). */
 bool
@@ -476,35 +395,6 @@ floatField(const std::string& name, std::uint32_t offset)
   return field;
 }
 
-/** An unorganized FLOAT32 cloud with x, y, z (and the three normal fields when given). */
-pcl::PCLPointCloud2
-floatCloud(const Points& points, const Points* normals)
-{
-  pcl::PCLPointCloud2 cloud;
-  const char* names[] = {"x", "y", "z", "normal_x", "normal_y", "normal_z"};
-  const std::uint32_t field_count = normals ? 6 : 3;
-  for (std::uint32_t i = 0; i < field_count; ++i)
-    cloud.fields.push_back(floatField(names[i], 4 * i));
-  cloud.height = 1;
-  cloud.width = static_cast<std::uint32_t>(points.size());
-  cloud.point_step = 4 * field_count;
-  cloud.row_step = cloud.point_step * cloud.width;
-  cloud.is_bigendian = false;
-  cloud.is_dense = true;
-  cloud.data.resize(std::size_t{cloud.row_step});
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    float values[6];
-    for (int k = 0; k < 3; ++k) {
-      values[k] = static_cast<float>(points[i][k]);
-      if (normals)
-        values[3 + k] = static_cast<float>((*normals)[i][k]);
-    }
-    cloud.is_dense = cloud.is_dense && points[i].allFinite();
-    std::memcpy(&cloud.data[i * cloud.point_step], values, cloud.point_step);
-  }
-  return cloud;
-}
-
 /** Reads one scalar of any PCL datatype as double (NaN for an unknown datatype). */
 double
 readScalar(const std::uint8_t* data, std::uint8_t datatype)
@@ -544,7 +434,105 @@ findField(const pcl::PCLPointCloud2& cloud, const std::string& name)
   return nullptr;
 }
 
-/** Extracts the three named fields of every point; false if one is missing. */
+void
+removeNonFinite(Points& points)
+{
+  points.erase(std::remove_if(points.begin(),
+                              points.end(),
+                              [](const Eigen::Vector3d& p) { return !p.allFinite(); }),
+               points.end());
+}
+
+} // namespace
+
+namespace detail {
+
+bool
+checkPlyDeclaredSize(const std::string& path, std::string& error)
+{
+  std::uint64_t header_bytes = 0;
+  bool found_end = false;
+  const auto lines = headerLines(path, "end_header", false, header_bytes, found_end);
+  // PCL's PLY parser reads uninitialised memory on some files that are not PLY at all
+  // (e.g. a single byte): only a file that starts with the magic line and has a complete
+  // header is handed to it.
+  if (lines.empty() || lines[0] != std::vector<std::string>{"ply"})
+    return fail(error, path, "not a PLY file (the first line is not 'ply')");
+  if (!found_end)
+    return fail(error, path, "PLY header without end_header");
+  bool binary = false;
+  struct Element {
+    std::uint64_t count = 0;
+    std::uint64_t properties = 0;
+    std::uint64_t bytes = 0;
+    bool vertex = false;
+  };
+  std::vector<Element> elements;
+  for (const auto& tokens : lines) {
+    if (tokens.empty())
+      continue;
+    if (tokens[0] == "format" && tokens.size() > 1)
+      binary = tokens[1].rfind("binary", 0) == 0;
+    else if (tokens[0] == "element") {
+      elements.emplace_back();
+      elements.back().count = tokens.size() > 2 ? headerNumber(tokens[2]) : 0;
+      elements.back().vertex = tokens.size() > 1 && tokens[1] == "vertex";
+    }
+    else if (tokens[0] == "property" && !elements.empty() && tokens.size() > 1) {
+      Element& e = elements.back();
+      // PCL's reader asserts (aborts) on malformed list contents in the vertex
+      // element; a point cloud's vertices need none.
+      if (e.vertex && tokens[1] == "list")
+        return fail(error, path, "PLY vertex element with a list property is not supported");
+      ++e.properties;
+      e.bytes += plyTypeSize(tokens[1] == "list" && tokens.size() > 2 ? tokens[2] : tokens[1]);
+    }
+  }
+  std::error_code ec;
+  const std::uint64_t file_size = fs::file_size(path, ec);
+  const std::uint64_t body = file_size > header_bytes ? file_size - header_bytes : 0;
+  std::uint64_t needed = 0;
+  for (const Element& e : elements) {
+    const std::uint64_t per_instance = binary ? std::max<std::uint64_t>(e.bytes, 1)
+                                              : std::max<std::uint64_t>(e.properties, 1);
+    needed = std::min(needed + saturatingProduct(e.count, per_instance), std::uint64_t{1} << 62);
+  }
+  if (needed > body)
+    return fail(error,
+                path,
+                "PLY header declares elements of at least " + std::to_string(needed) +
+                    " bytes, more than the " + std::to_string(body) + " bytes of data");
+  return true;
+}
+
+pcl::PCLPointCloud2
+floatCloud(const Points& points, const Points* normals)
+{
+  pcl::PCLPointCloud2 cloud;
+  const char* names[] = {"x", "y", "z", "normal_x", "normal_y", "normal_z"};
+  const std::uint32_t field_count = normals ? 6 : 3;
+  for (std::uint32_t i = 0; i < field_count; ++i)
+    cloud.fields.push_back(floatField(names[i], 4 * i));
+  cloud.height = 1;
+  cloud.width = static_cast<std::uint32_t>(points.size());
+  cloud.point_step = 4 * field_count;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_bigendian = false;
+  cloud.is_dense = true;
+  cloud.data.resize(std::size_t{cloud.row_step});
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    float values[6];
+    for (int k = 0; k < 3; ++k) {
+      values[k] = static_cast<float>(points[i][k]);
+      if (normals)
+        values[3 + k] = static_cast<float>((*normals)[i][k]);
+    }
+    cloud.is_dense = cloud.is_dense && points[i].allFinite();
+    std::memcpy(&cloud.data[i * cloud.point_step], values, cloud.point_step);
+  }
+  return cloud;
+}
+
 bool
 extractTriples(const pcl::PCLPointCloud2& cloud, const char* const names[3], Points& triples)
 {
@@ -576,83 +564,14 @@ extractXyz(const pcl::PCLPointCloud2& cloud, Points& points)
   return extractTriples(cloud, names, points);
 }
 
-void
-removeNonFinite(Points& points)
-{
-  points.erase(std::remove_if(points.begin(),
-                              points.end(),
-                              [](const Eigen::Vector3d& p) { return !p.allFinite(); }),
-               points.end());
-}
-
-bool
-isMeshExtension(const std::string& extension)
-{
-  return extension == ".ply" || extension == ".vtk" || extension == ".obj" || extension == ".stl";
-}
-
-bool
-readPolygonMesh(const std::string& path, const std::string& extension, pcl::PolygonMesh& mesh)
-{
-  return guardedRead([&] {
-    if (extension == ".ply")
-      return pcl::io::loadPLYFile(path, mesh) >= 0;
-    if (extension == ".obj")
-      return pcl::io::loadOBJFile(path, mesh) >= 0;
-    if (extension == ".vtk")
-      return pcl::io::loadPolygonFileVTK(path, mesh) >= 0;
-    return pcl::io::loadPolygonFileSTL(path, mesh) >= 0;
-  });
-}
-
-bool
-writePolygonMesh(const std::string& path,
-                 const std::string& extension,
-                 const pcl::PolygonMesh& mesh)
-{
-  constexpr unsigned kObjPrecision = 9; // enough digits to round-trip a float
-  if (extension == ".ply")
-    return pcl::io::savePLYFileBinary(path, mesh) == 0;
-  if (extension == ".obj")
-    return pcl::io::saveOBJFile(path, mesh, kObjPrecision) == 0;
-  if (extension == ".vtk")
-    return pcl::io::savePolygonFileVTK(path, mesh, true);
-  return pcl::io::savePolygonFileSTL(path, mesh, true);
-}
-
-/** A hidden, unique sibling of path with the same extension. */
-fs::path
-temporarySibling(const fs::path& path)
-{
-  static std::atomic<unsigned> counter{0};
-  std::random_device entropy;
-  const std::string tag = std::to_string(entropy()) + "-" + std::to_string(counter.fetch_add(1));
-  return path.parent_path() /
-         ("." + path.stem().string() + ".tmp-" + tag + path.extension().string());
-}
-
-/** Appends the fan triangulation of one polygon; false if an index is out of range. */
-bool
-appendFan(const pcl::Vertices& polygon, std::size_t vertex_count, std::vector<Triangle>& triangles)
-{
-  for (const auto index : polygon.vertices)
-    if (static_cast<std::size_t>(index) >= vertex_count)
-      return false;
-  for (std::size_t k = 1; k + 1 < polygon.vertices.size(); ++k)
-    triangles.push_back({static_cast<std::uint32_t>(polygon.vertices[0]),
-                         static_cast<std::uint32_t>(polygon.vertices[k]),
-                         static_cast<std::uint32_t>(polygon.vertices[k + 1])});
-  return true;
-}
-
-} // namespace
+} // namespace detail
 
 bool
 loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 {
   if (!checkReadableFile(path, error))
     return false;
-  const std::string extension = lowerExtension(path);
+  const std::string extension = lowerCaseExtension(path);
   if (extension == ".pcd") {
     if (!loadPcd(path, cloud, error))
       return false;
@@ -679,7 +598,7 @@ loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string&
 bool
 loadPoints(const std::string& path, Points& points, std::string& error)
 {
-  const std::string extension = lowerExtension(path);
+  const std::string extension = lowerCaseExtension(path);
   if (extension == ".xyz" || extension == ".txt") {
     if (!checkReadableFile(path, error) || !readXyz(path, points, error))
       return false;
@@ -697,113 +616,6 @@ loadPoints(const std::string& path, Points& points, std::string& error)
   if (points.empty())
     return fail(error, path, "no finite points");
   return true;
-}
-
-bool
-loadPolygonMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error)
-{
-  if (!checkReadableFile(path, error))
-    return false;
-  const std::string extension = lowerExtension(path);
-  if (!isMeshExtension(extension))
-    return fail(error,
-                path,
-                "unknown mesh extension '" + extension + "' (expected .ply, .vtk, .obj or .stl)");
-  mesh = pcl::PolygonMesh();
-  if (!readPolygonMesh(path, extension, mesh))
-    return fail(error, path, "mesh reader failed");
-  if (pointCount(mesh.cloud) == 0)
-    return fail(error, path, "the mesh has no vertices");
-  return checkCloudSize(path, mesh.cloud, error);
-}
-
-bool
-toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::string& error)
-{
-  error.clear();
-  const pcl::PCLPointCloud2& cloud = polygon_mesh.cloud;
-  if (cloud.data.size() < pointCount(cloud) * cloud.point_step) {
-    error = "polygon mesh: the cloud data is shorter than width * height * point_step";
-    return false;
-  }
-  TriangleMesh result;
-  if (!extractXyz(cloud, result.vertices)) {
-    error = "polygon mesh: the cloud has no x, y and z fields";
-    return false;
-  }
-  const char* const normal_names[3] = {"normal_x", "normal_y", "normal_z"};
-  if (!extractTriples(cloud, normal_names, result.normals))
-    result.normals.clear();
-  std::size_t skipped = 0;
-  for (std::size_t i = 0; i < polygon_mesh.polygons.size(); ++i) {
-    const pcl::Vertices& polygon = polygon_mesh.polygons[i];
-    if (polygon.vertices.size() < 3) {
-      ++skipped;
-      continue;
-    }
-    if (!appendFan(polygon, result.vertices.size(), result.triangles)) {
-      error = "polygon mesh: polygon " + std::to_string(i) + " has a vertex index out of range";
-      return false;
-    }
-  }
-  if (skipped > 0)
-    PCL_WARN("[pcl::sgc::toTriangleMesh] skipped %zu polygon(s) with fewer than 3 vertices\n",
-             skipped);
-  mesh = std::move(result);
-  return true;
-}
-
-bool
-loadTriangleMesh(const std::string& path, TriangleMesh& mesh, std::string& error)
-{
-  pcl::PolygonMesh polygon_mesh;
-  return loadPolygonMesh(path, polygon_mesh, error) && toTriangleMesh(polygon_mesh, mesh, error);
-}
-
-bool
-savePolygonMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error)
-{
-  const std::string extension = lowerExtension(path);
-  if (!isMeshExtension(extension))
-    return fail(error,
-                path,
-                "unknown mesh extension '" + extension + "' (expected .ply, .vtk, .obj or .stl)");
-  if (pointCount(mesh.cloud) == 0)
-    return fail(error, path, "refusing to write a mesh without vertices");
-  const fs::path destination = fs::absolute(fs::path(path));
-  std::error_code ec;
-  if (!fs::is_directory(destination.parent_path(), ec))
-    return fail(error, path, "the directory does not exist");
-  if (fs::is_directory(destination, ec))
-    return fail(error, path, "the destination is a directory");
-
-  const fs::path temporary = temporarySibling(destination);
-  const bool written = writePolygonMesh(temporary.string(), extension, mesh);
-  if (!written || !fs::is_regular_file(temporary, ec) || fs::file_size(temporary, ec) == 0) {
-    fs::remove(temporary, ec);
-    return fail(error, path, "cannot write the file (writer failed or directory not writable)");
-  }
-  fs::rename(temporary, destination, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    return fail(error, path, "cannot move the temporary file into place: " + ec.message());
-  }
-  return true;
-}
-
-pcl::PolygonMesh
-toPolygonMesh(const TriangleMesh& mesh)
-{
-  pcl::PolygonMesh result;
-  const bool has_normals = mesh.normals.size() == mesh.vertices.size() && !mesh.vertices.empty();
-  result.cloud = floatCloud(mesh.vertices, has_normals ? &mesh.normals : nullptr);
-  result.polygons.reserve(mesh.triangles.size());
-  for (const Triangle& t : mesh.triangles) {
-    pcl::Vertices polygon;
-    polygon.vertices.assign(t.begin(), t.end());
-    result.polygons.push_back(polygon);
-  }
-  return result;
 }
 
 } // namespace sgc
