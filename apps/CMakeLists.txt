@@ -1,7 +1,10 @@
-# Command-line tools (PCL tools/ conventions) and the benchmark.
+# Command-line tools (PCL tools/ conventions) and the benchmark; common/ is what they share.
+add_subdirectory(common)
+
 function(pcl_sgc_add_app name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval)
+  target_link_libraries(${name} PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval
+    pcl_sgc_apps_common)
   pcl_sgc_set_warnings(${name})
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
