@@ -7,11 +7,13 @@
  * time, peak memory, the time per training step split by phase, the winner
  * lookup's agreement with brute force, and the quality figures of the mesh.
  */
+#include "common/command_line.h"
+#include "common/parameter_options.h"
+
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
 
-#include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
@@ -20,42 +22,95 @@
 
 #include <sys/resource.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
+namespace apps = pcl::sgc::apps;
+
+const apps::OptionTable&
+optionTable()
+{
+  static const apps::OptionTable table{
+      {"-points", 1, "FILE", "samples from a .pcd/.ply/.xyz file"},
+      {"-conf", 1, "FILE",
+       "Stanford range scans: 'bmesh FILE tx ty tz qi qj qk qr' lines,\n"
+       "each scan mapped by p' = R(q)^T p + t"},
+      {"-vertices", 1, "N", "target vertex count (default 30000)"},
+      {"-check", 1, "N", "compare the winner with brute force every N steps (default 997)"},
+      {"-repeat", 1, "N",
+       "timed runs; the one with the median wall time is reported (default 3)"},
+      {"-seed", 1, "N", "random seed (default 1)"},
+      {"-flip_interval", 1, "N", "steps between local Delaunay checks (default: the library's)"},
+      {"-granularity", 1, "0|1", "curvature-driven granularity adaption (default 0)"},
+      {"-topology", 1, "0|1", "topology learning (default: the library's)"},
+      {"-equalize_density", 1, "0|1",
+       "resolution independent of sample density (default: the library's)"},
+      {"-sharp_features", 1, "0|1", "creases and corners kept sharp (default: the library's)"},
+      {"-granularity_strength", 1, "X", "its strength (default: the library's)"},
+      {"-label", 1, "TEXT", "name of the input in the report"},
+      {"-report", 1, "FILE", "append a Markdown table row to FILE"},
+      {"-truth", 1, "MESH",
+       "also score the mesh against the true surface MESH along its sharp\n"
+       "edges (pcl_sgc::computeFeatureDistances, 30 degrees, band 1)"},
+      {"-feature_report", 1, "FILE", "with -truth: append a Markdown row of those scores to FILE"},
+      {"-save_samples", 1, "F",
+       "also write the loaded samples to F (binary .pcd), e.g. the merged scans"},
+      {"-save_mesh", 1, "F",
+       "also write the mesh of the timed run to F (.ply, .vtk, .obj or .stl)"}};
+  return table;
+}
+
 void
 printUsage(const char* program)
 {
-  pcl::console::print_info(
-      "Usage: %s (-points FILE | -conf FILE.conf) [options]\n"
-      "  -points FILE     samples from a .pcd/.ply/.xyz file\n"
-      "  -conf FILE       Stanford range scans: 'bmesh FILE tx ty tz qi qj qk qr' lines,\n"
-      "                   each scan mapped by p' = R(q)^T p + t\n"
-      "  -vertices N      target vertex count (default 30000)\n"
-      "  -check N         compare the winner with brute force every N steps (default 997)\n"
-      "  -repeat N        timed runs; the one with the median wall time is reported (default 3)\n"
-      "  -seed N          random seed (default 1)\n"
-      "  -flip_interval N steps between local Delaunay checks (default: the library's)\n"
-      "  -granularity 0|1 curvature-driven granularity adaption (default 0)\n"
-      "  -topology 0|1   topology learning (default: the library's)\n"
-      "  -equalize_density 0|1  resolution independent of sample density (default: the library's)\n"
-      "  -sharp_features 0|1    creases and corners kept sharp (default: the library's)\n"
-      "  -granularity_strength X  its strength (default: the library's)\n"
-      "  -label TEXT      name of the input in the report\n"
-      "  -report FILE     append a Markdown table row to FILE\n"
-      "  -truth MESH      also score the mesh against the true surface MESH along its sharp\n"
-      "                   edges (pcl_sgc::computeFeatureDistances, 30 degrees, band 1)\n"
-      "  -feature_report FILE  with -truth: append a Markdown row of those scores to FILE\n"
-      "  -save_samples F  also write the loaded samples to F (binary .pcd), e.g. the merged scans\n"
-      "  -save_mesh F     also write the mesh of the timed run to F (.ply, .vtk, .obj or .stl)\n",
-      program);
+  pcl::console::print_info("Usage: %s (-points FILE | -conf FILE.conf) [options]\n%s",
+                           program,
+                           apps::helpRows(apps::helpRows(optionTable()), 16).c_str());
+}
+
+/** What the command line asks for. */
+struct Options {
+  std::string points_file, conf_file, label, report, save_samples, save_mesh, truth_file,
+      feature_report;
+  std::uint32_t repeat = 3;
+  std::uint64_t check = 997;
+  pcl::sgc::Parameters parameters;
+};
+
+/** Parses the command line; the engine's parameters start from the library's defaults, with
+ * 30000 vertices, seed 1 and no granularity adaption unless asked for. */
+bool
+parseOptions(int argc, char** argv, Options& options, std::string& error)
+{
+  apps::CommandLine line;
+  if (!line.parse(argc, argv, optionTable(), {}, error))
+    return false;
+  for (const auto& [name, target] :
+       {std::pair<const char*, std::string*>{"-points", &options.points_file},
+        {"-conf", &options.conf_file},
+        {"-label", &options.label},
+        {"-report", &options.report},
+        {"-save_samples", &options.save_samples},
+        {"-save_mesh", &options.save_mesh},
+        {"-truth", &options.truth_file},
+        {"-feature_report", &options.feature_report}})
+    line.readText(name, *target);
+  pcl::sgc::Parameters& p = options.parameters;
+  p.target_vertices = 30000;
+  p.seed = 1;
+  p.granularity_adaption = false;
+  return line.readNumber("-check", options.check, error) &&
+         line.readNumber("-repeat", options.repeat, error) &&
+         apps::readParameters(line, p, error);
 }
 
 long
@@ -128,124 +183,95 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
   return true;
 }
 
-} // namespace
-
-int
-main(int argc, char** argv)
+/** The samples of -points or, when given, of the scans listed in -conf; also written to
+ * -save_samples (binary .pcd) when asked for. */
+bool
+loadSamples(const Options& options, pcl::sgc::Points& samples, std::string& error)
 {
-  if (pcl::console::find_switch(argc, argv, "-h") || argc < 2) {
-    printUsage(argv[0]);
-    return argc < 2 ? 1 : 0;
+  if (!(options.conf_file.empty() ? pcl::sgc::loadPoints(options.points_file, samples, error)
+                                  : loadRegisteredScans(options.conf_file, samples, error)))
+    return false;
+  if (options.parameters.target_vertices < 4) {
+    error = "invalid -vertices or -check";
+    return false;
   }
-  std::string points_file, conf_file, label, report, save_samples, save_mesh, truth_file,
-      feature_report;
-  int vertices = 30000, check = 997, seed = 1, flip_interval = -1, granularity = 0, topology = -1,
-      equalize = -1, sharp = -1, repeat = 3;
-  double strength = -1.0;
-  pcl::console::parse_argument(argc, argv, "-points", points_file);
-  pcl::console::parse_argument(argc, argv, "-conf", conf_file);
-  pcl::console::parse_argument(argc, argv, "-vertices", vertices);
-  pcl::console::parse_argument(argc, argv, "-check", check);
-  pcl::console::parse_argument(argc, argv, "-seed", seed);
-  pcl::console::parse_argument(argc, argv, "-flip_interval", flip_interval);
-  pcl::console::parse_argument(argc, argv, "-granularity", granularity);
-  pcl::console::parse_argument(argc, argv, "-topology", topology);
-  pcl::console::parse_argument(argc, argv, "-equalize_density", equalize);
-  pcl::console::parse_argument(argc, argv, "-sharp_features", sharp);
-  pcl::console::parse_argument(argc, argv, "-repeat", repeat);
-  pcl::console::parse_argument(argc, argv, "-granularity_strength", strength);
-  pcl::console::parse_argument(argc, argv, "-label", label);
-  pcl::console::parse_argument(argc, argv, "-report", report);
-  pcl::console::parse_argument(argc, argv, "-save_samples", save_samples);
-  pcl::console::parse_argument(argc, argv, "-save_mesh", save_mesh);
-  pcl::console::parse_argument(argc, argv, "-truth", truth_file);
-  pcl::console::parse_argument(argc, argv, "-feature_report", feature_report);
+  if (options.save_samples.empty())
+    return true;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (const auto& p : samples)
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                  static_cast<float>(p.z())));
+  if (pcl::io::savePCDFileBinary(options.save_samples, cloud) < 0) {
+    error = "cannot write " + options.save_samples;
+    return false;
+  }
+  return true;
+}
 
-  pcl::sgc::Points samples;
-  std::string error;
-  const bool loaded = conf_file.empty() ? pcl::sgc::loadPoints(points_file, samples, error)
-                                        : loadRegisteredScans(conf_file, samples, error);
-  if (!loaded || vertices < 4 || check < 0) {
-    pcl::console::print_error("%s\n", loaded ? "invalid -vertices or -check" : error.c_str());
-    return 1;
-  }
-  if (!save_samples.empty()) {
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    for (const auto& p : samples)
-      cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                    static_cast<float>(p.z())));
-    if (pcl::io::savePCDFileBinary(save_samples, cloud) < 0) {
-      pcl::console::print_error("cannot write %s\n", save_samples.c_str());
-      return 1;
-    }
-  }
-  if (label.empty())
-    label = conf_file.empty() ? points_file : conf_file;
-
-  pcl::sgc::Parameters parameters;
-  parameters.target_vertices = static_cast<std::uint32_t>(vertices);
-  parameters.seed = static_cast<std::uint64_t>(seed);
-  parameters.granularity_adaption = granularity != 0;
-  if (topology >= 0)
-    parameters.topology_learning = topology != 0;
-  if (equalize >= 0)
-    parameters.equalize_density = equalize != 0;
-  if (sharp >= 0)
-    parameters.sharp_features = sharp != 0;
-  if (strength >= 0.0)
-    parameters.granularity_strength = strength;
-  if (flip_interval >= 0)
-    parameters.flip_interval = static_cast<std::uint32_t>(flip_interval);
-  // Run 1: timing, repeated; the run with the median wall time is reported
-  // (this machine's timings vary by 10 % and more from run to run).
-  pcl::sgc::TriangleMesh mesh;
-  pcl::sgc::Statistics stats;
-  std::vector<pcl::sgc::Statistics> timed;
-  for (int r = 0; r < std::max(repeat, 1); ++r) {
+/** Run 1: timing, repeated; the run with the median wall time is reported (this machine's
+ * timings vary by 10 % and more from run to run). timed holds every run's statistics,
+ * fastest first. */
+bool
+timedRuns(const Options& options,
+          const pcl::sgc::Points& samples,
+          pcl::sgc::TriangleMesh& mesh,
+          std::vector<pcl::sgc::Statistics>& timed,
+          std::string& error)
+{
+  for (std::uint32_t r = 0; r < std::max<std::uint32_t>(options.repeat, 1); ++r) {
     pcl::sgc::Engine engine;
-    engine.setParameters(parameters);
+    engine.setParameters(options.parameters);
     engine.setSamples(samples);
-    if (!engine.run(mesh, error)) {
-      pcl::console::print_error("%s\n", error.c_str());
-      return 1;
-    }
+    if (!engine.run(mesh, error))
+      return false;
     timed.push_back(engine.getStatistics());
   }
   std::sort(timed.begin(), timed.end(), [](const auto& a, const auto& b) {
     return a.seconds_total < b.seconds_total;
   });
-  stats = timed[timed.size() / 2];
-  const long peak_mb = peakRssMegabytes();
-  if (!save_mesh.empty() &&
-      !pcl::sgc::savePolygonMesh(save_mesh, pcl::sgc::toPolygonMesh(mesh), error)) {
-    pcl::console::print_error("%s\n", error.c_str());
-    return 1;
-  }
+  return true;
+}
 
-  // Run 2: same seed, with the winner lookup checked against brute force.
-  pcl::sgc::Statistics checked;
-  if (check > 0) {
-    pcl::sgc::Engine engine;
-    engine.setParameters(parameters);
-    engine.setSamples(samples);
-    engine.setWinnerCheckInterval(static_cast<std::uint64_t>(check));
-    pcl::sgc::TriangleMesh unused;
-    engine.run(unused, error);
-    checked = engine.getStatistics();
-  }
-  const pcl::sgc::MeshEvaluation eval = pcl::sgc::evaluateMesh(samples, mesh);
-  const double exact = checked.winner_checks > 0 ? static_cast<double>(checked.winner_exact) /
-                                                       static_cast<double>(checked.winner_checks)
-                                                 : 0.0;
+/** Run 2: same seed, with the winner lookup checked against brute force (none when
+ * options.check is 0). */
+pcl::sgc::Statistics
+checkedRun(const Options& options, const pcl::sgc::Points& samples)
+{
+  if (options.check == 0)
+    return {};
+  pcl::sgc::Engine engine;
+  engine.setParameters(options.parameters);
+  engine.setSamples(samples);
+  engine.setWinnerCheckInterval(options.check);
+  pcl::sgc::TriangleMesh unused;
+  std::string error;
+  engine.run(unused, error);
+  return engine.getStatistics();
+}
+
+/** The measurements behind a report. */
+struct Measurements {
+  std::string label;
+  std::vector<pcl::sgc::Statistics> timed; ///< fastest first
+  pcl::sgc::Statistics stats;              ///< of the median run
+  pcl::sgc::Statistics checked;            ///< of the checked run
+  long peak_mb = 0;
+  pcl::sgc::MeshEvaluation eval;
+  double exact = 0.0;   ///< fraction of checked steps whose winner was exact
+  double rel_rms = 0.0; ///< RMS sample-to-mesh distance over the longest bounding-box edge
+};
+
+void
+printMeasurements(const Measurements& m)
+{
+  const pcl::sgc::Statistics& stats = m.stats;
   const double us = 1e6 / static_cast<double>(std::max<std::uint64_t>(stats.steps, 1));
-  const double rel_rms = eval.distance.rms_samples_to_mesh / eval.distance.bbox_longest_edge;
-
-  std::printf("input            %s (%zu samples)\n", label.c_str(), stats.samples);
+  std::printf("input            %s (%zu samples)\n", m.label.c_str(), stats.samples);
   std::printf("vertices/faces   %zu / %zu\n", stats.vertices, stats.faces);
   std::printf("wall time        %.3f s (train+output; median of %zu runs, %.3f to %.3f s), peak "
               "RSS %ld MB\n",
-              stats.seconds_total, timed.size(), timed.front().seconds_total,
-              timed.back().seconds_total, peak_mb);
+              stats.seconds_total, m.timed.size(), m.timed.front().seconds_total,
+              m.timed.back().seconds_total, m.peak_mb);
   std::printf("steps            %llu (%llu settling), %llu splits, %llu collapses, %llu flips, "
               "%llu kd rebuilds\n",
               static_cast<unsigned long long>(stats.steps),
@@ -266,35 +292,80 @@ main(int argc, char** argv)
               stats.seconds_lookup * us, stats.seconds_adaption * us, stats.seconds_counters * us,
               stats.seconds_flips * us, stats.seconds_split * us, stats.seconds_collapse * us,
               stats.seconds_fit);
-  std::printf("winner exact     %.4f (%llu of %llu checked steps)\n", exact,
-              static_cast<unsigned long long>(checked.winner_exact),
-              static_cast<unsigned long long>(checked.winner_checks));
-  std::printf("%s", pcl::sgc::toText(eval).c_str());
-  std::printf("RMS/size         %.3g\n", rel_rms);
+  std::printf("winner exact     %.4f (%llu of %llu checked steps)\n", m.exact,
+              static_cast<unsigned long long>(m.checked.winner_exact),
+              static_cast<unsigned long long>(m.checked.winner_checks));
+  std::printf("%s", pcl::sgc::toText(m.eval).c_str());
+  std::printf("RMS/size         %.3g\n", m.rel_rms);
+}
 
-  if (!truth_file.empty() &&
-      !scoreAgainstTruth(mesh, samples, truth_file, label, stats, feature_report))
-    return 1;
-  if (!report.empty()) {
-    std::ofstream out(report, std::ios::app);
-    std::string genera;
-    for (std::size_t c = 0; c < eval.topology.per_component.size() && c < 4; ++c)
-      genera += (c == 0 ? "" : ", ") + std::to_string(eval.topology.per_component[c].genus);
-    if (eval.topology.per_component.size() > 4)
-      genera += ", …";
-    char row[1024];
-    std::snprintf(row, sizeof(row),
-                  "| %s | %zu | %zu | %.2f | %ld | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.2e | "
-                  "%.2f | %.1f %% | %.2f %% | %zu | %s | %zu |\n",
-                  label.c_str(), stats.samples, stats.vertices, stats.seconds_total, peak_mb,
-                  100.0 * eval.quality.delaunay_fraction,
-                  100.0 * eval.quality.min_angle_30_fraction,
-                  100.0 * eval.quality.valence6_fraction,
-                  100.0 * eval.quality.valence_outside_5_7_fraction, rel_rms,
-                  eval.quality.flat_to_curved_edge_ratio,
-                  100.0 * eval.distance.samples_within_tenth_spacing_fraction, 100.0 * exact,
-                  eval.topology.components, genera.c_str(), eval.topology.boundary_loops);
-    out << row;
+/** Appends the Markdown row of the measurements to report_file. */
+void
+appendReportRow(const Measurements& m, const std::string& report_file)
+{
+  const pcl::sgc::MeshEvaluation& eval = m.eval;
+  std::ofstream out(report_file, std::ios::app);
+  std::string genera;
+  for (std::size_t c = 0; c < eval.topology.per_component.size() && c < 4; ++c)
+    genera += (c == 0 ? "" : ", ") + std::to_string(eval.topology.per_component[c].genus);
+  if (eval.topology.per_component.size() > 4)
+    genera += ", …";
+  char row[1024];
+  std::snprintf(row, sizeof(row),
+                "| %s | %zu | %zu | %.2f | %ld | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %.2e | "
+                "%.2f | %.1f %% | %.2f %% | %zu | %s | %zu |\n",
+                m.label.c_str(), m.stats.samples, m.stats.vertices, m.stats.seconds_total,
+                m.peak_mb, 100.0 * eval.quality.delaunay_fraction,
+                100.0 * eval.quality.min_angle_30_fraction,
+                100.0 * eval.quality.valence6_fraction,
+                100.0 * eval.quality.valence_outside_5_7_fraction, m.rel_rms,
+                eval.quality.flat_to_curved_edge_ratio,
+                100.0 * eval.distance.samples_within_tenth_spacing_fraction, 100.0 * m.exact,
+                eval.topology.components, genera.c_str(), eval.topology.boundary_loops);
+  out << row;
+}
+
+} // namespace
+
+int
+main(int argc, char** argv)
+{
+  if (apps::helpRequested(argc, argv) || argc < 2) {
+    printUsage(argv[0]);
+    return argc < 2 ? 1 : 0;
   }
+  Options options;
+  pcl::sgc::Points samples;
+  pcl::sgc::TriangleMesh mesh;
+  Measurements m;
+  std::string error;
+  if (!parseOptions(argc, argv, options, error) || !loadSamples(options, samples, error) ||
+      !timedRuns(options, samples, mesh, m.timed, error)) {
+    pcl::console::print_error("%s\n", error.c_str());
+    return 1;
+  }
+  m.label = !options.label.empty()       ? options.label
+            : options.conf_file.empty() ? options.points_file
+                                        : options.conf_file;
+  m.stats = m.timed[m.timed.size() / 2];
+  m.peak_mb = peakRssMegabytes();
+  if (!options.save_mesh.empty() &&
+      !pcl::sgc::savePolygonMesh(options.save_mesh, pcl::sgc::toPolygonMesh(mesh), error)) {
+    pcl::console::print_error("%s\n", error.c_str());
+    return 1;
+  }
+  m.checked = checkedRun(options, samples);
+  m.eval = pcl::sgc::evaluateMesh(samples, mesh);
+  m.exact = m.checked.winner_checks > 0 ? static_cast<double>(m.checked.winner_exact) /
+                                              static_cast<double>(m.checked.winner_checks)
+                                        : 0.0;
+  m.rel_rms = m.eval.distance.rms_samples_to_mesh / m.eval.distance.bbox_longest_edge;
+  printMeasurements(m);
+  if (!options.truth_file.empty() &&
+      !scoreAgainstTruth(mesh, samples, options.truth_file, m.label, m.stats,
+                         options.feature_report))
+    return 1;
+  if (!options.report.empty())
+    appendReportRow(m, options.report);
   return 0;
 }

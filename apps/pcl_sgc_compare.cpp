@@ -40,12 +40,14 @@
  * stderr. Exit codes: 0 all three methods succeeded, 1 bad command line, unreadable input
  * or unwritable output directory, 3 at least one method failed (its row says why). */
 
+#include "common/command_line.h"
+#include "common/finite_points.h"
+
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
 #include <pcl_sgc/smart_growing_cells.h>
 #include <pcl/common/centroid.h>
 #include <pcl/common/io.h>
-#include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/conversions.h>
 #include <pcl/features/normal_3d.h>
@@ -77,6 +79,7 @@
 
 namespace {
 
+namespace apps = pcl::sgc::apps;
 using pcl::console::print_error;
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
@@ -88,28 +91,70 @@ constexpr std::size_t kPoissonDeepCloud = 100000;
 constexpr float kPoissonSamplesPerNode = 1.5f;
 constexpr int kExitMethodFailed = 3;
 
+const apps::OptionTable&
+optionTable()
+{
+  static const apps::OptionTable table{
+      {"-outdir", 1, "DIR", "where sgc.ply, gp3.ply and poisson.ply are written (default .)"},
+      {"-vertices", 1, "N", "SGC vertices to grow to; 0 = from the input size (default 0)"},
+      {"-json", 0, "", "print the comparison as one JSON object instead of a table"},
+      {"-h", 0, "", "print this help and exit"}};
+  return table;
+}
+
 void
 printHelp(const char* program)
 {
+  std::vector<apps::HelpRow> rows{{"INPUT", "point cloud: .pcd, .ply, .xyz or .txt"}};
+  for (const apps::HelpRow& row : apps::helpRows(optionTable()))
+    rows.push_back(row);
   pcl::console::print_info(
       "Reconstruct a point cloud with Smart Growing Cells, PCL's greedy projection\n"
       "triangulation (GP3) and PCL's Poisson reconstruction, and compare the meshes.\n"
       "Usage: %s INPUT [-outdir DIR] [-vertices N] [-json]\n"
-      "  INPUT        point cloud: .pcd, .ply, .xyz or .txt\n"
-      "  -outdir DIR  where sgc.ply, gp3.ply and poisson.ply are written (default .)\n"
-      "  -vertices N  SGC vertices to grow to; 0 = from the input size (default 0)\n"
-      "  -json        print the comparison as one JSON object instead of a table\n"
-      "  -h           print this help and exit\n"
+      "%s"
       "GP3 and Poisson get PCA normals (k = %d) flipped away from the centroid, and\n"
       "parameters derived from the mean nearest-neighbour distance s: GP3 radius %g s,\n"
       "mu %g; Poisson depth 8 (9 above %zu points), %g samples per node.\n"
       "Each method runs in its own process; time and peak memory are that process's.\n",
       program,
+      apps::helpRows(rows, 12).c_str(),
       kNormalNeighbours,
       kGp3RadiusFactor,
       kGp3Mu,
       kPoissonDeepCloud,
       static_cast<double>(kPoissonSamplesPerNode));
+}
+
+/** What the command line asks for. */
+struct Options {
+  std::string input_path;
+  std::string outdir = ".";
+  std::uint32_t target_vertices = 0; ///< 0: from the input size
+  bool json = false;
+};
+
+/** Parses and checks the command line, the output directory included. */
+bool
+parseOptions(int argc, char** argv, Options& options, std::string& error)
+{
+  apps::CommandLine line;
+  if (!line.parse(argc, argv, optionTable(), {"INPUT"}, error))
+    return false;
+  options.input_path = line.positional().front();
+  options.json = line.has("-json");
+  line.readText("-outdir", options.outdir);
+  if (line.has("-vertices") &&
+      (!line.readNumber("-vertices", options.target_vertices, error) ||
+       (options.target_vertices != 0 && options.target_vertices < 4))) {
+    error = "invalid value '" + line.values("-vertices").front() + "' for -vertices (0 or >= 4)";
+    return false;
+  }
+  if (!apps::checkWritableDirectory(options.outdir, error)) {
+    error = "output " + error;
+    return false;
+  }
+  return true;
 }
 
 /** What a child process reports back through its pipe (plain data). */
@@ -466,207 +511,201 @@ printTable(const std::string& input,
     std::printf("%-8s %s -> %s\n", r.name.c_str(), r.parameters.c_str(), r.mesh_path.c_str());
 }
 
-} // namespace
-
-int
-main(int argc, char** argv)
+/** The input, loaded once before the children are forked (so loading is in no method's
+ * time or memory): finite PointXYZ points for the methods, doubles for the evaluation, and
+ * the mean nearest-neighbour spacing the methods' parameters derive from. */
+bool
+loadInput(const std::string& path,
+          Cloud::Ptr& cloud,
+          pcl::sgc::Points& samples,
+          double& spacing,
+          std::string& error)
 {
-  if (pcl::console::find_switch(argc, argv, "-h") ||
-      pcl::console::find_switch(argc, argv, "--help")) {
-    printHelp(argv[0]);
-    return 0;
-  }
-  std::vector<std::string> positional;
-  std::string outdir = ".";
-  std::string vertices_text;
-  bool json = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    if (argument == "-json")
-      json = true;
-    else if (argument == "-outdir" || argument == "-vertices") {
-      if (i + 1 >= argc) {
-        print_error("Error: option %s needs a value (see -h).\n", argument.c_str());
-        return 1;
-      }
-      (argument == "-outdir" ? outdir : vertices_text) = argv[++i];
-    }
-    else if (argument.size() > 1 && argument[0] == '-') {
-      print_error("Error: unknown option %s (see -h).\n", argument.c_str());
-      return 1;
-    }
-    else
-      positional.push_back(argument);
-  }
-  if (positional.size() != 1) {
-    print_error("Error: expected exactly one argument, INPUT (see -h).\n");
-    return 1;
-  }
-  const std::string& input_path = positional.front();
-
-  std::uint32_t target_vertices = 0;
-  if (!vertices_text.empty()) {
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long v = std::strtoull(vertices_text.c_str(), &end, 10);
-    if (vertices_text[0] == '-' || !end || *end != '\0' || errno != 0 ||
-        v > std::numeric_limits<std::uint32_t>::max() || (v != 0 && v < 4)) {
-      print_error("Error: invalid value '%s' for -vertices (0 or >= 4)\n", vertices_text.c_str());
-      return 1;
-    }
-    target_vertices = static_cast<std::uint32_t>(v);
-  }
-  if (::access(outdir.c_str(), W_OK | X_OK) != 0) {
-    print_error("Error: output directory '%s' does not exist or is not writable\n",
-                outdir.c_str());
-    return 1;
-  }
-
-  // The input, loaded once before the children are forked (so loading is in no method's
-  // time or memory): PointXYZ for the methods, doubles for the evaluation.
-  std::string error;
   pcl::PCLPointCloud2 blob;
-  pcl::sgc::Points samples;
-  if (!pcl::sgc::loadPointCloud(input_path, blob, error) ||
-      !pcl::sgc::loadPoints(input_path, samples, error)) {
-    print_error("Error: cannot load %s\n", error.c_str());
-    return 1;
+  if (!pcl::sgc::loadPointCloud(path, blob, error) ||
+      !pcl::sgc::loadPoints(path, samples, error)) {
+    error = "cannot load " + error;
+    return false;
   }
-  Cloud::Ptr cloud(new Cloud);
+  cloud.reset(new Cloud);
   pcl::fromPCLPointCloud2(blob, *cloud);
-  cloud->erase(std::remove_if(cloud->begin(),
-                              cloud->end(),
-                              [](const pcl::PointXYZ& p) {
-                                return !std::isfinite(p.x) || !std::isfinite(p.y) ||
-                                       !std::isfinite(p.z);
-                              }),
-               cloud->end());
-  cloud->width = static_cast<std::uint32_t>(cloud->size());
-  cloud->height = 1;
-  cloud->is_dense = true;
+  apps::removeNonFinite(*cloud);
   if (cloud->size() < static_cast<std::size_t>(kNormalNeighbours)) {
-    print_error("Error: %s has %zu finite points; the comparison needs at least %d\n",
-                input_path.c_str(),
-                cloud->size(),
-                kNormalNeighbours);
-    return 1;
+    error = path + " has " + std::to_string(cloud->size()) +
+            " finite points; the comparison needs at least " + std::to_string(kNormalNeighbours);
+    return false;
   }
   blob = pcl::PCLPointCloud2(); // not needed any more: keep the children's baseline small
-  const double spacing = meanSpacing(cloud);
+  spacing = meanSpacing(cloud);
   if (!(spacing > 0.0)) {
-    print_error("Error: %s: all points coincide\n", input_path.c_str());
-    return 1;
+    error = path + ": all points coincide";
+    return false;
   }
-  const std::size_t points = cloud->size();
-  pcl::console::print_info(
-      stderr, "Loaded %zu points, mean spacing %g\n", points, spacing);
+  return true;
+}
 
-  std::vector<MethodResult> results(3);
-  // (a) Smart Growing Cells: no normals, default parameters.
-  {
-    MethodResult& r = results[0];
-    r.name = "sgc";
-    r.mesh_path = joinPath(outdir, "sgc.ply");
-    r.parameters = "defaults, target vertices " +
-                   (target_vertices ? std::to_string(target_vertices) : std::string("auto"));
-    r.parameters_json = "{\"target_vertices\":" + std::to_string(target_vertices) + "}";
-    r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double&, std::string& e) {
-      pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
-      sgc.setInputCloud(cloud);
-      if (target_vertices)
-        sgc.setTargetVertices(target_vertices);
-      sgc.reconstruct(mesh);
-      e = "pcl::SmartGrowingCells failed (reason above)";
-      return !mesh.polygons.empty();
-    });
-  }
-  // (b) Greedy projection triangulation on the oriented PCA normals.
+/** A method's result before its run: its name and where its mesh goes (DIR/NAME.ply). */
+MethodResult
+namedResult(const std::string& name, const std::string& outdir)
+{
+  MethodResult r;
+  r.name = name;
+  r.mesh_path = joinPath(outdir, name + ".ply");
+  return r;
+}
+
+/** orientedNormals(), with the seconds it took. */
+pcl::PointCloud<pcl::PointNormal>::Ptr
+timedNormals(const Cloud::ConstPtr& cloud, double& seconds)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals = orientedNormals(cloud);
+  seconds = secondsSince(t0);
+  return with_normals;
+}
+
+/** (a) Smart Growing Cells: no normals, default parameters. */
+MethodResult
+runSgc(const Cloud::ConstPtr& cloud, std::uint32_t target_vertices, const std::string& outdir)
+{
+  MethodResult r = namedResult("sgc", outdir);
+  r.parameters = "defaults, target vertices " +
+                 (target_vertices ? std::to_string(target_vertices) : std::string("auto"));
+  r.parameters_json = "{\"target_vertices\":" + std::to_string(target_vertices) + "}";
+  r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double&, std::string& e) {
+    pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+    sgc.setInputCloud(cloud);
+    if (target_vertices)
+      sgc.setTargetVertices(target_vertices);
+    sgc.reconstruct(mesh);
+    e = "pcl::SmartGrowingCells failed (reason above)";
+    return !mesh.polygons.empty();
+  });
+  return r;
+}
+
+/** (b) Greedy projection triangulation on the oriented PCA normals. */
+MethodResult
+runGp3(const Cloud::ConstPtr& cloud, double spacing, const std::string& outdir)
+{
   const double gp3_radius = kGp3RadiusFactor * spacing;
-  {
-    MethodResult& r = results[1];
-    r.name = "gp3";
-    r.mesh_path = joinPath(outdir, "gp3.ply");
-    char text[256];
-    std::snprintf(text,
-                  sizeof(text),
-                  "k=%d normals, radius %g (%g s), mu %g, max neighbours %d, angles 45/10/120 deg",
-                  kNormalNeighbours,
-                  gp3_radius,
-                  kGp3RadiusFactor,
-                  kGp3Mu,
-                  kGp3MaxNeighbours);
-    r.parameters = text;
-    r.parameters_json = "{\"normal_k\":" + std::to_string(kNormalNeighbours) +
-                        ",\"search_radius\":" + jsonNumber(gp3_radius) +
-                        ",\"mu\":" + jsonNumber(kGp3Mu) +
-                        ",\"max_nearest_neighbors\":" + std::to_string(kGp3MaxNeighbours) +
-                        ",\"max_surface_angle_deg\":45,\"min_angle_deg\":10,"
-                        "\"max_angle_deg\":120}";
-    r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double& normal_seconds,
-                                           std::string& e) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals = orientedNormals(cloud);
-      normal_seconds = secondsSince(t0);
-      pcl::search::KdTree<pcl::PointNormal>::Ptr tree(new pcl::search::KdTree<pcl::PointNormal>);
-      tree->setInputCloud(with_normals);
-      pcl::GreedyProjectionTriangulation<pcl::PointNormal> gp3;
-      gp3.setSearchRadius(gp3_radius);
-      gp3.setMu(kGp3Mu);
-      gp3.setMaximumNearestNeighbors(kGp3MaxNeighbours);
-      gp3.setMaximumSurfaceAngle(M_PI / 4.0);
-      gp3.setMinimumAngle(M_PI / 18.0);
-      gp3.setMaximumAngle(2.0 * M_PI / 3.0);
-      gp3.setNormalConsistency(false);
-      gp3.setInputCloud(with_normals);
-      gp3.setSearchMethod(tree);
-      gp3.reconstruct(mesh);
-      e = "pcl::GreedyProjectionTriangulation failed (reason above)";
-      return !mesh.polygons.empty();
-    });
-  }
-  // (c) Poisson on the oriented PCA normals.
-  const int depth = points > kPoissonDeepCloud ? 9 : 8;
-  {
-    MethodResult& r = results[2];
-    r.name = "poisson";
-    r.mesh_path = joinPath(outdir, "poisson.ply");
-    char text[256];
-    std::snprintf(text,
-                  sizeof(text),
-                  "k=%d normals flipped away from the centroid, depth %d, samples per node %g",
-                  kNormalNeighbours,
-                  depth,
-                  static_cast<double>(kPoissonSamplesPerNode));
-    r.parameters = text;
-    r.parameters_json = "{\"normal_k\":" + std::to_string(kNormalNeighbours) +
-                        ",\"depth\":" + std::to_string(depth) +
-                        ",\"samples_per_node\":" +
-                        jsonNumber(static_cast<double>(kPoissonSamplesPerNode)) + "}";
-    r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double& normal_seconds,
-                                           std::string& e) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals = orientedNormals(cloud);
-      normal_seconds = secondsSince(t0);
-      pcl::Poisson<pcl::PointNormal> poisson;
-      poisson.setDepth(depth);
-      poisson.setSamplesPerNode(kPoissonSamplesPerNode);
-      poisson.setInputCloud(with_normals);
-      poisson.reconstruct(mesh);
-      e = "pcl::Poisson failed (reason above)";
-      return !mesh.polygons.empty();
-    });
-  }
+  MethodResult r = namedResult("gp3", outdir);
+  char text[256];
+  std::snprintf(text,
+                sizeof(text),
+                "k=%d normals, radius %g (%g s), mu %g, max neighbours %d, angles 45/10/120 deg",
+                kNormalNeighbours,
+                gp3_radius,
+                kGp3RadiusFactor,
+                kGp3Mu,
+                kGp3MaxNeighbours);
+  r.parameters = text;
+  r.parameters_json = "{\"normal_k\":" + std::to_string(kNormalNeighbours) +
+                      ",\"search_radius\":" + jsonNumber(gp3_radius) +
+                      ",\"mu\":" + jsonNumber(kGp3Mu) +
+                      ",\"max_nearest_neighbors\":" + std::to_string(kGp3MaxNeighbours) +
+                      ",\"max_surface_angle_deg\":45,\"min_angle_deg\":10,"
+                      "\"max_angle_deg\":120}";
+  r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double& normal_seconds,
+                                         std::string& e) {
+    const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals =
+        timedNormals(cloud, normal_seconds);
+    pcl::search::KdTree<pcl::PointNormal>::Ptr tree(new pcl::search::KdTree<pcl::PointNormal>);
+    tree->setInputCloud(with_normals);
+    pcl::GreedyProjectionTriangulation<pcl::PointNormal> gp3;
+    gp3.setSearchRadius(gp3_radius);
+    gp3.setMu(kGp3Mu);
+    gp3.setMaximumNearestNeighbors(kGp3MaxNeighbours);
+    gp3.setMaximumSurfaceAngle(M_PI / 4.0);
+    gp3.setMinimumAngle(M_PI / 18.0);
+    gp3.setMaximumAngle(2.0 * M_PI / 3.0);
+    gp3.setNormalConsistency(false);
+    gp3.setInputCloud(with_normals);
+    gp3.setSearchMethod(tree);
+    gp3.reconstruct(mesh);
+    e = "pcl::GreedyProjectionTriangulation failed (reason above)";
+    return !mesh.polygons.empty();
+  });
+  return r;
+}
 
-  // Evaluations run only now, in the parent, after every child has finished.
+/** (c) Poisson on the oriented PCA normals. */
+MethodResult
+runPoisson(const Cloud::ConstPtr& cloud, const std::string& outdir)
+{
+  const int depth = cloud->size() > kPoissonDeepCloud ? 9 : 8;
+  MethodResult r = namedResult("poisson", outdir);
+  char text[256];
+  std::snprintf(text,
+                sizeof(text),
+                "k=%d normals flipped away from the centroid, depth %d, samples per node %g",
+                kNormalNeighbours,
+                depth,
+                static_cast<double>(kPoissonSamplesPerNode));
+  r.parameters = text;
+  r.parameters_json = "{\"normal_k\":" + std::to_string(kNormalNeighbours) +
+                      ",\"depth\":" + std::to_string(depth) + ",\"samples_per_node\":" +
+                      jsonNumber(static_cast<double>(kPoissonSamplesPerNode)) + "}";
+  r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double& normal_seconds,
+                                         std::string& e) {
+    const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals =
+        timedNormals(cloud, normal_seconds);
+    pcl::Poisson<pcl::PointNormal> poisson;
+    poisson.setDepth(depth);
+    poisson.setSamplesPerNode(kPoissonSamplesPerNode);
+    poisson.setInputCloud(with_normals);
+    poisson.reconstruct(mesh);
+    e = "pcl::Poisson failed (reason above)";
+    return !mesh.polygons.empty();
+  });
+  return r;
+}
+
+/** Evaluates every method's mesh, in the parent, after every child has finished; true when
+ * all of them succeeded. */
+bool
+evaluateAll(const pcl::sgc::Points& samples, std::vector<MethodResult>& results)
+{
   bool all_ok = true;
   for (MethodResult& r : results) {
     pcl::console::print_info(stderr, "Evaluating %s\n", r.name.c_str());
     evaluate(samples, r);
     all_ok = all_ok && r.evaluated;
   }
-  if (json)
-    printJson(input_path, points, spacing, results);
+  return all_ok;
+}
+
+} // namespace
+
+int
+main(int argc, char** argv)
+{
+  if (apps::helpRequested(argc, argv)) {
+    printHelp(argv[0]);
+    return 0;
+  }
+  Options options;
+  Cloud::Ptr cloud;
+  pcl::sgc::Points samples;
+  double spacing = 0.0;
+  std::string error;
+  if (!parseOptions(argc, argv, options, error) ||
+      !loadInput(options.input_path, cloud, samples, spacing, error)) {
+    print_error("Error: %s\n", error.c_str());
+    return 1;
+  }
+  const std::size_t points = cloud->size();
+  pcl::console::print_info(stderr, "Loaded %zu points, mean spacing %g\n", points, spacing);
+
+  // The methods run one after the other, each in its own child process.
+  std::vector<MethodResult> results;
+  results.push_back(runSgc(cloud, options.target_vertices, options.outdir));
+  results.push_back(runGp3(cloud, spacing, options.outdir));
+  results.push_back(runPoisson(cloud, options.outdir));
+  const bool all_ok = evaluateAll(samples, results);
+  if (options.json)
+    printJson(options.input_path, points, spacing, results);
   else
-    printTable(input_path, points, spacing, results);
+    printTable(options.input_path, points, spacing, results);
   return all_ok ? 0 : kExitMethodFailed;
 }

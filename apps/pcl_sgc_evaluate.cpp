@@ -8,9 +8,10 @@
  * surface, the distance to it along its sharp edges. The report goes to stdout; progress and
  * errors go to stderr, so `-json` output can be piped as is. */
 
+#include "common/command_line.h"
+
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
-#include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
 
@@ -20,44 +21,68 @@
 
 namespace {
 
+namespace apps = pcl::sgc::apps;
+
+const apps::OptionTable&
+optionTable()
+{
+  static const apps::OptionTable table{
+      {"-json", 0, "", "print the report as one JSON object instead of text"},
+      {"-truth", 1, "TRUTH",
+       "also the distance from MESH to the true surface TRUTH (a\n"
+       "mesh) near its sharp edges and everywhere (text only)"},
+      {"-feature_angle", 1, "DEG",
+       "angle between face normals from which an edge of\n"
+       "TRUTH is sharp, (0, 180) (default 30)"},
+      {"-h", 0, "", "print this help and exit"}};
+  return table;
+}
+
 void
 printHelp(const char* program)
 {
+  std::vector<apps::HelpRow> rows{{"POINTS", "samples: .pcd, .ply, .xyz or .txt"},
+                                  {"MESH", "triangle mesh: .ply, .vtk, .obj or .stl"}};
+  for (const apps::HelpRow& row : apps::helpRows(optionTable()))
+    rows.push_back(row);
   pcl::console::print_info("Evaluate a mesh against the point samples it should represent.\n"
                            "Usage: %s POINTS MESH [-json] [-truth TRUTH [-feature_angle DEG]]\n"
-                           "  POINTS  samples: .pcd, .ply, .xyz or .txt\n"
-                           "  MESH    triangle mesh: .ply, .vtk, .obj or .stl\n"
-                           "  -json   print the report as one JSON object instead of text\n"
-                           "  -truth TRUTH  also the distance from MESH to the true surface TRUTH (a\n"
-                           "          mesh) near its sharp edges and everywhere (text only)\n"
-                           "  -feature_angle DEG  angle between face normals from which an edge of\n"
-                           "          TRUTH is sharp, (0, 180) (default 30)\n"
-                           "  -h      print this help and exit\n",
-                           program);
+                           "%s",
+                           program,
+                           apps::helpRows(rows, 7).c_str());
 }
 
-bool
-takesValue(const std::string& option)
-{
-  return option == "-truth" || option == "-feature_angle";
-}
+/** What the command line asks for. */
+struct Options {
+  std::string points_path;
+  std::string mesh_path;
+  bool json = false;
+  std::string truth_path; ///< empty: no true surface
+  double feature_angle = 30.0;
+};
 
-/** The arguments that are neither options nor option values; false on an unknown option. */
+/** Parses and checks the command line; false after printing the reason. */
 bool
-positionalArguments(int argc, char** argv, std::vector<std::string>& positional)
+parseOptions(int argc, char** argv, Options& options)
 {
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    if (argument[0] != '-') {
-      positional.push_back(argument);
-    }
-    else if (takesValue(argument)) {
-      ++i;
-    }
-    else if (argument != "-json") {
-      pcl::console::print_error("Unknown option %s (see -h).\n", argument.c_str());
-      return false;
-    }
+  apps::CommandLine line;
+  std::string error;
+  if (!line.parse(argc, argv, optionTable(), {"POINTS", "MESH"}, error) ||
+      !line.readNumber("-feature_angle", options.feature_angle, error)) {
+    pcl::console::print_error("Error: %s\n", error.c_str());
+    return false;
+  }
+  options.points_path = line.positional()[0];
+  options.mesh_path = line.positional()[1];
+  options.json = line.has("-json");
+  line.readText("-truth", options.truth_path);
+  if (options.json && !options.truth_path.empty()) {
+    pcl::console::print_error("-truth prints text only; leave out -json (see -h).\n");
+    return false;
+  }
+  if (!(options.feature_angle > 0.0 && options.feature_angle < 180.0)) {
+    pcl::console::print_error("-feature_angle must lie in (0, 180) (see -h).\n");
+    return false;
   }
   return true;
 }
@@ -99,58 +124,50 @@ loadInputs(const std::string& points_path,
   return true;
 }
 
-} // namespace
-
-int
-main(int argc, char** argv)
+/** Prints the evaluation of mesh against the samples and, given the true surface, the
+ * distances near its sharp edges. */
+void
+printReport(const Options& options,
+            const pcl::sgc::Points& samples,
+            const pcl::sgc::TriangleMesh& mesh,
+            const pcl::sgc::TriangleMesh& truth)
 {
-  if (pcl::console::find_switch(argc, argv, "-h") ||
-      pcl::console::find_switch(argc, argv, "--help")) {
-    printHelp(argv[0]);
-    return 0;
-  }
-  std::vector<std::string> positional;
-  if (!positionalArguments(argc, argv, positional))
-    return 1;
-  if (positional.size() != 2) {
-    pcl::console::print_error("Expected exactly two arguments, POINTS and MESH (see -h).\n");
-    return 1;
-  }
-  const bool json = pcl::console::find_switch(argc, argv, "-json");
-  std::string truth_path;
-  double feature_angle = 30.0;
-  pcl::console::parse_argument(argc, argv, "-truth", truth_path);
-  pcl::console::parse_argument(argc, argv, "-feature_angle", feature_angle);
-  if (json && !truth_path.empty()) {
-    pcl::console::print_error("-truth prints text only; leave out -json (see -h).\n");
-    return 1;
-  }
-  if (!(feature_angle > 0.0 && feature_angle < 180.0)) {
-    pcl::console::print_error("-feature_angle must lie in (0, 180) (see -h).\n");
-    return 1;
-  }
-
-  pcl::sgc::Points samples;
-  pcl::sgc::TriangleMesh mesh;
-  pcl::sgc::TriangleMesh truth;
-  if (!loadTruth(truth_path, truth) || !loadInputs(positional[0], positional[1], samples, mesh))
-    return 1;
-  if (mesh.triangles.empty()) {
-    pcl::console::print_error("Cannot evaluate: the mesh has no triangles.\n");
-    return 1;
-  }
-
   pcl::console::TicToc timer;
   timer.tic();
   const pcl::sgc::MeshEvaluation evaluation = pcl::sgc::evaluateMesh(samples, mesh);
   pcl::console::print_info(stderr, "Evaluated in %.0f ms\n", timer.toc());
   const std::string report =
-      json ? pcl::sgc::toJson(evaluation) + "\n" : pcl::sgc::toText(evaluation);
+      options.json ? pcl::sgc::toJson(evaluation) + "\n" : pcl::sgc::toText(evaluation);
   std::fputs(report.c_str(), stdout);
-  if (!truth_path.empty()) {
-    const std::string features =
-        pcl::sgc::toText(pcl::sgc::computeFeatureDistances(mesh, truth, samples, feature_angle));
+  if (!options.truth_path.empty()) {
+    const std::string features = pcl::sgc::toText(
+        pcl::sgc::computeFeatureDistances(mesh, truth, samples, options.feature_angle));
     std::fputs(features.c_str(), stdout);
   }
+}
+
+} // namespace
+
+int
+main(int argc, char** argv)
+{
+  if (apps::helpRequested(argc, argv)) {
+    printHelp(argv[0]);
+    return 0;
+  }
+  Options options;
+  if (!parseOptions(argc, argv, options))
+    return 1;
+  pcl::sgc::Points samples;
+  pcl::sgc::TriangleMesh mesh;
+  pcl::sgc::TriangleMesh truth;
+  if (!loadTruth(options.truth_path, truth) ||
+      !loadInputs(options.points_path, options.mesh_path, samples, mesh))
+    return 1;
+  if (mesh.triangles.empty()) {
+    pcl::console::print_error("Cannot evaluate: the mesh has no triangles.\n");
+    return 1;
+  }
+  printReport(options, samples, mesh, truth);
   return 0;
 }
