@@ -15,8 +15,8 @@ pcl_sgc_add_app(pcl_sgc_benchmark pcl_sgc_benchmark.cpp)
 pcl_sgc_add_app(pcl_sgc_render pcl_sgc_render.cpp)
 # Offscreen mesh renderer: VTK comes with PCL's find_package. VTK 9 registers the OpenGL2
 # implementations of the rendering classes only through vtk_module_autoinit.
-target_link_libraries(pcl_sgc_render PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::IOPLY VTK::IOGeometry VTK::IOLegacy VTK::IOImage VTK::RenderingCore
+target_link_libraries(pcl_sgc_render PRIVATE pcl_sgc_apps_vtk VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::FiltersCore VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS pcl_sgc_render MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 pcl_sgc_add_app(pcl_sgc_compare pcl_sgc_compare.cpp)

@@ -240,6 +240,20 @@ render_xvfb)
   [ "$(head -c 8 out/sphere.png | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] ||
     fail "out/sphere.png is not a PNG"
   ;;
+render_fail_bad_face_index)
+  if ! command -v xvfb-run > /dev/null 2>&1; then
+    echo "xvfb-run not installed: skipped"
+    exit 77
+  fi
+  # A face whose vertex index is out of range: the library's loader rejects it before VTK
+  # sees the mesh (VTK would read past the points).
+  printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n' > in/bad.ply
+  printf 'property float z\nelement face 1\nproperty list uchar int vertex_indices\n' >> in/bad.ply
+  printf 'end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' >> in/bad.ply
+  expect_clean_failure xvfb-run -a "$RENDER" in/bad.ply out/bad.png
+  [ "$RC" -eq 1 ] || fail "expected exit 1, got $RC"
+  grep -q "out of range" stderr.txt || fail "the message does not name the bad index"
+  ;;
 render_no_display)
   sphere_xyz 600 > in/sphere.xyz
   expect_success "$RECONSTRUCT" in/sphere.xyz in/sphere.ply -vertices 300 -q

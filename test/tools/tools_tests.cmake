@@ -23,6 +23,7 @@ set(_pcl_sgc_tool_cases
   evaluate_fail_missing_mesh
   compare_sphere
   render_xvfb
+  render_fail_bad_face_index
   render_no_display
 )
 
@@ -38,4 +39,5 @@ foreach(_case IN LISTS _pcl_sgc_tool_cases)
   set_tests_properties(tools_${_case} PROPERTIES LABELS tools TIMEOUT 60)
 endforeach()
 # 77: xvfb-run is not installed.
-set_tests_properties(tools_render_xvfb PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index PROPERTIES
+  SKIP_RETURN_CODE 77)
