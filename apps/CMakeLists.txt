@@ -1,7 +1,10 @@
-# Command-line tools (PCL tools/ conventions) and the benchmark.
+# Command-line tools (PCL tools/ conventions) and the benchmark; common/ is what they share.
+add_subdirectory(common)
+
 function(pcl_sgc_add_app name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval)
+  target_link_libraries(${name} PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval
+    pcl_sgc_apps_common)
   pcl_sgc_set_warnings(${name})
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
@@ -12,8 +15,8 @@ pcl_sgc_add_app(pcl_sgc_benchmark pcl_sgc_benchmark.cpp)
 pcl_sgc_add_app(pcl_sgc_render pcl_sgc_render.cpp)
 # Offscreen mesh renderer: VTK comes with PCL's find_package. VTK 9 registers the OpenGL2
 # implementations of the rendering classes only through vtk_module_autoinit.
-target_link_libraries(pcl_sgc_render PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::IOPLY VTK::IOGeometry VTK::IOLegacy VTK::IOImage VTK::RenderingCore
+target_link_libraries(pcl_sgc_render PRIVATE pcl_sgc_apps_vtk VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::FiltersCore VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS pcl_sgc_render MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 pcl_sgc_add_app(pcl_sgc_compare pcl_sgc_compare.cpp)
