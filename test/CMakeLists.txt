@@ -44,6 +44,16 @@ target_include_directories(pcl_sgc_topology_tests PRIVATE ${CMAKE_CURRENT_SOURCE
 pcl_sgc_set_warnings(pcl_sgc_topology_tests)
 gtest_discover_tests(pcl_sgc_topology_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS topology TIMEOUT 1500)
 
+# Eigen's geometry templates (cross, ...) are defined in <Eigen/Geometry>: a
+# source that uses them with <Eigen/Core> alone compiles a call to an outside
+# copy, which the linker takes from a PCL library, out of line on the hot path
+# (adaption ran 2.6 times slower so). No library object may leave one undefined.
+find_program(PCL_SGC_NM nm)
+if(PCL_SGC_NM)
+  add_test(NAME pcl_sgc_no_outlined_eigen
+    COMMAND sh -c "! ${PCL_SGC_NM} -C $<TARGET_FILE:pcl_sgc> $<TARGET_FILE:pcl_sgc_io> $<TARGET_FILE:pcl_sgc_eval> | grep ' U Eigen::'")
+endif()
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/downstream/downstream_test.cmake)
 
 if(PCL_SGC_BUILD_APPS)

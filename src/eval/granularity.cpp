@@ -6,7 +6,7 @@
  * surface is flat over edge length where it is curved, curvature at a fixed scale. */
 #include "eval/granularity.h"
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>

@@ -4,6 +4,8 @@
  */
 #include "learning/adaption.h"
 
+#include <Eigen/Geometry>
+
 namespace pcl {
 namespace sgc {
 namespace {

@@ -8,6 +8,8 @@
 
 #include <pcl_sgc/assert.h>
 
+#include <Eigen/Geometry>
+
 #include <array>
 #include <cmath>
 

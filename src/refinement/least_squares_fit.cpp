@@ -6,6 +6,8 @@
 
 #include "mesh/closest_point.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
