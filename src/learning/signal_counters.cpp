@@ -11,7 +11,62 @@ namespace pcl {
 namespace sgc {
 namespace {
 constexpr double kRenormalizeAbove = 1e150;
+
+/** The orders of the two heaps (kMax: the max-heap): whether key a must sit
+ * above key b, and whether it may. */
+template <bool kMax>
+bool
+above(double a, double b)
+{
+  return kMax ? a > b : a < b;
 }
+template <bool kMax>
+bool
+stays(double a, double b)
+{
+  return kMax ? a >= b : a <= b;
+}
+
+/** Moves the entry at pos of an indexed binary heap up to its place:
+ * key(entry) is its key, place(pos, entry) writes a slot and its index. */
+template <bool kMax, class Entry, class Key, class Place>
+void
+siftUp(const std::vector<Entry>& heap, std::uint32_t pos, Key key, Place place)
+{
+  const Entry e = heap[pos];
+  const double k = key(e);
+  while (pos > 0) {
+    const std::uint32_t parent = (pos - 1) / 2;
+    if (stays<kMax>(key(heap[parent]), k))
+      break;
+    place(pos, heap[parent]);
+    pos = parent;
+  }
+  place(pos, e);
+}
+
+/** Moves the entry at pos of an indexed binary heap down to its place. */
+template <bool kMax, class Entry, class Key, class Place>
+void
+siftDown(const std::vector<Entry>& heap, std::uint32_t pos, Key key, Place place)
+{
+  const std::uint32_t n = static_cast<std::uint32_t>(heap.size());
+  const Entry e = heap[pos];
+  const double k = key(e);
+  for (;;) {
+    std::uint32_t child = 2 * pos + 1;
+    if (child >= n)
+      break;
+    if (child + 1 < n && above<kMax>(key(heap[child + 1]), key(heap[child])))
+      ++child;
+    if (stays<kMax>(k, key(heap[child])))
+      break;
+    place(pos, heap[child]);
+    pos = child;
+  }
+  place(pos, e);
+}
+} // namespace
 
 void
 SignalCounters::reserve(std::size_t capacity)
@@ -159,69 +214,25 @@ SignalCounters::worst()
 void
 SignalCounters::maxSiftUp(std::uint32_t pos)
 {
-  const MaxEntry e = max_heap_[pos];
-  while (pos > 0) {
-    const std::uint32_t parent = (pos - 1) / 2;
-    if (max_heap_[parent].key >= e.key)
-      break;
-    maxPlace(pos, max_heap_[parent]);
-    pos = parent;
-  }
-  maxPlace(pos, e);
+  siftUp<true>(max_heap_, pos, maxKey(), maxPlacer());
 }
 
 void
 SignalCounters::maxSiftDown(std::uint32_t pos)
 {
-  const std::uint32_t n = static_cast<std::uint32_t>(max_heap_.size());
-  const MaxEntry e = max_heap_[pos];
-  for (;;) {
-    std::uint32_t child = 2 * pos + 1;
-    if (child >= n)
-      break;
-    if (child + 1 < n && max_heap_[child + 1].key > max_heap_[child].key)
-      ++child;
-    if (max_heap_[child].key <= e.key)
-      break;
-    maxPlace(pos, max_heap_[child]);
-    pos = child;
-  }
-  maxPlace(pos, e);
+  siftDown<true>(max_heap_, pos, maxKey(), maxPlacer());
 }
 
 void
 SignalCounters::minSiftUp(std::uint32_t pos)
 {
-  const std::uint32_t v = min_heap_[pos];
-  const double key = recorded_[v];
-  while (pos > 0) {
-    const std::uint32_t parent = (pos - 1) / 2;
-    if (recorded_[min_heap_[parent]] <= key)
-      break;
-    minPlace(pos, min_heap_[parent]);
-    pos = parent;
-  }
-  minPlace(pos, v);
+  siftUp<false>(min_heap_, pos, minKey(), minPlacer());
 }
 
 void
 SignalCounters::minSiftDown(std::uint32_t pos)
 {
-  const std::uint32_t n = static_cast<std::uint32_t>(min_heap_.size());
-  const std::uint32_t v = min_heap_[pos];
-  const double key = recorded_[v];
-  for (;;) {
-    std::uint32_t child = 2 * pos + 1;
-    if (child >= n)
-      break;
-    if (child + 1 < n && recorded_[min_heap_[child + 1]] < recorded_[min_heap_[child]])
-      ++child;
-    if (recorded_[min_heap_[child]] >= key)
-      break;
-    minPlace(pos, min_heap_[child]);
-    pos = child;
-  }
-  minPlace(pos, v);
+  siftDown<false>(min_heap_, pos, minKey(), minPlacer());
 }
 
 bool

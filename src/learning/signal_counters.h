@@ -114,6 +114,27 @@ private:
     min_heap_[pos] = v;
     min_pos_[v] = pos;
   }
+  /// Keys and slot writers of the two heaps, for the generic sifts.
+  static auto
+  maxKey()
+  {
+    return [](const MaxEntry& e) { return e.key; };
+  }
+  auto
+  maxPlacer()
+  {
+    return [this](std::uint32_t pos, const MaxEntry& e) { maxPlace(pos, e); };
+  }
+  auto
+  minKey() const
+  {
+    return [this](std::uint32_t v) { return recorded_[v]; };
+  }
+  auto
+  minPlacer()
+  {
+    return [this](std::uint32_t pos, std::uint32_t v) { minPlace(pos, v); };
+  }
 
   std::vector<double> stored_;   // value * scale_
   std::vector<double> recorded_; // min-heap key, <= stored_
