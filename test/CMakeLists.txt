@@ -8,6 +8,7 @@ add_executable(pcl_sgc_tests
   test_parameters.cpp
   test_neural_mesh.cpp
   test_signal_counters.cpp
+  test_mesh_properties.cpp
   test_winner_index.cpp
   test_cut_out.cpp
   test_coalescing.cpp

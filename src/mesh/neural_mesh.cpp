@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -15,10 +16,55 @@ namespace sgc {
 
 std::atomic<std::uint64_t> NeuralMesh::stamp_clock_{0};
 
+MeshObserver::~MeshObserver() { detach(); }
+
+void
+MeshObserver::detach()
+{
+  if (observed_)
+    observed_->removeObserver(*this);
+}
+
+void
+NeuralMesh::Observers::detachAll()
+{
+  for (MeshObserver* o : list)
+    setObserved(*o, nullptr);
+  list.clear();
+}
+
+void
+NeuralMesh::addObserver(MeshObserver& o)
+{
+  if (o.observed_ == this)
+    return;
+  o.detach();
+  observers_.list.push_back(&o);
+  o.observed_ = this;
+}
+
+void
+NeuralMesh::removeObserver(MeshObserver& o)
+{
+  auto& list = observers_.list;
+  const auto it = std::find(list.begin(), list.end(), &o);
+  if (it == list.end())
+    return;
+  list.erase(it);
+  o.observed_ = nullptr;
+}
+
 void
 NeuralMesh::clear()
 {
+  std::vector<MeshObserver*> observers;
+  observers.swap(observers_.list);
+  PropertyRegistry properties = std::move(vertex_properties_);
   *this = NeuralMesh();
+  observers_.list.swap(observers);
+  vertex_properties_ = std::move(properties);
+  vertex_properties_.resize(0);
+  notify(&MeshObserver::onClear);
 }
 
 void
@@ -41,6 +87,7 @@ NeuralMesh::reserve(std::size_t vertices, void (*advise)(void*, std::size_t))
   grow(e_deleted_, 3 * v);
   grow(f_halfedge_, 2 * v);
   grow(f_deleted_, 2 * v);
+  vertex_properties_.reserve(v);
 }
 
 unsigned
@@ -112,6 +159,14 @@ NeuralMesh::faceNormal(FaceId f) const
 VertexId
 NeuralMesh::addVertex(const Position& p)
 {
+  const VertexId v = newVertex(p);
+  notify(&MeshObserver::onVertexAdded, v);
+  return v;
+}
+
+VertexId
+NeuralMesh::newVertex(const Position& p)
+{
   VertexId v;
   if (!free_vertices_.empty()) {
     v = free_vertices_.back();
@@ -126,6 +181,7 @@ NeuralMesh::addVertex(const Position& p)
     v_deleted_.push_back(0);
     ring_stamp_.push_back(0);
     touch(v);
+    vertex_properties_.resize(v_.size());
   }
   ++num_vertices_;
   return v;
@@ -330,7 +386,7 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
   const HalfedgeId h0 = halfedge(e, 0); // a -> b, becomes a -> m
   const HalfedgeId o0 = halfedge(e, 1); // b -> a, becomes m -> a
   const VertexId b = toVertex(h0);
-  const VertexId m = addVertex(p);
+  const VertexId m = newVertex(p);
   const HalfedgeId hn = newEdge(m, b); // m -> b
   const HalfedgeId on = opposite(hn);  // b -> m
   setTo(h0, m);
@@ -391,6 +447,7 @@ NeuralMesh::splitEdge(EdgeId e, const Position& p)
     setOutgoing(b, on);
   setOutgoing(m, isBoundary(o0) ? o0 : hn);
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
+  notify(&MeshObserver::onVertexAdded, m);
   return m;
 }
 
@@ -497,6 +554,7 @@ NeuralMesh::collapse(HalfedgeId h)
   removeEdge(edge(h));
   removeVertex(v0);
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
+  notify(&MeshObserver::onVertexRemoved, v0);
 }
 
 bool
@@ -547,6 +605,7 @@ NeuralMesh::flip(EdgeId e)
   if (v_[b.idx].halfedge == o0)
     setOutgoing(b, h1);
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
+  notify(&MeshObserver::onFlip, e);
 }
 
 void
@@ -582,6 +641,8 @@ NeuralMesh::deleteFace(FaceId f, std::vector<VertexId>* removed)
     removeEdge(edge(g));
   }
   removeFace(f);
+  std::array<VertexId, 3> gone;
+  std::size_t num_gone = 0;
   for (const VertexId v : vs) {
     if (!isIsolated(v)) {
       adjustOutgoingHalfedge(v);
@@ -590,7 +651,10 @@ NeuralMesh::deleteFace(FaceId f, std::vector<VertexId>* removed)
     removeVertex(v);
     if (removed)
       removed->push_back(v);
+    gone[num_gone++] = v;
   }
+  for (std::size_t i = 0; i < num_gone; ++i)
+    notify(&MeshObserver::onVertexRemoved, gone[i]);
 }
 
 void
@@ -607,6 +671,7 @@ NeuralMesh::deleteVertex(VertexId v, std::vector<VertexId>* removed)
     removeVertex(v);
     if (removed)
       removed->push_back(v);
+    notify(&MeshObserver::onVertexRemoved, v);
   }
 }
 
@@ -676,7 +741,9 @@ NeuralMesh::compact(const std::vector<VertexId>& vertex_order)
   num_vertices_ = v_.size();
   num_edges_ = e_deleted_.size();
   num_faces_ = f_halfedge_.size();
+  vertex_properties_.permute(vmap, v_.size());
   PCL_SGC_EXPENSIVE_VALIDATE(*this);
+  notify(&MeshObserver::onCompact, vmap);
   return vmap;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgc/assert.h>
+#include "mesh/property_registry.h"
 #include "util/prefetch.h"
 #include <pcl_sgc/types.h>
 
@@ -55,6 +56,84 @@ using HalfedgeId = Id<HalfedgeTag>;
 using EdgeId = Id<EdgeTag>;
 using FaceId = Id<FaceTag>;
 
+/** \brief A typed per-vertex value, see NeuralMesh::addVertexProperty(). */
+template <class T>
+using VertexProperty = Property<VertexId, T>;
+
+class NeuralMesh;
+
+/** \brief Told by a NeuralMesh about the changes to its vertices, so that
+ * state kept per vertex beside the mesh follows it (NeuralMesh::addObserver()).
+ *
+ * Every hook is called after the change it reports is complete: the mesh is
+ * valid again (as far as the operator keeps it valid: deleteFace() may leave
+ * needle eyes) and the mesh's vertex properties are already grown or
+ * permuted. A hook may read the mesh but must not change it (no operator,
+ * no position write, no property added or removed) and must not add or
+ * remove observers. The default hooks do nothing.
+ *
+ * An observer watches at most one mesh. It is detached when it is destroyed,
+ * when the mesh is destroyed, and when the mesh is assigned to (its contents
+ * replaced wholesale); a copy of an observer, like a copy of a mesh, starts
+ * detached. */
+class MeshObserver {
+public:
+  MeshObserver() = default;
+  MeshObserver(const MeshObserver&) {}
+  MeshObserver&
+  operator=(const MeshObserver&)
+  {
+    return *this;
+  }
+  virtual ~MeshObserver();
+
+  /** \brief The mesh this observer is attached to, or nullptr. */
+  NeuralMesh*
+  observed() const
+  {
+    return observed_;
+  }
+  /** \brief Stops watching (no-op when detached). */
+  void
+  detach();
+
+  /** \brief v was added: by addVertex() (before it returns, v isolated), or
+   * by splitEdge() (after the whole split, v linked in). v may be a recycled
+   * slot of a removed vertex. */
+  virtual void
+  onVertexAdded(VertexId /*v*/)
+  {}
+  /** \brief v was removed (isDeleted(v) holds, its slot is free): by
+   * collapse() (its from-vertex, at the end of the collapse), by deleteFace()
+   * (each corner left isolated, in the order the corners are appended to the
+   * removed list, after the face deletion is complete) and by deleteVertex()
+   * (through each deleteFace() it makes, then v itself if still live): once
+   * per vertex, in exactly the order of the removed list. */
+  virtual void
+  onVertexRemoved(VertexId /*v*/)
+  {}
+  /** \brief Edge e was flipped (after the flip). */
+  virtual void
+  onFlip(EdgeId /*e*/)
+  {}
+  /** \brief The mesh was compacted; new_id is what compact() returns (the new
+   * id of every old vertex id, Id::kInvalid for the dropped ones). Called
+   * after the mesh and its vertex properties were renumbered, before
+   * compact() returns. */
+  virtual void
+  onCompact(const std::vector<std::uint32_t>& /*new_id*/)
+  {}
+  /** \brief The mesh was cleared (it is empty; its vertex properties remain
+   * registered, with no values). */
+  virtual void
+  onClear()
+  {}
+
+private:
+  friend class NeuralMesh;
+  NeuralMesh* observed_ = nullptr;
+};
+
 /** \brief The dynamic triangle mesh of the Smart Growing Cells network: its
  * vertices are the neural vertices, its edges the links between them.
  *
@@ -65,13 +144,20 @@ using FaceId = Id<FaceTag>;
  * returning an invalid id) and keeps the mesh edge- and vertex-manifold and
  * consistently oriented. Deleted elements are only marked, and their slots
  * are recycled; ids of live elements never change until the mesh is exported.
- * validate() checks every invariant. */
+ * validate() checks every invariant.
+ *
+ * State kept per vertex can live on the mesh (addVertexProperty(): grown with
+ * the vertices, permuted by compact(), copied with the mesh) or beside it,
+ * kept in step through a MeshObserver (addObserver()). With no observer
+ * registered a hook costs one empty-loop test. */
 class NeuralMesh {
 public:
   using Position = Eigen::Vector3f;
 
   /// \name Size and liveness
   ///@{
+  /** \brief Removes every element. Registered vertex properties stay
+   * registered (emptied), observers stay attached and are told onClear(). */
   void
   clear();
   /** \brief Reserves room for about `vertices` vertices of a closed mesh (and
@@ -343,6 +429,61 @@ public:
   fanCount(VertexId v) const;
   ///@}
 
+  /// \name Vertex properties
+  ///@{
+  /** \brief Registers a per-vertex array named name, one value per vertex
+   * slot (vertexCapacity()), each default_value. The array grows with the
+   * vertex slots (addVertex(), splitEdge()), is reserved by reserve(),
+   * permuted by compact() like the positions, emptied by clear() and copied
+   * with the mesh. A recycled slot keeps the value its previous vertex left
+   * (an observer's onVertexAdded() may reset it); a new slot holds
+   * default_value. \return an invalid handle when the name is taken. */
+  template <class T>
+  VertexProperty<T>
+  addVertexProperty(const std::string& name, T default_value = T())
+  {
+    return VertexProperty<T>(vertex_properties_.add<T>(name, std::move(default_value)));
+  }
+  /** \brief The array named name, or an invalid handle when there is none
+   * holding values of type T. */
+  template <class T>
+  VertexProperty<T>
+  getVertexProperty(const std::string& name) const
+  {
+    return VertexProperty<T>(vertex_properties_.get<T>(name));
+  }
+  bool
+  hasVertexProperty(const std::string& name) const
+  {
+    return vertex_properties_.contains(name);
+  }
+  /** \brief Unregisters p's array and invalidates p. */
+  template <class T>
+  void
+  removeVertexProperty(VertexProperty<T>& p)
+  {
+    vertex_properties_.remove(p.array());
+    p = VertexProperty<T>();
+  }
+  ///@}
+
+  /// \name Observers
+  ///@{
+  /** \brief Starts telling o about every change (detaching it from another
+   * mesh first; a no-op when o watches this one already). Observers are
+   * called in the order they were added. o is not owned. */
+  void
+  addObserver(MeshObserver& o);
+  /** \brief Stops telling o (no-op when o does not watch this mesh). */
+  void
+  removeObserver(MeshObserver& o);
+  std::size_t
+  numObservers() const
+  {
+    return observers_.list.size();
+  }
+  ///@}
+
   /// \name Checks and export
   ///@{
   /** \brief Checks every invariant of the structure. \return an empty string
@@ -364,6 +505,38 @@ public:
   ///@}
 
 private:
+  /** The observers of one mesh object: a copied or moved mesh starts with
+   * none, and assignment detaches the target's. */
+  struct Observers {
+    Observers() = default;
+    Observers(const Observers&) {}
+    Observers&
+    operator=(const Observers&)
+    {
+      detachAll();
+      return *this;
+    }
+    ~Observers() { detachAll(); }
+    void
+    detachAll();
+    std::vector<MeshObserver*> list;
+  };
+  static void
+  setObserved(MeshObserver& o, NeuralMesh* mesh)
+  {
+    o.observed_ = mesh;
+  }
+  /// Calls (o->*hook)(args...) on every observer o.
+  template <class Hook, class... Args>
+  void
+  notify(Hook hook, const Args&... args) const
+  {
+    for (MeshObserver* o : observers_.list)
+      (o->*hook)(args...);
+  }
+  /// A vertex slot for addVertex() and splitEdge(), without notification.
+  VertexId
+  newVertex(const Position& p);
   HalfedgeId
   newEdge(VertexId from, VertexId to);
   FaceId
@@ -461,6 +634,8 @@ private:
   std::size_t num_vertices_ = 0;
   std::size_t num_edges_ = 0;
   std::size_t num_faces_ = 0;
+  PropertyRegistry vertex_properties_; // size() == v_.size()
+  Observers observers_;
 };
 
 } // namespace sgc
