@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(pcl_sgc_tests
   procedural_shapes.cpp
   neural_mesh_io.cpp
+  mesh_operations.cpp
   test_parameters.cpp
   test_neural_mesh.cpp
   test_signal_counters.cpp

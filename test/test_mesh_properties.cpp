@@ -4,9 +4,14 @@
  */
 #include <gtest/gtest.h>
 
+#include "learning/signal_counters.h"
 #include "mesh/neural_mesh.h"
+#include "mesh/ring_cache.h"
+#include "mesh/vertex_generations.h"
+#include "mesh_operations.h"
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
+#include "spatial/winner_index.h"
 #include "topology/cut_out.h"
 #include "util/random.h"
 
@@ -19,17 +24,10 @@ namespace pcl {
 namespace sgc {
 namespace {
 
+using test::connectedVertices;
+using test::randomOperation;
+using test::ringsAreCurrent;
 using test::toNeuralMesh;
-
-std::vector<VertexId>
-connectedVertices(const NeuralMesh& mesh)
-{
-  std::vector<VertexId> live;
-  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i)
-    if (!mesh.isDeleted(VertexId(i)) && !mesh.isIsolated(VertexId(i)))
-      live.push_back(VertexId(i));
-  return live;
-}
 
 /** Every call, with the mesh's validity and the vertex's liveness seen from
  * inside the hook. */
@@ -82,30 +80,6 @@ private:
     always_valid = always_valid && observed()->validate().empty();
   }
 };
-
-/** A random split, collapse or flip (the operator, or nothing when the drawn
- * edge is deleted or refuses). \return the vertex a split added. */
-VertexId
-randomOperation(NeuralMesh& mesh, Random& rng)
-{
-  const auto e = EdgeId(rng.index(static_cast<std::uint32_t>(mesh.halfedgeCapacity() / 2)));
-  if (mesh.isDeleted(e))
-    return VertexId();
-  const HalfedgeId h = NeuralMesh::halfedge(e, static_cast<int>(rng.index(2)));
-  switch (rng.index(3)) {
-  case 0:
-    return mesh.splitEdge(
-        e, 0.5f * (mesh.position(mesh.fromVertex(h)) + mesh.position(mesh.toVertex(h))));
-  case 1:
-    if (mesh.isCollapseOk(h))
-      mesh.collapse(h);
-    break;
-  default:
-    if (mesh.isFlipOk(e))
-      mesh.flip(e);
-  }
-  return VertexId();
-}
 
 /** The first live edge of mesh. */
 EdgeId
@@ -351,6 +325,216 @@ TEST(MeshObserver, LifetimesOnBothSides)
   mesh.reset(); // destroyed first: the observer is told
   EXPECT_EQ(s.observed(), nullptr);
   s.detach();
+}
+
+/** Random splits, collapses, flips, cuts and compactions on a mesh whose
+ * counters follow it through the hooks, beside counters kept by hand the way
+ * the trainer keeps them: the two must agree bit for bit, and with a plain
+ * per-vertex reference. */
+TEST(SignalCounters, AttachedCountersAgreeWithCountersKeptByHand)
+{
+  for (NeuralMesh mesh :
+       {toNeuralMesh(test::icosphere(2)), toNeuralMesh(test::torusMesh(16, 10))}) {
+    SignalCounters attached, by_hand;
+    attached.attach(mesh);
+    EXPECT_EQ(attached.attachedMesh(), &mesh);
+    std::vector<double> reference(mesh.vertexCapacity(), 1.0);
+    for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
+      attached.insert(VertexId(i), 1.0);
+      by_hand.insert(VertexId(i), 1.0);
+    }
+    Random rng(29);
+    Parameters p;
+    std::size_t collapses = 0, cut_vertices = 0, compactions = 0;
+    for (int i = 0; i < 6000; ++i) {
+      const auto e = EdgeId(rng.index(static_cast<std::uint32_t>(mesh.halfedgeCapacity() / 2)));
+      const HalfedgeId h = NeuralMesh::halfedge(e, static_cast<int>(rng.index(2)));
+      const std::uint32_t op = rng.index(20);
+      if (i % 250 == 249) {
+        const std::vector<std::uint32_t> new_id = mesh.compact(connectedVertices(mesh));
+        by_hand.renumber(new_id);
+        ++compactions;
+        std::vector<double> renumbered(mesh.vertexCapacity());
+        for (std::uint32_t v = 0; v < new_id.size(); ++v)
+          if (new_id[v] != VertexId::kInvalid)
+            renumbered[new_id[v]] = reference[v];
+        reference.swap(renumbered);
+      }
+      else if (mesh.isDeleted(e)) {
+        continue;
+      }
+      else if (op < 7) { // a split sharing the counter, as the trainer's
+        const VertexId v = mesh.fromVertex(h);
+        const VertexId m =
+            mesh.splitEdge(e, 0.5f * (mesh.position(v) + mesh.position(mesh.toVertex(h))));
+        const double half = 0.5 * by_hand.value(v);
+        for (SignalCounters* c : {&attached, &by_hand}) {
+          c->set(v, half);
+          c->insert(m, half);
+        }
+        reference.resize(mesh.vertexCapacity());
+        reference[v.idx] = reference[m.idx] = 0.5 * reference[v.idx];
+      }
+      else if (op < 10 && mesh.isCollapseOk(h)) {
+        by_hand.erase(mesh.fromVertex(h));
+        mesh.collapse(h);
+        ++collapses;
+      }
+      else if (op < 11 && rng.index(4) == 0 && mesh.numVertices() > 300) {
+        std::vector<VertexId> removed;
+        aggressiveCutOut(mesh, mesh.fromVertex(h), p, removed);
+        cut_vertices += removed.size();
+        for (const VertexId r : removed)
+          if (by_hand.contains(r))
+            by_hand.erase(r);
+      }
+      else if (op < 13 && mesh.isFlipOk(e)) {
+        mesh.flip(e);
+      }
+      else if (op < 15) {
+        const double factor = 0.95 + 0.05 * rng.uniform();
+        attached.decayAll(factor);
+        by_hand.decayAll(factor);
+        for (double& x : reference)
+          x *= factor;
+      }
+      else {
+        const VertexId v = mesh.fromVertex(h);
+        attached.add(v, 1.0);
+        by_hand.add(v, 1.0);
+        reference[v.idx] += 1.0;
+      }
+      ASSERT_TRUE(attached.isConsistent());
+      ASSERT_EQ(attached.size(), by_hand.size());
+      ASSERT_EQ(attached.size(), mesh.numVertices());
+      ASSERT_EQ(attached.best(), by_hand.best());
+      ASSERT_EQ(attached.worst(), by_hand.worst());
+      ASSERT_EQ(attached.mean(), by_hand.mean());
+      for (std::uint32_t v = 0; v < mesh.vertexCapacity(); ++v) {
+        const VertexId id(v);
+        ASSERT_EQ(attached.contains(id), !mesh.isDeleted(id));
+        ASSERT_EQ(by_hand.contains(id), attached.contains(id));
+        if (attached.contains(id)) {
+          ASSERT_EQ(attached.value(id), by_hand.value(id));
+          ASSERT_NEAR(attached.value(id), reference[v], 1e-9 * (1.0 + reference[v]));
+        }
+      }
+    }
+    ASSERT_EQ(mesh.validate(), "");
+    EXPECT_GT(mesh.numVertices(), 150u);
+    EXPECT_GT(collapses, 50u);
+    EXPECT_GT(cut_vertices, 10u);
+    EXPECT_GT(compactions, 10u);
+    attached.detach();
+    EXPECT_EQ(attached.attachedMesh(), nullptr);
+  }
+}
+
+TEST(SignalCounters, AttachedCountersDropWhatCompactDropsAndFollowClear)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(0));
+  SignalCounters counters;
+  counters.attach(mesh);
+  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i)
+    counters.insert(VertexId(i), 1.0 + i);
+  const VertexId lone = mesh.addVertex(NeuralMesh::Position(3, 3, 3));
+  counters.insert(lone, 100.0);
+  std::vector<VertexId> order = connectedVertices(mesh);
+  std::reverse(order.begin(), order.end());
+  mesh.compact(order); // drops the isolated vertex
+  EXPECT_TRUE(counters.isConsistent());
+  EXPECT_EQ(counters.size(), order.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i)
+    EXPECT_EQ(counters.value(VertexId(i)), 1.0 + order[i].idx);
+  mesh.clear();
+  EXPECT_EQ(counters.size(), 0u);
+  EXPECT_EQ(counters.attachedMesh(), &mesh);
+}
+
+TEST(VertexGenerations, BumpOnEveryReuseAndRestartOnCompact)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(1));
+  VertexGenerations generations(mesh);
+  EXPECT_TRUE(mesh.hasVertexProperty("v:generation"));
+  // The trainer's bookkeeping: a vector per slot, bumped on registration.
+  std::vector<std::uint32_t> by_hand(mesh.vertexCapacity(), 0);
+  Random rng(41);
+  std::size_t recycled = 0;
+  for (int i = 0; i < 4000; ++i) {
+    if (i % 500 == 499) {
+      mesh.compact(connectedVertices(mesh));
+      by_hand.assign(mesh.vertexCapacity(), 0);
+    }
+    else {
+      const std::size_t capacity = mesh.vertexCapacity();
+      const VertexId m = randomOperation(mesh, rng);
+      by_hand.resize(mesh.vertexCapacity(), 0);
+      if (m.valid()) {
+        ++by_hand[m.idx];
+        recycled += mesh.vertexCapacity() == capacity ? 1 : 0;
+      }
+    }
+    ASSERT_EQ(mesh.getVertexProperty<std::uint32_t>("v:generation").vector(), by_hand);
+  }
+  EXPECT_GT(recycled, 100u);
+}
+
+TEST(VertexGenerations, RemoveTheirPropertyWhenDestroyed)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(0));
+  {
+    VertexGenerations generations(mesh, "gen");
+    EXPECT_TRUE(mesh.hasVertexProperty("gen"));
+    EXPECT_TRUE(generations.attached());
+    EXPECT_EQ(generations[VertexId(0)], 0u);
+  }
+  EXPECT_FALSE(mesh.hasVertexProperty("gen"));
+  EXPECT_EQ(mesh.numObservers(), 0u);
+}
+
+TEST(RingCache, AttachedCacheFitsItselfAndStaysCurrent)
+{
+  NeuralMesh mesh = toNeuralMesh(test::torusMesh(12, 8));
+  RingCache cache;
+  cache.attach(mesh);
+  Random rng(43);
+  for (int i = 0; i < 3000; ++i) {
+    if (i % 400 == 399)
+      mesh.compact(connectedVertices(mesh));
+    else
+      randomOperation(mesh, rng);
+    ASSERT_EQ(cache.size(), mesh.vertexCapacity()); // no fit() needed
+    ASSERT_TRUE(ringsAreCurrent(mesh, cache)) << "after operation " << i;
+  }
+  mesh.clear();
+  EXPECT_EQ(cache.size(), 0u);
+}
+
+TEST(WinnerIndex, AttachedIndexRebuildsOnceAfterACompact)
+{
+  NeuralMesh mesh = toNeuralMesh(test::icosphere(2));
+  WinnerIndex index;
+  index.attach(mesh);
+  index.rebuild(mesh);
+  const std::size_t built = index.rebuilds();
+  const Eigen::Vector3f p(0.3f, 0.2f, 0.9f);
+  EXPECT_EQ(index.candidate(p, mesh), WinnerIndex::bruteForce(mesh, p));
+  EXPECT_EQ(index.rebuilds(), built);
+
+  // Every second vertex first in the new order: ids change, positions do not.
+  std::vector<VertexId> order = connectedVertices(mesh);
+  std::stable_partition(order.begin(), order.end(), [](VertexId v) { return v.idx % 2 == 0; });
+  mesh.compact(order);
+  EXPECT_EQ(index.candidate(p, mesh), WinnerIndex::bruteForce(mesh, p));
+  EXPECT_EQ(index.rebuilds(), built + 1);
+  EXPECT_EQ(index.candidate(p, mesh), WinnerIndex::bruteForce(mesh, p));
+  EXPECT_EQ(index.rebuilds(), built + 1);
+
+  // An explicit rebuild right after compact(): no second one.
+  mesh.compact(connectedVertices(mesh));
+  index.rebuild(mesh);
+  EXPECT_EQ(index.candidate(p, mesh), WinnerIndex::bruteForce(mesh, p));
+  EXPECT_EQ(index.rebuilds(), built + 2);
 }
 
 } // namespace

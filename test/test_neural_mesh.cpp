@@ -2,6 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include "mesh_operations.h"
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
 #include "util/random.h"
@@ -16,6 +17,9 @@ namespace pcl {
 namespace sgc {
 namespace {
 
+using test::connectedVertices;
+using test::randomOperation;
+using test::ringsAreCurrent;
 using test::toNeuralMesh;
 using test::toTriangleMesh;
 
@@ -183,24 +187,7 @@ randomOperations(NeuralMesh& mesh, int operations, std::uint64_t seed, long expe
 {
   Random rng(seed);
   for (int i = 0; i < operations; ++i) {
-    const auto e = EdgeId(rng.index(static_cast<std::uint32_t>(mesh.halfedgeCapacity() / 2)));
-    if (mesh.isDeleted(e))
-      continue;
-    const HalfedgeId h = NeuralMesh::halfedge(e, static_cast<int>(rng.index(2)));
-    switch (rng.index(3)) {
-    case 0: {
-      const auto p = 0.5f * (mesh.position(mesh.fromVertex(h)) + mesh.position(mesh.toVertex(h)));
-      mesh.splitEdge(e, p);
-      break;
-    }
-    case 1:
-      if (mesh.isCollapseOk(h))
-        mesh.collapse(h);
-      break;
-    default:
-      if (mesh.isFlipOk(e))
-        mesh.flip(e);
-    }
+    randomOperation(mesh, rng);
     const std::string error = mesh.validate();
     ASSERT_EQ(error, "") << "after operation " << i;
     ASSERT_EQ(euler(mesh), expected_euler);
@@ -254,40 +241,6 @@ hasInteriorRing(const NeuralMesh& mesh, VertexId v)
   return interior;
 }
 
-std::vector<VertexId>
-liveVertices(const NeuralMesh& mesh)
-{
-  std::vector<VertexId> live;
-  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i)
-    if (!mesh.isDeleted(VertexId(i)) && !mesh.isIsolated(VertexId(i)))
-      live.push_back(VertexId(i));
-  return live;
-}
-
-/** Whether the cache's ring of every live vertex is the one a walk gives now. */
-::testing::AssertionResult
-ringsAreCurrent(const NeuralMesh& mesh, RingCache& cache)
-{
-  cache.fit(mesh);
-  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
-    const VertexId v(i);
-    if (mesh.isDeleted(v))
-      continue;
-    std::vector<VertexId> walked;
-    mesh.forEachOutgoing(v, [&](HalfedgeId h) { walked.push_back(mesh.toVertex(h)); });
-    const RingCache::Ring* ring = cache.get(mesh, v);
-    if (ring == nullptr) {
-      if (walked.size() <= RingCache::kCapacity)
-        return ::testing::AssertionFailure() << "vertex " << i << ": ring not stored";
-      continue;
-    }
-    const std::vector<VertexId> stored(ring->ids.begin(), ring->ids.begin() + ring->size);
-    if (stored != walked || ring->boundary != mesh.isBoundary(v))
-      return ::testing::AssertionFailure() << "vertex " << i << ": stale ring";
-  }
-  return ::testing::AssertionSuccess();
-}
-
 TEST(RingCache, StoredRingsFollowEveryOperation)
 {
   for (NeuralMesh mesh : {toNeuralMesh(test::icosphere(1)), toNeuralMesh(test::gridPatch(6)),
@@ -310,7 +263,7 @@ TEST(RingCache, StoredRingsFollowEveryOperation)
       else if (op == 2 && mesh.isFlipOk(e))
         mesh.flip(e);
       else if (op == 3 && i % 100 == 0)
-        mesh.compact(liveVertices(mesh));
+        mesh.compact(connectedVertices(mesh));
       else if (op == 4 && !mesh.isBoundary(h) && hasInteriorCorners(mesh, h))
         mesh.deleteFace(mesh.face(h)); // opens a hole, every corner keeps one fan
       else if (op == 5 && mesh.isBoundary(h) && mesh.toVertex(mesh.next(h)) != mesh.fromVertex(h))

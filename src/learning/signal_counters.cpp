@@ -177,17 +177,44 @@ SignalCounters::renormalize()
 void
 SignalCounters::renumber(const std::vector<std::uint32_t>& new_id)
 {
+  renumber(new_id, false);
+}
+
+void
+SignalCounters::renumber(const std::vector<std::uint32_t>& new_id,
+                         [[maybe_unused]] bool drop_unmapped)
+{
   std::vector<std::pair<std::uint32_t, double>> values;
   values.reserve(max_heap_.size());
   for (const MaxEntry& e : max_heap_) {
-    PCL_SGC_ASSERT(new_id[e.v] != kNone);
-    values.emplace_back(new_id[e.v], value(VertexId(e.v)));
+    PCL_SGC_ASSERT(drop_unmapped || new_id[e.v] != kNone);
+    if (new_id[e.v] != kNone)
+      values.emplace_back(new_id[e.v], value(VertexId(e.v)));
   }
   *this = SignalCounters();
   std::sort(values.begin(), values.end());
   reserve(values.empty() ? 0 : values.back().first + 1);
   for (const auto& [v, x] : values)
     insert(VertexId(v), x);
+}
+
+void
+SignalCounters::onVertexRemoved(VertexId v)
+{
+  if (contains(v))
+    erase(v);
+}
+
+void
+SignalCounters::onCompact(const std::vector<std::uint32_t>& new_id)
+{
+  renumber(new_id, true);
+}
+
+void
+SignalCounters::onClear()
+{
+  *this = SignalCounters();
 }
 
 double

@@ -21,8 +21,16 @@ namespace sgc {
  * top of an indexed max-heap kept exact on every change (a win moves a
  * vertex up a level or two at most); the worst is the top of an indexed
  * min-heap that is repaired lazily: a win only raises a vertex's true value
- * above the key the heap recorded, and the top is re-sifted when it is read. */
-class SignalCounters {
+ * above the key the heap recorded, and the top is re-sifted when it is read.
+ *
+ * Attached to a mesh (attach()), the counters follow it themselves: the
+ * counter of a vertex the mesh removes is erased (if it has one) when the
+ * mesh reports the removal (MeshObserver::onVertexRemoved()), the counters
+ * are renumbered with the new ids when the mesh is compacted (as renumber(),
+ * dropping the counters of vertices compact() drops) and all are dropped
+ * when it is cleared. Insertion stays with the caller, who chooses the
+ * value. A copy of the counters is not attached. */
+class SignalCounters : public MeshSubscriber {
 public:
   /** \brief Makes room for vertex ids below capacity. */
   void
@@ -87,6 +95,16 @@ public:
 
 private:
   static constexpr std::uint32_t kNone = 0xffffffffu;
+  void
+  onVertexRemoved(VertexId v) override;
+  void
+  onCompact(const std::vector<std::uint32_t>& new_id) override;
+  void
+  onClear() override;
+  /** Renumbering with new_id; the counters of vertices without a new id are
+   * dropped when drop_unmapped, else there must be none. */
+  void
+  renumber(const std::vector<std::uint32_t>& new_id, bool drop_unmapped);
   void
   renormalize();
   void

@@ -638,5 +638,30 @@ private:
   Observers observers_;
 };
 
+/** \brief The base of a structure that follows a mesh through the hooks
+ * (SignalCounters, RingCache, WinnerIndex): its users attach and detach it,
+ * it overrides the hooks it needs (privately). */
+class MeshSubscriber : protected MeshObserver {
+public:
+  /** \brief Follows mesh from now on (detached from another mesh first). */
+  void
+  attach(NeuralMesh& mesh)
+  {
+    mesh.addObserver(*this);
+  }
+  /** \brief Stops following the mesh (no-op when not attached). */
+  void
+  detach()
+  {
+    MeshObserver::detach();
+  }
+  /** \brief The mesh followed, or nullptr. */
+  const NeuralMesh*
+  attachedMesh() const
+  {
+    return observed();
+  }
+};
+
 } // namespace sgc
 } // namespace pcl

@@ -21,8 +21,12 @@ namespace sgc {
  * toVertex()); a training step reads the rings of the winner and of all its
  * neighbours, while the mesh changes around only a few vertices per hundred
  * steps. A ring is stored in one cache line with the vertex's
- * NeuralMesh::ringStamp() and walked again only when the stamp moved on. */
-class RingCache {
+ * NeuralMesh::ringStamp() and walked again only when the stamp moved on.
+ *
+ * Attached to a mesh (attach()), the cache fits itself: it grows with every
+ * vertex added and is reset to the new vertex count by compact() (whose new
+ * ring stamps make every stored ring stale anyway) and emptied by clear(). */
+class RingCache : public MeshSubscriber {
 public:
   /// The largest ring stored; larger ones are walked each time.
   static constexpr unsigned kCapacity = 13;
@@ -68,8 +72,39 @@ public:
   {
     rings_.clear();
   }
+  /** \brief Fits the cache to mesh and keeps it fitted from now on (see the
+   * class comment); get() pointers then stay valid until the next vertex is
+   * added, compact() or clear(). A copy of the cache is not attached. */
+  void
+  attach(NeuralMesh& mesh)
+  {
+    fit(mesh);
+    MeshSubscriber::attach(mesh);
+  }
+  /** \brief Number of vertex slots the cache has room for. */
+  std::size_t
+  size() const
+  {
+    return rings_.size();
+  }
 
 private:
+  void
+  onVertexAdded(VertexId v) override
+  {
+    if (v.idx >= rings_.size())
+      rings_.resize(v.idx + 1);
+  }
+  void
+  onCompact(const std::vector<std::uint32_t>& /*new_id*/) override
+  {
+    rings_.assign(observed()->vertexCapacity(), Ring());
+  }
+  void
+  onClear() override
+  {
+    rings_.clear();
+  }
   static void
   store(const NeuralMesh& mesh, VertexId v, Ring& r);
   /** \brief Whether r is what store() would write now. */

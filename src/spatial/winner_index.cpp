@@ -70,6 +70,18 @@ WinnerIndex::rebuild(const NeuralMesh& mesh)
   ++rebuilds_;
 }
 
+void
+WinnerIndex::onCompact(const std::vector<std::uint32_t>& /*new_id*/)
+{
+  impl_->built = false;
+}
+
+void
+WinnerIndex::onClear()
+{
+  impl_->built = false;
+}
+
 bool
 WinnerIndex::isStale(const NeuralMesh& mesh) const
 {

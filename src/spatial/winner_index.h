@@ -21,8 +21,13 @@ namespace sgc {
  * good starting point: the walk moves to a closer neighbour until none is
  * closer, which on a well-shaped mesh ends at the exact nearest vertex. The
  * snapshot is rebuilt when the number of vertices has changed by a factor
- * (geometric growth keeps the rebuild cost linear in the final size). */
-class WinnerIndex {
+ * (geometric growth keeps the rebuild cost linear in the final size).
+ *
+ * Attached to a mesh (attach()), the snapshot is marked stale when the mesh
+ * is compacted or cleared (its ids are no longer the mesh's), so that the
+ * next candidate() rebuilds it; rebuild() right after compact() costs no
+ * second rebuild. */
+class WinnerIndex : public MeshSubscriber {
 public:
   WinnerIndex();
   ~WinnerIndex();
@@ -55,6 +60,11 @@ public:
   }
 
 private:
+  void
+  onCompact(const std::vector<std::uint32_t>& new_id) override;
+  void
+  onClear() override;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::size_t built_count_ = 0;
