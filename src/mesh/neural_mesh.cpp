@@ -16,44 +16,6 @@ namespace sgc {
 
 std::atomic<std::uint64_t> NeuralMesh::stamp_clock_{0};
 
-MeshObserver::~MeshObserver() { detach(); }
-
-void
-MeshObserver::detach()
-{
-  if (observed_)
-    observed_->removeObserver(*this);
-}
-
-void
-NeuralMesh::Observers::detachAll()
-{
-  for (MeshObserver* o : list)
-    setObserved(*o, nullptr);
-  list.clear();
-}
-
-void
-NeuralMesh::addObserver(MeshObserver& o)
-{
-  if (o.observed_ == this)
-    return;
-  o.detach();
-  observers_.list.push_back(&o);
-  o.observed_ = this;
-}
-
-void
-NeuralMesh::removeObserver(MeshObserver& o)
-{
-  auto& list = observers_.list;
-  const auto it = std::find(list.begin(), list.end(), &o);
-  if (it == list.end())
-    return;
-  list.erase(it);
-  o.observed_ = nullptr;
-}
-
 void
 NeuralMesh::clear()
 {
