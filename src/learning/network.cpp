@@ -12,9 +12,6 @@ namespace sgc {
 void
 Network::forget(const std::vector<VertexId>& removed, Statistics& s)
 {
-  for (const VertexId r : removed)
-    if (counters.contains(r))
-      counters.erase(r);
   s.cut_vertices += removed.size();
   boundary_dirty = boundary_dirty || !removed.empty();
   PCL_SGC_EXPENSIVE_VALIDATE(mesh);

@@ -371,16 +371,14 @@ Trainer::reorderForLocality()
 
   for (SampleSet::Sample& s : samples_.samples()) // decode memories while the old ids are valid
     s.memory = net_.isRemembered(s.memory) ? (s.memory & 0xffffffffu) : ~std::uint64_t{0};
+  // compact() renumbers the counters, the generations (to 0) and the ring cache.
   const std::vector<std::uint32_t> new_id = net_.mesh.compact(order);
-  std::vector<std::uint32_t> generation(order.size(), 0);
   for (SampleSet::Sample& s : samples_.samples()) {
     if (s.memory == ~std::uint64_t{0})
       continue;
     const std::uint32_t v = new_id[s.memory];
     s.memory = v == VertexId::kInvalid ? ~std::uint64_t{0} : v;
   }
-  net_.generation.swap(generation);
-  net_.counters.renumber(new_id);
   net_.boundary_dirty = true;
   net_.index.rebuild(net_.mesh);
   last_reorder_vertices_ = net_.mesh.numVertices();
@@ -424,11 +422,15 @@ Trainer::collapseWorst(Statistics& s)
 void
 Trainer::restart()
 {
-  for (const VertexId v : net_.liveVertices()) {
-    net_.mesh.deleteVertex(v);
+  // The counters go in slot order before the mesh: deleting a vertex
+  // removes the neighbours it leaves isolated at once, and the counters'
+  // running total rounds by the order of the erasures.
+  const std::vector<VertexId> live = net_.liveVertices();
+  for (const VertexId v : live)
     if (net_.counters.contains(v))
       net_.counters.erase(v);
-  }
+  for (const VertexId v : live)
+    net_.mesh.deleteVertex(v);
   net_.boundary.clear();
   net_.boundary_dirty = false;
   last_across_vertices_ = 0;

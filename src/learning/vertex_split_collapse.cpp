@@ -98,7 +98,6 @@ collapseVertex(Network& net, VertexId v, const Parameters& parameters, Statistic
   if (!best.valid())
     return false;
   const VertexId keep = net.mesh.toVertex(best);
-  net.counters.erase(v);
   net.mesh.collapse(best);
   if (net.mesh.isBoundary(keep)) {
     net.boundary.push_back(keep); // listed already unless v was the boundary vertex

@@ -50,7 +50,7 @@ prefetchRemembered(const Network& net, std::uint64_t key)
   const auto v = static_cast<std::uint32_t>(key & 0xffffffffu);
   if (v >= net.mesh.vertexCapacity())
     return;
-  detail::prefetch(&net.generation[v]);
+  detail::prefetch(net.generation.address(VertexId(v)));
   net.mesh.prefetch(VertexId(v));
 }
 

@@ -43,8 +43,6 @@ sharpenFeatures(Network& net,
   for (int round = 0; round < kFeatureRounds; ++round) {
     std::vector<VertexId> merged;
     const std::vector<FeatureVertex> features = snapToFeatures(mesh, cosine, near, tested, merged);
-    for (const VertexId v : merged)
-      net.counters.erase(v);
     s.collapses += merged.size();
     if (features.empty())
       break; // nothing moved or was added: another round would test nothing
