@@ -56,6 +56,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/assert.cpp
   src/parameters.cpp
   src/mesh/neural_mesh.cpp
+  src/mesh/neural_mesh_validate.cpp
   src/mesh/mesh_observer.cpp
   src/mesh/ring_cache.cpp
   src/mesh/delaunay_flips.cpp
