@@ -117,9 +117,11 @@ addCorner(NeuralMesh& mesh,
   return addCheckedTriangle(mesh, a, m, b, false, supported, allow_fold).valid();
 }
 
-/** A pair of faces joining two boundaries across the new edge cb-q: the quad
- * x0→x1→y0→y1 (x on cb's boundary, y on q's) split by a diagonal. */
-struct Bridge {
+/** The paper's "long side" (section 2.2.3) as a pair of faces joining two
+ * boundaries across the new edge cb-q: the quad x0→x1→y0→y1 (x on cb's
+ * boundary, y on q's) split by a diagonal. (Not the paper's "bridge" of
+ * Fig. 11, which boundary curing removes: cut_out.h.) */
+struct LongSidePair {
   std::array<VertexId, 3> first;
   std::array<VertexId, 3> second;
   std::array<VertexId, 4> quad;
@@ -127,7 +129,7 @@ struct Bridge {
 };
 
 bool
-addBridge(NeuralMesh& mesh, const Bridge& b, const SupportTest& supported)
+addLongSidePair(NeuralMesh& mesh, const LongSidePair& b, const SupportTest& supported)
 {
   const FaceId f = addCheckedTriangle(mesh, b.first[0], b.first[1], b.first[2], true, supported);
   if (!f.valid())
@@ -152,7 +154,7 @@ boundaryHalfedge(const NeuralMesh& mesh, VertexId u, VertexId w)
 }
 
 /** Zips the two boundaries that meet at the boundary half-edge a→b of a fresh
- * bridge: corner faces are added at a or at b, whichever makes the shorter new
+ * long-side pair: corner faces are added at a or at b, whichever makes the shorter new
  * edge, while that edge is at most max_length long. */
 void
 zip(NeuralMesh& mesh, HalfedgeId e, float max_length, const SupportTest& supported)
@@ -186,23 +188,23 @@ addLongSide(NeuralMesh& mesh, VertexId cb, VertexId q, const SupportTest& suppor
   const BoundaryLinks o = boundaryLinks(mesh, q);
   // The two quads with cb-q as a side (cp→cb→q→qn and cb→cn→qp→q), each
   // with both diagonals.
-  std::array<Bridge, 4> options{{
+  std::array<LongSidePair, 4> options{{
       {{c.prev, cb, o.next}, {cb, q, o.next}, {c.prev, cb, q, o.next}, 0.0f},
       {{cb, q, c.prev}, {q, o.next, c.prev}, {c.prev, cb, q, o.next}, 0.0f},
       {{cb, c.next, q}, {c.next, o.prev, q}, {cb, c.next, o.prev, q}, 0.0f},
       {{cb, c.next, o.prev}, {o.prev, q, cb}, {cb, c.next, o.prev, q}, 0.0f},
   }};
-  for (Bridge& b : options) {
+  for (LongSidePair& b : options) {
     const auto spread = [&](const std::array<VertexId, 3>& t) {
       return edgeLengthSpread(mesh.position(t[0]), mesh.position(t[1]), mesh.position(t[2]));
     };
     b.spread = spread(b.first) + spread(b.second);
   }
   std::sort(options.begin(), options.end(),
-            [](const Bridge& x, const Bridge& y) { return x.spread < y.spread; });
+            [](const LongSidePair& x, const LongSidePair& y) { return x.spread < y.spread; });
   const float max_length = kZipMaxEdges * mesh.meanEdgeLength(cb);
-  for (const Bridge& b : options)
-    if (addBridge(mesh, b, supported)) {
+  for (const LongSidePair& b : options)
+    if (addLongSidePair(mesh, b, supported)) {
       // The quad's sides x1-y0 and y1-x0 now end the two pinched gaps.
       zip(mesh, boundaryHalfedge(mesh, b.quad[1], b.quad[2]), max_length, supported);
       zip(mesh, boundaryHalfedge(mesh, b.quad[3], b.quad[0]), max_length, supported);
