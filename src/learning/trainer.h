@@ -19,7 +19,8 @@ namespace sgc {
 
 /** \brief The training loop of the Smart Growing Cells network (the paper's
  * Fig. 4 and 19), in a normalised frame where the samples' bounding box has
- * a longest edge of 1. docs/algorithm.md maps every phase to its file.
+ * a longest edge of 1. docs/algorithm.md maps every phase to its file;
+ * [+] marks this project's additions to the paper.
  *
  *   train():
  *     seedNetwork()                              learning/seeding
@@ -30,21 +31,21 @@ namespace sgc {
  *         findWinner()                           learning/winner_search
  *         adapt()                                learning/adaption
  *         SignalCounters::decayAll() / add()     learning/signal_counters
- *         flipAround()                           mesh/delaunay_flips
+ *         flipAround() [+]                       mesh/delaunay_flips
  *       splitBest()                              learning/vertex_split_collapse
  *       every splits_per_collapse: collapseWorst():
  *         cutOut() or collapseVertex()           topology/topology_learning,
  *                                                learning/vertex_split_collapse
  *         coalesceNetwork()                      topology/topology_learning
- *       each 10 % growth: cutOutAcrossSamples(), equalizeValences()
- *       each 20 % growth: reorderForLocality()
- *       a stalled window: reactToStall()         restart, or topology learning off
- *     settle(): steps with decaying rates at a fixed mesh size
- *     pruneUnsupported(), closeRemainingHoles(),
+ *       each 10 % growth: cutOutAcrossSamples(), equalizeValences() [+]
+ *       each 20 % growth: reorderForLocality() [+]
+ *       a stalled window: reactToStall() [+]     restart, or topology learning off
+ *     settle() [+]: steps with decaying rates at a fixed mesh size
+ *     [+] pruneUnsupported(), closeRemainingHoles(),
  *     removeShadowComponents()                   topology/cleanup
  *     refine(): sharpenFeatures()                refinement/sharp_features
- *       LeastSquaresFit::run()                   refinement/least_squares_fit
- *       restoreDelaunay()                        mesh/delaunay_flips
+ *       LeastSquaresFit::run() [+]               refinement/least_squares_fit
+ *       restoreDelaunay() [+]                    mesh/delaunay_flips
  *       sharpenFeatures() again near the features
  */
 class Trainer {
