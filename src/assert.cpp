@@ -2,7 +2,7 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -31,7 +31,7 @@ gtest_discover_tests(pcl_sgc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # Long training runs (>= 1M steps per shape), their own executable, label "slow".
 add_executable(pcl_sgc_long_tests procedural_shapes.cpp test_long_training.cpp)
 target_link_libraries(pcl_sgc_long_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval GTest::gtest GTest::gtest_main)
-target_include_directories(pcl_sgc_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pcl_sgc_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(pcl_sgc_long_tests PRIVATE PCL_SGC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 pcl_sgc_set_warnings(pcl_sgc_long_tests)
 gtest_discover_tests(pcl_sgc_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 1500)
@@ -42,7 +42,7 @@ gtest_discover_tests(pcl_sgc_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS s
 # expensive checks).
 add_executable(pcl_sgc_topology_tests procedural_shapes.cpp test_topology.cpp)
 target_link_libraries(pcl_sgc_topology_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval GTest::gtest GTest::gtest_main)
-target_include_directories(pcl_sgc_topology_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pcl_sgc_topology_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 pcl_sgc_set_warnings(pcl_sgc_topology_tests)
 gtest_discover_tests(pcl_sgc_topology_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS topology TIMEOUT 1500)
 

@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 #include <pcl_sgc/engine.h>
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // Reliability (issue 7): degenerate and hostile clouds through pcl::sgc::Engine and
 // pcl::SmartGrowingCells, invariance to scale and position, bitwise repeatability, and
 // memory that does not grow over many reconstructions.
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>

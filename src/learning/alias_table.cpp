@@ -4,7 +4,7 @@
  */
 #include "learning/alias_table.h"
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
  */
 #include "learning/network.h"
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 
 namespace pcl {
 namespace sgc {

@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 #include "mesh/property_registry.h"
 #include "util/prefetch.h"
 #include <pcl_sgc/types.h>

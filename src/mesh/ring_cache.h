@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 #include "mesh/neural_mesh.h"
 #include "util/prefetch.h"
 

@@ -6,7 +6,7 @@
 
 #include "learning/seed_surface.h"
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 #include "topology/cut_out.h"
 #include "topology/topology_learning.h"
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 
 #include <boost/pending/disjoint_sets.hpp>
 

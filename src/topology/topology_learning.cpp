@@ -7,7 +7,7 @@
 #include "topology/coalescing.h"
 #include "topology/cut_out.h"
 
-#include <pcl_sgc/assert.h>
+#include "util/assert.h"
 
 #include <algorithm>
 #include <cmath>
