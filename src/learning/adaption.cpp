@@ -12,8 +12,10 @@ namespace {
 
 using Vec3 = Eigen::Vector3f;
 
-/** Smooths v given its ring. */
-void
+/** Smooths v given its ring. Kept out of line: inlined into adapt()'s loop,
+ * GCC 12 made the adaption 6 % more instructions (callgrind, zipper at 5,000
+ * vertices: whole run 5.219e9 against 5.142e9 out of line). */
+[[gnu::noinline]] void
 smoothVertex(NeuralMesh& mesh, VertexId v, const RingView& r, float eps)
 {
   const VertexId* ring = r.ids;
