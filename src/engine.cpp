@@ -152,6 +152,9 @@ exportMesh(const NeuralMesh& mesh, const Frame& frame, bool keep_orientation, Tr
 
 Engine::Engine() = default;
 Engine::~Engine() = default;
+Engine::Engine(Engine&&) noexcept = default;
+Engine&
+Engine::operator=(Engine&&) noexcept = default;
 
 void
 Engine::setProgressCallback(ProgressCallback callback, std::uint64_t interval)

@@ -23,6 +23,8 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -231,6 +233,42 @@ TEST(SmartGrowingCells, SpherePolygonMesh)
   EXPECT_GE(outward, tm.vertices.size() * 95 / 100);
   // The triangle mesh of the last run matches the output.
   EXPECT_EQ(sgc.getTriangleMesh().triangles.size(), mesh.polygons.size());
+}
+
+TEST(SmartGrowingCells, ReconstructWithoutInputGivesAnEmptyMesh)
+{
+  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+  pcl::PolygonMesh mesh;
+  sgc.reconstruct(mesh);
+  expectEmpty(mesh);
+  std::vector<pcl::Vertices> polygons;
+  sgc.reconstruct(polygons);
+  EXPECT_TRUE(polygons.empty());
+}
+
+// PCL objects live in containers and are handed around: the class moves,
+// with its parameters and its trained network.
+TEST(SmartGrowingCells, MovesWithItsParametersAndNetwork)
+{
+  static_assert(std::is_move_constructible<pcl::SmartGrowingCells<pcl::PointXYZ>>::value, "");
+  static_assert(std::is_move_assignable<pcl::SmartGrowingCells<pcl::PointXYZ>>::value, "");
+  const auto cloud = sphereCloud<pcl::PointXYZ>();
+  std::vector<pcl::SmartGrowingCells<pcl::PointXYZ>> objects(1);
+  configure(objects[0]);
+  objects[0].setInputCloud(cloud);
+  pcl::PolygonMesh first;
+  objects[0].reconstruct(first);
+  ASSERT_FALSE(first.polygons.empty());
+  for (int i = 0; i < 8; ++i) // reallocations move the first object
+    objects.emplace_back();
+  EXPECT_EQ(objects[0].getTargetVertices(), kTarget);
+  EXPECT_EQ(objects[0].getTriangleMesh().triangles.size(), first.polygons.size());
+  pcl::SmartGrowingCells<pcl::PointXYZ> moved;
+  moved = std::move(objects[0]);
+  EXPECT_EQ(moved.getTargetVertices(), kTarget);
+  pcl::PolygonMesh again;
+  moved.reconstruct(again);
+  EXPECT_FALSE(again.polygons.empty());
 }
 
 TEST(SmartGrowingCells, SphereInputIndexPolygons)

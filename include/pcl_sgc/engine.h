@@ -86,6 +86,10 @@ public:
   Engine(const Engine&) = delete;
   Engine&
   operator=(const Engine&) = delete;
+  /** \brief Moves the parameters, the samples and the trained network. */
+  Engine(Engine&&) noexcept;
+  Engine&
+  operator=(Engine&&) noexcept;
 
   void
   setParameters(const Parameters& parameters)

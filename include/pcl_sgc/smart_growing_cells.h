@@ -137,7 +137,15 @@ public:
   using PointCloudIn = pcl::PointCloud<PointInT>;
   using PointCloudInPtr = typename PointCloudIn::Ptr;
 
-  using MeshConstruction<PointInT>::reconstruct;
+  /** \brief Grows the mesh (see the class documentation) into output; an
+   * empty mesh and a PCL_ERROR on failure, also when no input cloud was set
+   * (PCL's base class would dereference the missing cloud). */
+  void
+  reconstruct(pcl::PolygonMesh& output);
+  /** \brief Triangles over the input cloud's indices; empty (and a
+   * PCL_ERROR) on failure, also without an input cloud. */
+  void
+  reconstruct(std::vector<pcl::Vertices>& polygons);
 
   SmartGrowingCells() { this->check_tree_ = false; }
   ~SmartGrowingCells() override = default;
@@ -145,6 +153,12 @@ public:
   SmartGrowingCells(const SmartGrowingCells&) = delete;
   SmartGrowingCells&
   operator=(const SmartGrowingCells&) = delete;
+  /** \brief Moves the input, the parameters and the trained network (PCL's
+   * base classes are copied: they hold shared pointers only), so the class
+   * can live in standard containers. */
+  SmartGrowingCells(SmartGrowingCells&&) = default;
+  SmartGrowingCells&
+  operator=(SmartGrowingCells&&) = default;
 
   /** \brief All parameters at once (checked when reconstruct() runs). */
   void
@@ -543,6 +557,10 @@ protected:
   performReconstruction(std::vector<pcl::Vertices>& polygons) override;
 
 private:
+  /** \brief True when an input cloud is set; else logs why not. */
+  bool
+  hasInput() const;
+
   /** \brief Gathers the finite points of input_ selected by indices_ into
    * samples (input units) and their input indices into sample_indices, runs
    * the engine into mesh_. \return false (error logged) on failure. */

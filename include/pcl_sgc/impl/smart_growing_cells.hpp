@@ -117,6 +117,37 @@ SmartGrowingCells<PointInT>::nearestSamples(const sgc::Points& samples) const
 }
 
 template <typename PointInT>
+bool
+SmartGrowingCells<PointInT>::hasInput() const
+{
+  if (input_)
+    return true;
+  PCL_ERROR("[pcl::%s::reconstruct] No input cloud: call setInputCloud() first.\n",
+            getClassName().c_str());
+  return false;
+}
+
+template <typename PointInT>
+void
+SmartGrowingCells<PointInT>::reconstruct(pcl::PolygonMesh& output)
+{
+  if (hasInput())
+    MeshConstruction<PointInT>::reconstruct(output);
+  else
+    output = pcl::PolygonMesh();
+}
+
+template <typename PointInT>
+void
+SmartGrowingCells<PointInT>::reconstruct(std::vector<pcl::Vertices>& polygons)
+{
+  if (hasInput())
+    MeshConstruction<PointInT>::reconstruct(polygons);
+  else
+    polygons.clear();
+}
+
+template <typename PointInT>
 void
 SmartGrowingCells<PointInT>::performReconstruction(pcl::PolygonMesh& output)
 {
