@@ -180,7 +180,7 @@ TEST(Cleanup, ComponentLabelsSeparateDisjointShells)
 TEST(Network, ACutOutLeavesNoCounterBehind)
 {
   Network net;
-  net.reseed = [](Statistics&) { FAIL() << "a sphere of 162 vertices needs no reseed"; };
+  net.reseed = [] { FAIL() << "a sphere of 162 vertices needs no reseed"; };
   addTriangleMesh(net.mesh, test::icosphere(2), &net);
   ASSERT_EQ(net.counters.size(), net.mesh.numVertices());
   Parameters parameters;

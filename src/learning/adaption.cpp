@@ -79,7 +79,6 @@ fanNormal(const NeuralMesh& mesh, VertexId v, const RingView& ring)
 Vec3
 vertexNormal(Network& net, VertexId v)
 {
-  net.rings.fit(net.mesh);
   std::vector<VertexId> scratch;
   return fanNormal(net.mesh, v, ringOf(net, v, scratch));
 }

@@ -33,7 +33,7 @@ ringOf(Network& net, VertexId v, std::vector<VertexId>& scratch);
 Eigen::Vector3f
 fanNormal(const NeuralMesh& mesh, VertexId v, const RingView& ring);
 
-/** \brief v's fan normal, the ring cache fitted first. */
+/** \brief v's fan normal (from the ring cache, which the mesh keeps fitted). */
 Eigen::Vector3f
 vertexNormal(Network& net, VertexId v);
 

@@ -18,7 +18,7 @@ Network::forget(const std::vector<VertexId>& removed, Statistics& s)
   // Curing can cascade through a small or badly shaped network until nothing
   // is left; training then starts again from a new seed.
   if (mesh.numFaces() < 4) {
-    reseed(s);
+    reseed();
     ++s.restarts;
   }
 }

@@ -37,7 +37,7 @@ struct Network {
   float mean_edge_length = 0.0f;      ///< over all edges, at the last valence sweep
   /** Starts training again from a new seed when the network has been cut
    * down to less than a tetrahedron (set by the training loop). */
-  std::function<void(Statistics&)> reseed;
+  std::function<void()> reseed;
 
   Network()
   {
@@ -55,6 +55,12 @@ struct Network {
   {
     counters.insert(v, counter);
   }
+  /** \brief The vertex slot a memory key names (valid or not). */
+  static VertexId
+  rememberedVertex(std::uint64_t key)
+  {
+    return VertexId(static_cast<std::uint32_t>(key & 0xffffffffu));
+  }
   /** \brief A sample's memory of its winner v: valid until v's slot is reused. */
   std::uint64_t
   memoryKey(VertexId v) const
@@ -65,7 +71,7 @@ struct Network {
   bool
   isRemembered(std::uint64_t key) const
   {
-    const VertexId v(static_cast<std::uint32_t>(key & 0xffffffffu));
+    const VertexId v = rememberedVertex(key);
     return v.idx < mesh.vertexCapacity() && !mesh.isDeleted(v) && memoryKey(v) == key;
   }
   /** \brief The vertices a cut-out, a prune or a merge removed (their

@@ -56,7 +56,7 @@ seconds(Clock::time_point a, Clock::time_point b)
 
 Trainer::Trainer(const Parameters& parameters, std::uint64_t seed) : params_(parameters), rng_(seed)
 {
-  net_.reseed = [this](Statistics&) { restart(); };
+  net_.reseed = [this] { restart(); };
 }
 
 void

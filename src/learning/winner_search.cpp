@@ -19,14 +19,12 @@ constexpr float kSuspiciousDistance = 4.0f; // squared, in local edge lengths: (
 VertexId
 findWinner(Network& net, const SampleSet& samples, const Vec3& sample, std::uint32_t sample_index)
 {
-  net.rings.fit(net.mesh);
   const std::uint64_t key = samples[sample_index].memory;
-  const VertexId remembered(static_cast<std::uint32_t>(key & 0xffffffffu));
-  VertexId start = net.isRemembered(key) ? remembered : VertexId();
+  VertexId start = net.isRemembered(key) ? Network::rememberedVertex(key) : VertexId();
   // Samples are in spatial (Morton) order, so a neighbour's memory is a good
   // start for a sample drawn for the first time.
   if (!start.valid() && sample_index > 0 && net.isRemembered(samples[sample_index - 1].memory))
-    start = VertexId(static_cast<std::uint32_t>(samples[sample_index - 1].memory & 0xffffffffu));
+    start = Network::rememberedVertex(samples[sample_index - 1].memory);
   if (!start.valid())
     return WinnerIndex::walk(net.mesh, net.rings, net.index.candidate(sample, net.mesh), sample);
   // The remembered winner may have drifted far since: a result much farther
@@ -47,11 +45,11 @@ findWinner(Network& net, const SampleSet& samples, const Vec3& sample, std::uint
 void
 prefetchRemembered(const Network& net, std::uint64_t key)
 {
-  const auto v = static_cast<std::uint32_t>(key & 0xffffffffu);
-  if (v >= net.mesh.vertexCapacity())
+  const VertexId v = Network::rememberedVertex(key);
+  if (v.idx >= net.mesh.vertexCapacity())
     return;
-  detail::prefetch(net.generation.address(VertexId(v)));
-  net.mesh.prefetch(VertexId(v));
+  detail::prefetch(net.generation.address(v));
+  net.mesh.prefetch(v);
 }
 
 void

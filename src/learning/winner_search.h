@@ -21,8 +21,7 @@
 namespace pcl {
 namespace sgc {
 
-/** \brief The winner of sample sample_index at position sample (the ring
- * cache is fitted to the mesh first). The caller stores it as the sample's
+/** \brief The winner of sample sample_index at position sample. The caller stores it as the sample's
  * memory (Network::memoryKey()). */
 VertexId
 findWinner(Network& net, const SampleSet& samples, const Eigen::Vector3f& sample, std::uint32_t sample_index);
