@@ -82,6 +82,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/refinement/granularity.cpp
   src/refinement/least_squares_fit.cpp
   src/engine.cpp
+  src/output_attributes.cpp
   src/smart_growing_cells.cpp
 )
 pcl_sgc_add_library(pcl_sgc_io io src/io/point_io.cpp src/io/mesh_io.cpp)

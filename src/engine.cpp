@@ -11,8 +11,12 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 namespace pcl {
 namespace sgc {
@@ -36,6 +40,21 @@ struct Frame {
 };
 
 namespace {
+
+/** A run expected to need more training steps than this is refused: 57 times the steps of
+ * the paper's largest run at the defaults (320K vertices, 110 steps per vertex), or 18
+ * million vertices at the defaults. Issue 22 measured 4e9 steps (4,000 vertices with 1e6
+ * settling steps each) at about 12 minutes. */
+constexpr double kMaxExpectedSteps = 2e9;
+
+/** "4e+09" and the like, for messages. */
+std::string
+shortNumber(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", value);
+  return text;
+}
 
 bool
 isFinite(const Eigen::Vector3d& p)
@@ -87,6 +106,83 @@ isCollinear(const Points& points, const Frame& frame)
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d variances = solver.eigenvalues(); // ascending
   return variances[1] <= kCollinearVarianceRatio * variances[2];
+}
+
+/** Value at fraction q of a subsample of one coordinate of the points (at most
+ * kQuantileSamples of them, evenly spaced in input order, so it is deterministic and
+ * costs little memory on very large inputs). */
+double
+coordinateQuantile(const Points& points, int axis, double q)
+{
+  constexpr std::size_t kQuantileSamples = 1u << 20;
+  const std::size_t stride = points.size() / kQuantileSamples + 1;
+  std::vector<double> values;
+  values.reserve(points.size() / stride + 1);
+  for (std::size_t i = 0; i < points.size(); i += stride)
+    values.push_back(points[i][axis]);
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+/** Removes the far outliers from points (see Statistics::far_outliers); returns how many
+ * and the farthest. The bounds that ignore the outermost 0.1 % per axis are not moved by a
+ * few stray points, however far: the frame, the initial size and the spacing then follow
+ * the bulk of the samples. */
+std::size_t
+removeFarOutliers(Points& points, Eigen::Vector3d& farthest)
+{
+  constexpr double kTail = 0.001;
+  if (points.size() < 8)
+    return 0;
+  Eigen::Vector3d lo, hi;
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = coordinateQuantile(points, k, kTail);
+    hi[k] = coordinateQuantile(points, k, 1.0 - kTail);
+  }
+  const double reach = (hi - lo).maxCoeff();
+  if (!(reach > 0.0))
+    return 0;
+  double farthest_distance = 0.0;
+  const auto is_far = [&](const Eigen::Vector3d& p) {
+    const double d = (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+    if (d > reach && d > farthest_distance) {
+      farthest_distance = d;
+      farthest = p;
+    }
+    return d > reach;
+  };
+  const auto end = std::remove_if(points.begin(), points.end(), is_far);
+  const auto removed = static_cast<std::size_t>(points.end() - end);
+  points.erase(end, points.end());
+  return removed;
+}
+
+/** Distinct points among local-frame samples sorted along the Morton curve: equal points
+ * have equal codes, so only runs of one code are compared. */
+std::size_t
+countDistinct(const std::vector<Eigen::Vector3f>& sorted)
+{
+  std::size_t distinct = 0;
+  std::vector<std::array<float, 3>> run;
+  for (std::size_t i = 0; i < sorted.size();) {
+    const std::uint64_t code = mortonCode(sorted[i]);
+    run.clear();
+    for (; i < sorted.size() && mortonCode(sorted[i]) == code; ++i)
+      run.push_back({sorted[i].x(), sorted[i].y(), sorted[i].z()});
+    std::sort(run.begin(), run.end());
+    distinct += static_cast<std::size_t>(std::unique(run.begin(), run.end()) - run.begin());
+  }
+  return distinct;
+}
+
+/** Training steps a run to target vertices needs, about: growth costs steps_per_split per
+ * vertex, settling settle_steps_per_vertex. */
+double
+expectedSteps(const Parameters& p, std::size_t target)
+{
+  return static_cast<double>(target) *
+         (static_cast<double>(p.steps_per_split) + p.settle_steps_per_vertex);
 }
 
 /** Sorts local-frame samples along the Morton curve (ties keep input order). */
@@ -189,6 +285,7 @@ Engine::run(TriangleMesh& out, std::string& error)
   error = parameters_.validate();
   if (!error.empty())
     return false;
+  statistics_.far_outliers = removeFarOutliers(samples_, statistics_.farthest_outlier);
   Frame frame;
   if (samples_.size() < 4 || !computeFrame(samples_, frame)) {
     error = "need at least 4 valid samples that are not all identical, got " +
@@ -211,10 +308,27 @@ Engine::run(TriangleMesh& out, std::string& error)
   for (const auto& p : samples_)
     local.push_back(frame_->toLocal(p));
   sortSpatially(local);
+  const std::size_t distinct = countDistinct(local);
+  if (distinct < 4) {
+    error = "need at least 4 distinct samples, got " + std::to_string(distinct);
+    return false;
+  }
+  statistics_.requested_vertices = parameters_.target_vertices != 0
+                                       ? parameters_.target_vertices
+                                       : defaultTarget(samples_.size());
+  // More vertices than distinct samples have nothing to learn from: they pile up into
+  // degenerate, self-intersecting faces.
+  const std::size_t target = std::min(statistics_.requested_vertices, distinct);
+  statistics_.target_vertices = target;
+  if (expectedSteps(parameters_, target) > kMaxExpectedSteps) {
+    error = "the run would need about " + shortNumber(expectedSteps(parameters_, target)) +
+            " training steps (vertices x (steps_per_split + settle_steps_per_vertex)), more than "
+            "the limit of " +
+            shortNumber(kMaxExpectedSteps) +
+            "; lower the vertex target, steps_per_split or settle_steps_per_vertex";
+    return false;
+  }
   trainer_->setSamples(std::move(local));
-
-  const std::size_t target = parameters_.target_vertices != 0 ? parameters_.target_vertices
-                                                               : defaultTarget(samples_.size());
   statistics_.samples = samples_.size();
   trainer_->train(target, callback_, callback_interval_, winner_check_interval_, statistics_);
   exportMesh(trainer_->mesh(), *frame_, trainer_->seededSheet(), out);

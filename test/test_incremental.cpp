@@ -3,8 +3,8 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // The paper's incremental adaption through pcl::SmartGrowingCells: a network trained on a
-// first, partial "scan" continues training on the complete scan (setInputCloud() again,
-// no reset()) and reaches the quality of a fresh reconstruction in far fewer steps.
+// first, partial "scan" continues training on the complete scan (setIncremental(true),
+// setInputCloud() again) and reaches the quality of a fresh reconstruction in far fewer steps.
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/smart_growing_cells.h>
 #include <pcl/point_cloud.h>
@@ -58,6 +58,7 @@ TEST(IncrementalAdaption, SecondScanNeedsFarFewerStepsForTheSameQuality)
   // Incremental: train on the first scan, then continue on the complete one.
   pcl::SmartGrowingCells<pcl::PointXYZ> incremental;
   incremental.setTargetVertices(kTarget);
+  incremental.setIncremental(true);
   incremental.setInputCloud(toCloud(first));
   pcl::PolygonMesh first_mesh;
   incremental.reconstruct(first_mesh);

@@ -226,14 +226,15 @@ TEST(Reliability, TetrahedronCornersGiveAClosedMesh)
   }
 }
 
-// Regression (found by this test, fixed by bounding the growth phase): with fewer distinct
-// samples than the target asks for (here 4 samples, 40 vertices), growth cannot reach the
-// target, because every vertex that wins no sample is collapsed again; Trainer::grow() used
-// to loop until a random fluctuation got there (20 million steps left 9 to 17 vertices; the
-// run took about 10 minutes). The run must end on its own, with a valid mesh and
-// growth_stalled set. A progress callback stops it after 5 million steps so that a
-// regression fails the test instead of hanging it.
-TEST(Reliability, FewDistinctSamplesAndALargerTargetTerminate)
+// Regression (found by this test, fixed by bounding the growth phase; since issue 22 the
+// target is also capped at the distinct samples): with fewer distinct samples than the
+// target asks for (here 4 samples, 40 vertices), every vertex that wins no sample is
+// collapsed again, and Trainer::grow() used to loop until a random fluctuation got there
+// (20 million steps left 9 to 17 vertices; the run took about 10 minutes). The run must end
+// on its own, with a valid mesh of as many vertices as there are samples. A progress
+// callback stops it after 5 million steps so that a regression fails the test instead of
+// hanging it.
+TEST(Reliability, FewDistinctSamplesCapTheTarget)
 {
   Engine engine;
   engine.setParameters(smallParameters(40));
@@ -245,8 +246,9 @@ TEST(Reliability, FewDistinctSamplesAndALargerTargetTerminate)
   EXPECT_FALSE(engine.getStatistics().cancelled)
       << "still growing after " << engine.getStatistics().steps << " steps";
   ASSERT_TRUE(ok) << error;
-  EXPECT_TRUE(engine.getStatistics().growth_stalled);
-  EXPECT_LT(mesh.vertices.size(), 40u);
+  EXPECT_EQ(engine.getStatistics().requested_vertices, 40u);
+  EXPECT_EQ(engine.getStatistics().target_vertices, 4u);
+  EXPECT_EQ(mesh.vertices.size(), 4u);
   expectClosedGenus0(mesh);
 }
 
@@ -722,6 +724,102 @@ TEST(Reliability, HundredReconstructionsDoNotGrowMemory)
   std::cout << "[ memory ] resident after run 10: " << rss10 / 1024 << " KiB, after run 100: "
             << rss100 / 1024 << " KiB\n";
   EXPECT_LE(static_cast<double>(rss100), 1.05 * static_cast<double>(rss10));
+}
+
+
+// ---------------------------------------------------------------------------
+// Issue 22: far outliers, targets the samples cannot carry, endless runs
+
+/** Largest distance of a vertex from the unit sphere around the origin. */
+double
+largestSphereError(const TriangleMesh& mesh)
+{
+  double worst = 0.0;
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    worst = std::max(worst, std::abs(v.norm() - 1.0));
+  return worst;
+}
+
+// One stray point set the frame, the initial size and the spacing: a 5,000-point sphere plus
+// one point at 1e7 gave 15,844 self-intersecting face pairs, at 1e2 to 1e6 holes and 1.6 to
+// 50 times the error, from 1e8 a false "lying on one line". It is left out and reported.
+TEST(Reliability, AFarOutlierIsLeftOutAndReported)
+{
+  const Points sphere = test::sampleSphere(5000, 1.0, Eigen::Vector3d::Zero(), 3);
+  const EngineResult clean = runEngine(sphere, smallParameters(1500));
+  ASSERT_TRUE(clean.ok) << clean.error;
+  for (const double far : {1e2, 1e4, 1e7, 1e8, 1e12}) {
+    Points points = sphere;
+    points.insert(points.begin() + 100, Eigen::Vector3d(far, 0.5 * far, 0.0));
+    const EngineResult r = runEngine(points, smallParameters(1500));
+    ASSERT_TRUE(r.ok) << far << ": " << r.error;
+    EXPECT_EQ(r.statistics.far_outliers, 1u) << far;
+    EXPECT_EQ(r.statistics.farthest_outlier, Eigen::Vector3d(far, 0.5 * far, 0.0));
+    EXPECT_EQ(r.statistics.samples, sphere.size());
+    expectClosedGenus0(r.mesh);
+    // The same samples in the same order as without the outlier: the same mesh.
+    EXPECT_EQ(r.mesh.vertices, clean.mesh.vertices) << far;
+    EXPECT_LT(largestSphereError(r.mesh), 0.1) << far;
+  }
+}
+
+// The bulk's own extremes are no outliers: a sphere keeps all its points.
+TEST(Reliability, NoOutliersOnACleanCloud)
+{
+  const Points sphere = test::sampleSphere(5000, 1.0, Eigen::Vector3d::Zero(), 3);
+  const EngineResult r = runEngine(sphere, smallParameters(500));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.statistics.far_outliers, 0u);
+  EXPECT_EQ(r.statistics.samples, sphere.size());
+}
+
+// 30 points and 5,000 vertices asked for gave a mesh of nearly all degenerate faces.
+TEST(Reliability, TheTargetIsCappedAtTheDistinctSamples)
+{
+  const Points sphere = test::sampleSphere(30, 1.0, Eigen::Vector3d::Zero(), 5);
+  Points repeated;
+  for (int copy = 0; copy < 10; ++copy)
+    repeated.insert(repeated.end(), sphere.begin(), sphere.end());
+  const Parameters parameters = smallParameters(5000);
+  const EngineResult r = runEngine(repeated, parameters);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.statistics.requested_vertices, parameters.target_vertices);
+  EXPECT_EQ(r.statistics.target_vertices, 30u);
+  EXPECT_LE(r.mesh.vertices.size(), 30u);
+  expectValidManifold(r.mesh);
+}
+
+TEST(Reliability, ThreeDistinctPointsRepeatedAreRefused)
+{
+  Points points;
+  for (int copy = 0; copy < 100; ++copy) {
+    points.emplace_back(0.0, 0.0, 0.0);
+    points.emplace_back(1.0, 0.0, 0.0);
+    points.emplace_back(0.0, 1.0, 0.0);
+  }
+  const EngineResult r = runEngine(points, smallParameters(100));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("4 distinct"), std::string::npos) << r.error;
+}
+
+// -steps_per_split 4294967295 or -settle_steps 1e6 ran for hours: such runs are refused
+// before training starts.
+TEST(Reliability, PracticallyEndlessRunsAreRefused)
+{
+  const Points sphere = test::sampleSphere(5000, 1.0, Eigen::Vector3d::Zero(), 3);
+  // Not smallParameters(): refused before training, these targets cost nothing.
+  Parameters many_steps;
+  many_steps.target_vertices = 1000;
+  many_steps.steps_per_split = 4294967295u;
+  Parameters long_settling;
+  long_settling.target_vertices = 4000;
+  long_settling.settle_steps_per_vertex = 1e6;
+  for (const Parameters& p : {many_steps, long_settling}) {
+    const EngineResult r = runEngine(sphere, p);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.error.find("training steps"), std::string::npos) << r.error;
+    EXPECT_EQ(r.statistics.steps, 0u);
+  }
 }
 
 } // namespace

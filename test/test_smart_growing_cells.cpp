@@ -7,6 +7,7 @@
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
 #include <pcl_sgc/smart_growing_cells.h>
+#include <pcl/conversions.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -186,14 +187,21 @@ TEST(SmartGrowingCells, SettersAndGettersRoundTrip)
   EXPECT_EQ(sgc.getTargetVertices(), 77u);
 }
 
-TEST(SmartGrowingCells, SpherePolygonMesh)
+/** The default sphere cloud reconstructed with configure()'s parameters. */
+pcl::PolygonMesh
+sphereMesh()
 {
-  const auto cloud = sphereCloud<pcl::PointXYZ>();
   pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
   configure(sgc);
-  sgc.setInputCloud(cloud);
+  sgc.setInputCloud(sphereCloud<pcl::PointXYZ>());
   pcl::PolygonMesh mesh;
   sgc.reconstruct(mesh);
+  return mesh;
+}
+
+TEST(SmartGrowingCells, SpherePolygonMesh)
+{
+  const pcl::PolygonMesh mesh = sphereMesh();
   ASSERT_FALSE(mesh.polygons.empty());
 
   for (const char* name : {"x", "y", "z", "normal_x", "normal_y", "normal_z"}) {
@@ -307,6 +315,127 @@ TEST(SmartGrowingCells, ResetGivesTheSameMeshAgain)
   ASSERT_EQ(first.polygons.size(), second.polygons.size());
   for (std::size_t i = 0; i < first.polygons.size(); ++i)
     EXPECT_EQ(first.polygons[i].vertices, second.polygons[i].vertices);
+}
+
+TEST(SmartGrowingCells, ReconstructAgainGivesTheSameMesh)
+{
+  const auto cloud = sphereCloud<pcl::PointXYZ>();
+  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+  configure(sgc);
+  sgc.setInputCloud(cloud);
+  pcl::PolygonMesh first, second;
+  sgc.reconstruct(first);
+  sgc.reconstruct(second);
+  ASSERT_FALSE(first.polygons.empty());
+  EXPECT_EQ(first.cloud.data, second.cloud.data);
+  ASSERT_EQ(first.polygons.size(), second.polygons.size());
+}
+
+// The PCL loop: one object, setInputCloud() and reconstruct() per cloud. A new cloud starts
+// a new network, so a cloud moved by 10 comes out where it is, as a fresh object makes it.
+TEST(SmartGrowingCells, ReusedOnANewCloudStartsANewNetwork)
+{
+  const auto cloud = sphereCloud<pcl::PointXYZ>();
+  pcl::PointCloud<pcl::PointXYZ>::Ptr moved(new pcl::PointCloud<pcl::PointXYZ>(*cloud));
+  for (auto& p : *moved)
+    p.x += 10.0f;
+  pcl::SmartGrowingCells<pcl::PointXYZ> reused;
+  configure(reused);
+  pcl::PolygonMesh first, second;
+  reused.setInputCloud(cloud);
+  reused.reconstruct(first);
+  reused.setInputCloud(moved);
+  reused.reconstruct(second);
+  ASSERT_FALSE(second.polygons.empty());
+  for (const Eigen::Vector3d& v : vertexPositions(second.cloud))
+    ASSERT_NEAR((v - Eigen::Vector3d(10, 0, 0)).norm(), 1.0, 0.05) << "vertex of the old cloud";
+
+  pcl::SmartGrowingCells<pcl::PointXYZ> fresh;
+  configure(fresh);
+  fresh.setInputCloud(moved);
+  pcl::PolygonMesh expected;
+  fresh.reconstruct(expected);
+  EXPECT_EQ(second.cloud.data, expected.cloud.data);
+}
+
+TEST(SmartGrowingCells, IncrementalContinuesTheNetwork)
+{
+  const auto cloud = sphereCloud<pcl::PointXYZ>();
+  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+  configure(sgc);
+  EXPECT_FALSE(sgc.getIncremental());
+  sgc.setIncremental(true);
+  sgc.setInputCloud(cloud);
+  pcl::PolygonMesh first, second;
+  sgc.reconstruct(first);
+  const std::uint64_t first_steps = sgc.getStatistics().steps;
+  sgc.reconstruct(second);
+  ASSERT_FALSE(second.polygons.empty());
+  // Already at its target, the network only settles again: far fewer steps than growing.
+  EXPECT_LT(sgc.getStatistics().steps, first_steps / 2);
+}
+
+// PCL's PointNormal has a curvature field: without one in the output, every
+// fromPCLPointCloud2(mesh.cloud, PointNormal) warns "Failed to find match for field".
+TEST(SmartGrowingCells, OutputHasPclCurvature)
+{
+  const pcl::PolygonMesh mesh = sphereMesh();
+  ASSERT_FALSE(mesh.polygons.empty());
+  const pcl::PCLPointField* f = findField(mesh.cloud, "curvature");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->datatype, pcl::PCLPointField::FLOAT32);
+  // Surface variation of a one-ring of edge length h on a unit sphere: about h^2 / 16.
+  double sum = 0.0;
+  const auto curvature = fieldValues<float>(mesh.cloud, "curvature");
+  for (const float c : curvature) {
+    ASSERT_GE(c, 0.0f);
+    ASSERT_LE(c, 1.0f / 3.0f + 1e-6f);
+    sum += c;
+  }
+  const double mean = sum / static_cast<double>(curvature.size());
+  EXPECT_GT(mean, 0.0);
+  EXPECT_LT(mean, 0.02);
+  pcl::PointCloud<pcl::PointNormal> converted;
+  pcl::fromPCLPointCloud2(mesh.cloud, converted);
+  EXPECT_FLOAT_EQ(converted[0].curvature, curvature[0]);
+}
+
+/** Signed volume of a polygon mesh: positive when its triangles face outward. */
+double
+signedVolume(const pcl::PolygonMesh& mesh)
+{
+  const auto p = vertexPositions(mesh.cloud);
+  double volume = 0.0;
+  for (const auto& t : mesh.polygons)
+    volume += p[t.vertices[0]].dot(p[t.vertices[1]].cross(p[t.vertices[2]])) / 6.0;
+  return volume;
+}
+
+// Input normals orient the result: a sphere whose given normals point inward (the inside
+// of a dome or a room, say) comes out facing inward, its vertex normals too.
+TEST(SmartGrowingCells, InputNormalsOrientTheResult)
+{
+  for (const float sign : {1.0f, -1.0f}) {
+    auto cloud = sphereCloud<pcl::PointNormal>();
+    for (auto& p : *cloud) {
+      p.normal_x = sign * p.x;
+      p.normal_y = sign * p.y;
+      p.normal_z = sign * p.z;
+    }
+    pcl::SmartGrowingCells<pcl::PointNormal> sgc;
+    configure(sgc);
+    sgc.setInputCloud(cloud);
+    pcl::PolygonMesh mesh;
+    sgc.reconstruct(mesh);
+    ASSERT_FALSE(mesh.polygons.empty());
+    EXPECT_GT(sign * signedVolume(mesh), 4.0) << "sign " << sign; // 4/3 pi = 4.19
+    const auto positions = vertexPositions(mesh.cloud);
+    const auto nx = fieldValues<float>(mesh.cloud, "normal_x");
+    const auto ny = fieldValues<float>(mesh.cloud, "normal_y");
+    const auto nz = fieldValues<float>(mesh.cloud, "normal_z");
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      ASSERT_GT(sign * positions[v].dot(Eigen::Vector3d(nx[v], ny[v], nz[v])), 0.5) << v;
+  }
 }
 
 TEST(SmartGrowingCells, SearchMethodIsIgnored)

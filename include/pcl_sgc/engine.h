@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace pcl {
 namespace sgc {
@@ -38,6 +39,15 @@ struct Statistics {
   bool sheet_seed = false;
   std::uint64_t index_rebuilds = 0; ///< kd-tree snapshot rebuilds
   std::size_t samples = 0;        ///< valid samples trained on
+  /** \brief Samples left out as far outliers: farther from the box that holds
+   * all but the outermost 0.1 % of the samples on each axis than that box's
+   * longest edge (such points would set the frame and the initial size). */
+  std::size_t far_outliers = 0;
+  Eigen::Vector3d farthest_outlier = Eigen::Vector3d::Zero(); ///< the farthest of them
+  /** \brief The vertex target asked for (or derived), before it was capped at
+   * the number of distinct samples; equal to the target used when not capped. */
+  std::size_t requested_vertices = 0;
+  std::size_t target_vertices = 0; ///< the vertex target the run used
   std::size_t vertices = 0;       ///< vertices of the output mesh
   std::size_t faces = 0;          ///< triangles of the output mesh
   double seconds_total = 0.0;     ///< whole run, including set-up and output
@@ -149,6 +159,21 @@ private:
   std::uint64_t winner_check_interval_ = 0;
   Statistics statistics_;
 };
+
+/** \brief PCL's curvature of each vertex: the surface variation
+ * lambda_0 / (lambda_0 + lambda_1 + lambda_2) of the covariance of the vertex
+ * and its one-ring neighbours (what pcl::NormalEstimation stores as
+ * curvature; 0 on a plane, at most 1/3), as pcl::solvePlaneParameters()
+ * computes it. A vertex with fewer than two neighbours gets 0. */
+std::vector<float>
+vertexCurvatures(const TriangleMesh& mesh);
+
+/** \brief Orients mesh like reference normals (one per vertex; a zero or
+ * non-finite one counts for nothing): every connected component whose vertex
+ * normals point against them, summed over the component, has its triangles
+ * and normals flipped. \return the number of components flipped. */
+std::size_t
+orientComponentsLike(TriangleMesh& mesh, const Points& reference);
 
 } // namespace sgc
 } // namespace pcl

@@ -106,23 +106,39 @@ namespace pcl {
  * chosen by setTargetVertices(); see the file documentation for the algorithm.
  *
  * - reconstruct(pcl::PolygonMesh&): output.cloud is replaced by the neural
- *   vertices with fields x, y, z, normal_x, normal_y, normal_z, plus rgb, rgba
- *   and/or intensity when PointInT has them, taken from the nearest input
- *   sample (same name and data type as in PointInT).
+ *   vertices with fields x, y, z, normal_x, normal_y, normal_z, curvature
+ *   (PCL's surface variation over each vertex's one-ring, so the cloud converts
+ *   to pcl::PointNormal without a warning), plus rgb, rgba and/or intensity
+ *   when PointInT has them, taken from the nearest input sample (same name and
+ *   data type as in PointInT).
+ * - A PointInT with normals (PointNormal, PointXYZRGBNormal, ...) orients the
+ *   result: each connected component faces the way the input normals of its
+ *   vertices' nearest samples point, on the whole. Without them a closed
+ *   surface faces outward and an open sheet faces sensor_origin_.
  * - reconstruct(std::vector<pcl::Vertices>&): triangles over indices of the
  *   INPUT cloud: each neural vertex is snapped to its nearest input point
  *   (among those selected by setIndices()); triangles whose snapped corners
  *   repeat an index, and repeats of an earlier triangle, are dropped, so the
  *   result is coarser than the neural mesh and need not be manifold.
  *
- * Points with a non-finite coordinate are skipped whatever is_dense says.
- * Failures (invalid parameters, fewer than 4 distinct valid points) are
- * reported with PCL_ERROR and give an empty result; nothing throws.
+ * Points with a non-finite coordinate are skipped whatever is_dense says, and
+ * so are far outliers (farther from the bulk of the points than its size; a
+ * PCL_WARN names them). The vertex target is capped at the number of distinct
+ * points (with a PCL_WARN). Failures (invalid parameters, fewer than 4
+ * distinct valid points, a run that would need more than 2e9 training steps)
+ * are reported with PCL_ERROR and give an empty result; nothing throws.
  *
- * The network persists between calls: a second reconstruct() continues
- * training the current mesh on the (possibly new) input, the paper's
- * incremental adaption, in the coordinate frame of the first input. Call
- * reset() to start from scratch.
+ * PointInT's float coordinates are taken as they are: georeferenced clouds
+ * (UTM and the like) lose precision already in the point type, so shift them
+ * near the origin first, in double (pcl_sgc_reconstruct does, see its
+ * -offset); inside, the engine works in a frame centred on the cloud.
+ *
+ * Each reconstruct() starts a new network, so the object can be reused in the
+ * usual PCL loop (setInputCloud(), reconstruct(), next cloud): the same input
+ * and parameters give the same mesh. With setIncremental(true), a
+ * reconstruct() after the first continues training the current mesh on the
+ * (possibly changed) input instead, the paper's incremental adaption, in the
+ * coordinate frame of the first input; reset() then starts from scratch.
  *
  * The engine keeps its own kd-tree over the neural vertices: a search method
  * given with setSearchMethod() is accepted and ignored.
@@ -528,6 +544,20 @@ public:
     return mesh_;
   }
 
+  /** \brief Whether reconstruct() continues training the network of the
+   * previous call (the paper's incremental adaption, for scans that grow or
+   * change a little) instead of starting a new one; default false. */
+  void
+  setIncremental(bool incremental)
+  {
+    incremental_ = incremental;
+  }
+  bool
+  getIncremental() const
+  {
+    return incremental_;
+  }
+
   /** \brief Forgets the network: the next reconstruct() starts from a tetrahedron. */
   void
   reset()
@@ -567,11 +597,21 @@ private:
   bool
   grow(sgc::Points& samples, pcl::Indices& sample_indices);
 
+  /** \brief PCL_WARN about far outliers left out and a capped vertex target. */
+  void
+  warnAboutInput(const sgc::Statistics& statistics) const;
+
+  /** \brief Flips the components of mesh_ that face against the input normals
+   * of their vertices' nearest samples (point types with normals only). */
+  void
+  orientLikeInputNormals(const sgc::Points& samples, const pcl::Indices& sample_indices);
+
   /** \brief For each vertex of mesh_, the position in samples of its nearest sample. */
   std::vector<std::size_t>
   nearestSamples(const sgc::Points& samples) const;
 
   sgc::Parameters parameters_;
+  bool incremental_ = false;
   sgc::Engine engine_;
   sgc::TriangleMesh mesh_;
 };

@@ -71,6 +71,8 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
   sgc::Parameters parameters = parameters_;
   if (parameters.initial_surface == sgc::InitialSurface::automatic && input_->isOrganized())
     parameters.initial_surface = sgc::InitialSurface::sheet;
+  if (!incremental_)
+    engine_.reset();
   engine_.setParameters(parameters);
   engine_.setViewpoint(input_->sensor_origin_.template head<3>().template cast<double>());
   engine_.setSamples(samples);
@@ -85,11 +87,58 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
               getClassName().c_str());
     return false;
   }
+  warnAboutInput(engine_.getStatistics());
+  orientLikeInputNormals(samples, sample_indices);
   if (engine_.getStatistics().topology_abandoned)
     PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth and was "
              "switched off: holes, handles and separate parts were not learnt.\n",
              getClassName().c_str());
   return true;
+}
+
+template <typename PointInT>
+void
+SmartGrowingCells<PointInT>::warnAboutInput(const sgc::Statistics& s) const
+{
+  if (s.far_outliers > 0)
+    PCL_WARN("[pcl::%s::performReconstruction] Left out %zu far outlier(s), farther from the "
+             "bulk of the points than its size (the farthest at %g %g %g); remove them "
+             "first, e.g. with pcl::StatisticalOutlierRemoval.\n",
+             getClassName().c_str(),
+             s.far_outliers,
+             s.farthest_outlier.x(),
+             s.farthest_outlier.y(),
+             s.farthest_outlier.z());
+  if (s.target_vertices < s.requested_vertices)
+    PCL_WARN("[pcl::%s::performReconstruction] %zu vertices asked for, but the input has only "
+             "%zu distinct points: grew %zu.\n",
+             getClassName().c_str(),
+             s.requested_vertices,
+             s.target_vertices,
+             s.target_vertices);
+}
+
+template <typename PointInT>
+void
+SmartGrowingCells<PointInT>::orientLikeInputNormals(const sgc::Points& samples,
+                                                    const pcl::Indices& sample_indices)
+{
+  // Explicit instantiation compiles every member for every point type: the body is
+  // discarded for point types without normals.
+  if constexpr (pcl::traits::has_normal_v<PointInT>) {
+    const std::vector<std::size_t> nearest = nearestSamples(samples);
+    sgc::Points reference(mesh_.vertices.size());
+    for (std::size_t v = 0; v < nearest.size(); ++v) {
+      const PointInT& p = (*input_)[sample_indices[nearest[v]]];
+      reference[v] = Eigen::Vector3d(p.normal_x, p.normal_y, p.normal_z);
+    }
+    const std::size_t flipped = sgc::orientComponentsLike(mesh_, reference);
+    if (flipped > 0)
+      PCL_DEBUG("[pcl::%s::performReconstruction] %zu component(s) flipped to face like the "
+                "input normals.\n",
+                getClassName().c_str(),
+                flipped);
+  }
 }
 
 template <typename PointInT>
@@ -160,7 +209,7 @@ SmartGrowingCells<PointInT>::performReconstruction(pcl::PolygonMesh& output)
   cloud.is_bigendian = false;
   cloud.is_dense = true;
   cloud.point_step = 0;
-  for (const char* name : {"x", "y", "z", "normal_x", "normal_y", "normal_z"})
+  for (const char* name : {"x", "y", "z", "normal_x", "normal_y", "normal_z", "curvature"})
     sgc::detail::addFloatField(cloud, name);
 
   // Fields taken verbatim from the nearest input sample.
@@ -193,6 +242,7 @@ SmartGrowingCells<PointInT>::performReconstruction(pcl::PolygonMesh& output)
 
     const std::size_t nv = mesh_.vertices.size();
     const bool have_normals = mesh_.normals.size() == nv;
+    const std::vector<float> curvature = sgc::vertexCurvatures(mesh_);
     cloud.width = static_cast<std::uint32_t>(nv);
     cloud.row_step = cloud.point_step * cloud.width;
     cloud.data.assign(static_cast<std::size_t>(cloud.row_step), 0);
@@ -200,12 +250,13 @@ SmartGrowingCells<PointInT>::performReconstruction(pcl::PolygonMesh& output)
       std::uint8_t* out = cloud.data.data() + v * cloud.point_step;
       const Eigen::Vector3d& p = mesh_.vertices[v];
       const Eigen::Vector3d n = have_normals ? mesh_.normals[v] : Eigen::Vector3d::Zero();
-      const std::array<float, 6> values{static_cast<float>(p.x()),
+      const std::array<float, 7> values{static_cast<float>(p.x()),
                                         static_cast<float>(p.y()),
                                         static_cast<float>(p.z()),
                                         static_cast<float>(n.x()),
                                         static_cast<float>(n.y()),
-                                        static_cast<float>(n.z())};
+                                        static_cast<float>(n.z()),
+                                        curvature[v]};
       std::memcpy(out, values.data(), sizeof(values));
       if (!copied.empty()) {
         const auto* in =
