@@ -23,8 +23,12 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(PclSgcDependencies)
 include(PclSgcWarnings)
 
+# include/pcl_sgc/version.h of this build (installed with the other headers).
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
+  ${PROJECT_BINARY_DIR}/include/pcl_sgc/version.h @ONLY)
+
 # ---------------------------------------------------------------------------
-# Three libraries (src/README.md maps the folders):
+# Three libraries, static unless BUILD_SHARED_LIBS is ON (src/README.md maps the folders):
 #   pcl_sgc       the engine (mesh kernel, spatial search, the learning loop,
 #                 topology and refinement phases) compiled once, plus explicit
 #                 instantiations of the pcl::SmartGrowingCells facade;
@@ -40,6 +44,7 @@ function(pcl_sgc_add_library name export_name)
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_include_directories(${name} SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})

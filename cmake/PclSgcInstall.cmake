@@ -7,6 +7,15 @@ install(TARGETS pcl_sgc pcl_sgc_io pcl_sgc_eval EXPORT pcl_sgcTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/pcl_sgc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/pcl_sgc/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_sgc)
+
+# pkg-config: <libdir>/pkgconfig/pcl_sgc.pc, its prefix relative to itself.
+file(RELATIVE_PATH PCL_SGC_PC_PREFIX_FROM_PCDIR
+  ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" PCL_SGC_PC_PREFIX_FROM_PCDIR "${PCL_SGC_PC_PREFIX_FROM_PCDIR}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/pcl_sgc.pc.in ${PROJECT_BINARY_DIR}/pcl_sgc.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/pcl_sgc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 set(PCL_SGC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_sgc)
 install(EXPORT pcl_sgcTargets NAMESPACE pcl_sgc:: DESTINATION ${PCL_SGC_CMAKE_DIR})

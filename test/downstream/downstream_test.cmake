@@ -25,4 +25,23 @@ set_tests_properties(pcl_sgc_downstream_install PROPERTIES
   # Runs `cmake --install` of the whole build: no other test may depend on its outputs.
   RESOURCE_LOCK pcl_sgc_install_prefix)
 
+# The same consumer against a shared-library build of this source tree, configured
+# without tests (and with GoogleTest made unfindable), and once more with pkg-config.
+# It compiles the library a second time: label slow as well, so quick runs can skip it.
+add_test(NAME pcl_sgc_downstream_shared
+  COMMAND ${CMAKE_COMMAND}
+    -DPCL_SGC_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DDOWNSTREAM_LIBRARY_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_LIST_DIR}
+    -DDOWNSTREAM_WORK_DIR=${_pcl_sgc_downstream_work_dir}-shared
+    -DDOWNSTREAM_CONFIG=$<CONFIG>
+    -DDOWNSTREAM_GENERATOR=${CMAKE_GENERATOR}
+    -DDOWNSTREAM_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+    -DDOWNSTREAM_C_COMPILER=${CMAKE_C_COMPILER}
+    -DDOWNSTREAM_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_LIST_DIR}/run_downstream.cmake)
+set_tests_properties(pcl_sgc_downstream_shared PROPERTIES
+  LABELS "install;slow"
+  TIMEOUT 1800)
+
 unset(_pcl_sgc_downstream_work_dir)

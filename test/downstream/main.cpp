@@ -9,13 +9,17 @@
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
 #include <pcl_sgc/smart_growing_cells.h>
+#include <pcl_sgc/version.h>
 
 #include <cmath>
 #include <cstdio>
 
+static_assert(PCL_SGC_VERSION_AT_LEAST(0, 1, 0), "pcl_sgc/version.h is installed and current");
+
 int
 main()
 {
+  std::printf("pcl_sgc downstream: built against pcl_sgc %s\n", PCL_SGC_VERSION_STRING);
   // Points on a unit sphere, on a Fibonacci lattice.
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   const int n = 3000;

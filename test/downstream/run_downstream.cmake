@@ -7,6 +7,12 @@
 #   DOWNSTREAM_GENERATOR, DOWNSTREAM_GENERATOR_PLATFORM, DOWNSTREAM_GENERATOR_TOOLSET,
 #   DOWNSTREAM_MAKE_PROGRAM, DOWNSTREAM_C_COMPILER, DOWNSTREAM_CXX_COMPILER
 #                          the pcl_sgc build's generator and compilers, reused
+# Optional, for the shared-library test:
+#   DOWNSTREAM_LIBRARY_SOURCE_DIR  configure this pcl_sgc source tree anew (library only,
+#                          BUILD_SHARED_LIBS=ON, tests off and GoogleTest unfindable),
+#                          build it in <work>/library and install that instead of
+#                          PCL_SGC_BINARY_DIR; the consumer must then load libpcl_sgc.so,
+#                          and a second consumer is built with pkg-config alone.
 # Steps: cmake --install into <work>/prefix; configure the consumer with
 # CMAKE_PREFIX_PATH=<work>/prefix; check that it found pcl_sgc in the prefix (not
 # the build tree); build it; run it. Any failure is a FATAL_ERROR (exit code 1).
@@ -39,8 +45,20 @@ function(run_step name)
   endif()
 endfunction()
 
+set(installed_build ${PCL_SGC_BINARY_DIR})
+if(DOWNSTREAM_LIBRARY_SOURCE_DIR)
+  set(installed_build ${DOWNSTREAM_WORK_DIR}/library)
+  file(REMOVE_RECURSE ${installed_build})
+  run_step("configure the shared library"
+    ${CMAKE_COMMAND} -S ${DOWNSTREAM_LIBRARY_SOURCE_DIR} -B ${installed_build}
+    -G ${DOWNSTREAM_GENERATOR} -DCMAKE_CXX_COMPILER=${DOWNSTREAM_CXX_COMPILER}
+    -DCMAKE_C_COMPILER=${DOWNSTREAM_C_COMPILER} -DCMAKE_BUILD_TYPE=${DOWNSTREAM_CONFIG}
+    -DBUILD_SHARED_LIBS=ON -DPCL_SGC_BUILD_APPS=OFF -DPCL_SGC_BUILD_TESTS=OFF
+    -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON)
+  run_step("build the shared library" ${CMAKE_COMMAND} --build ${installed_build} ${config_args})
+endif()
 run_step("install pcl_sgc into ${prefix}"
-  ${CMAKE_COMMAND} --install ${PCL_SGC_BINARY_DIR} --prefix ${prefix} ${config_args})
+  ${CMAKE_COMMAND} --install ${installed_build} --prefix ${prefix} ${config_args})
 
 set(configure_args
   -S ${DOWNSTREAM_SOURCE_DIR} -B ${build}
@@ -91,4 +109,35 @@ if(NOT exe)
   message(FATAL_ERROR "downstream: built, but no pcl_sgc_downstream executable in ${build}")
 endif()
 run_step("run ${exe}" ${exe})
+
+if(DOWNSTREAM_LIBRARY_SOURCE_DIR)
+  # The executable must use the installed shared library, not a static copy.
+  execute_process(COMMAND ldd ${exe} OUTPUT_VARIABLE linked RESULT_VARIABLE rc)
+  string(REGEX MATCH "libpcl_sgc\\.so[^ ]* => ${real_prefix}/" uses_shared "${linked}")
+  if(NOT rc EQUAL 0 OR NOT uses_shared)
+    message(FATAL_ERROR "downstream: ${exe} does not load libpcl_sgc.so from ${real_prefix}:\n${linked}")
+  endif()
+  # pkg-config alone, as a Makefile user would: pkg-config --cflags --libs pcl_sgc.
+  find_program(PKG_CONFIG_EXECUTABLE pkg-config)
+  if(NOT PKG_CONFIG_EXECUTABLE)
+    message(FATAL_ERROR "downstream: pkg-config is not installed")
+  endif()
+  file(GLOB_RECURSE pc_file ${prefix}/pcl_sgc.pc)
+  if(NOT pc_file)
+    message(FATAL_ERROR "downstream: no pcl_sgc.pc installed under ${prefix}")
+  endif()
+  get_filename_component(pc_dir "${pc_file}" DIRECTORY)
+  set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
+  execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --cflags --libs pcl_sgc
+    OUTPUT_VARIABLE pc_flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "downstream: pkg-config --cflags --libs pcl_sgc failed")
+  endif()
+  separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+  get_filename_component(libdir "${pc_dir}" DIRECTORY)
+  run_step("compile with pkg-config"
+    ${DOWNSTREAM_CXX_COMPILER} -std=c++17 -O1 ${DOWNSTREAM_SOURCE_DIR}/main.cpp
+    -o ${build}/pcl_sgc_downstream_pkgconfig ${pc_flags} -Wl,-rpath,${libdir})
+  run_step("run the pkg-config build" ${build}/pcl_sgc_downstream_pkgconfig)
+endif()
 message(STATUS "downstream: passed")
