@@ -9,7 +9,7 @@ function(pcl_sgc_add_app name)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-pcl_sgc_add_app(pcl_sgc_reconstruct pcl_sgc_reconstruct.cpp)
+pcl_sgc_add_app(pcl_sgc_reconstruct reconstruct/main.cpp reconstruct/reconstruction.cpp)
 pcl_sgc_add_app(pcl_sgc_evaluate pcl_sgc_evaluate.cpp)
 pcl_sgc_add_app(pcl_sgc_benchmark pcl_sgc_benchmark.cpp)
 pcl_sgc_add_app(pcl_sgc_render pcl_sgc_render.cpp)

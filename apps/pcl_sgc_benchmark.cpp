@@ -9,6 +9,7 @@
  */
 #include "common/command_line.h"
 #include "common/parameter_options.h"
+#include "common/range_scans.h"
 
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
@@ -18,8 +19,6 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
-#include <Eigen/Geometry>
-
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -27,7 +26,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -121,37 +119,6 @@ peakRssMegabytes()
   return usage.ru_maxrss / 1024;
 }
 
-bool
-loadRegisteredScans(const std::string& conf, pcl::sgc::Points& points, std::string& error)
-{
-  std::ifstream in(conf);
-  if (!in) {
-    error = "cannot open " + conf;
-    return false;
-  }
-  const std::string dir = conf.substr(0, conf.find_last_of('/') + 1);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string kind, file;
-    double tx, ty, tz, qi, qj, qk, qr;
-    if (!(words >> kind >> file >> tx >> ty >> tz >> qi >> qj >> qk >> qr) || kind != "bmesh")
-      continue;
-    pcl::sgc::Points scan;
-    if (!pcl::sgc::loadPoints(dir + file, scan, error))
-      return false;
-    const Eigen::Matrix3d r = Eigen::Quaterniond(qr, qi, qj, qk).normalized().toRotationMatrix();
-    const Eigen::Vector3d t(tx, ty, tz);
-    for (const auto& p : scan)
-      points.push_back(r.transpose() * p + t);
-  }
-  if (points.empty()) {
-    error = "no scans listed in " + conf;
-    return false;
-  }
-  return true;
-}
-
 /** Prints (and appends to report_file, unless empty) the distances between
  * mesh and the true surface in truth_file along its sharp edges. */
 bool
@@ -189,7 +156,7 @@ bool
 loadSamples(const Options& options, pcl::sgc::Points& samples, std::string& error)
 {
   if (!(options.conf_file.empty() ? pcl::sgc::loadPoints(options.points_file, samples, error)
-                                  : loadRegisteredScans(options.conf_file, samples, error)))
+                                  : apps::loadRangeScans(options.conf_file, samples, error)))
     return false;
   if (options.parameters.target_vertices < 4) {
     error = "invalid -vertices or -check";

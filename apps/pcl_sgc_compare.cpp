@@ -40,8 +40,8 @@
  * stderr. Exit codes: 0 all three methods succeeded, 1 bad command line, unreadable input
  * or unwritable output directory, 3 at least one method failed (its row says why). */
 
+#include "common/cloud_conversion.h"
 #include "common/command_line.h"
-#include "common/finite_points.h"
 
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
@@ -528,8 +528,10 @@ loadInput(const std::string& path,
     return false;
   }
   cloud.reset(new Cloud);
-  pcl::fromPCLPointCloud2(blob, *cloud);
-  apps::removeNonFinite(*cloud);
+  if (!apps::toPointCloud(blob, apps::LocalFrame{}, *cloud, error)) {
+    error = path + ": " + error;
+    return false;
+  }
   if (cloud->size() < static_cast<std::size_t>(kNormalNeighbours)) {
     error = path + " has " + std::to_string(cloud->size()) +
             " finite points; the comparison needs at least " + std::to_string(kNormalNeighbours);

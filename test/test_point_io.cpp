@@ -6,6 +6,7 @@
 #include <pcl_sgc/point_io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <pcl/conversions.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -218,6 +219,145 @@ TEST_F(PointIo, XyzKeepsDoublePrecision)
   EXPECT_DOUBLE_EQ(points[0].y(), -2.000000000001);
 }
 
+TEST_F(PointIo, EveryScalarTypeOfCoordinatesLoadsInFullPrecision)
+{
+  // Open3D's default PLY (double), a double PCD, integer PCD and PLY coordinates.
+  writeText("d.pcd",
+            "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
+            "HEIGHT 1\nPOINTS 2\nDATA ascii\n10000000.125 4200000.0625 -1e-300\n1 2 3\n");
+  writeText("i.pcd",
+            "VERSION 0.7\nFIELDS x y z\nSIZE 4 2 1\nTYPE I U I\nCOUNT 1 1 1\nWIDTH 2\n"
+            "HEIGHT 1\nPOINTS 2\nDATA ascii\n-2000000000 65535 -128\n1 2 3\n");
+  writeText("d.ply",
+            "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+            "property double z\nend_header\n10000000.125 4200000.0625 -1e-300\n1 2 3\n");
+  writeText("u.ply",
+            "ply\nformat ascii 1.0\nelement vertex 2\nproperty int x\nproperty uchar y\n"
+            "property short z\nend_header\n-2000000000 255 -32768\n1 2 3\n");
+  const Eigen::Vector3d fine(10000000.125, 4200000.0625, -1e-300);
+  const struct {
+    const char* name;
+    Eigen::Vector3d first;
+  } cases[] = {{"d.pcd", fine},
+               {"d.ply", fine},
+               {"i.pcd", {-2000000000.0, 65535.0, -128.0}},
+               {"u.ply", {-2000000000.0, 255.0, -32768.0}}};
+  for (const auto& c : cases) {
+    Points points;
+    std::string error;
+    ASSERT_TRUE(loadPoints(path(c.name), points, error)) << c.name << ": " << error;
+    ASSERT_EQ(points.size(), 2u) << c.name;
+    EXPECT_EQ(points[0], c.first) << c.name;
+    EXPECT_EQ(points[1], Eigen::Vector3d(1, 2, 3)) << c.name;
+    pcl::PCLPointCloud2 cloud;
+    ASSERT_TRUE(loadPointCloud(path(c.name), cloud, error)) << c.name << ": " << error;
+    ASSERT_TRUE(getPoints(cloud, points)) << c.name;
+    EXPECT_EQ(points[0], c.first) << c.name;
+  }
+}
+
+TEST_F(PointIo, CoordinatesMustBeSingleUniqueFields)
+{
+  const std::string head = "VERSION 0.7\n";
+  const std::string tail = "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n";
+  writeText("count3.pcd",
+            head + "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 3 1 1\n" + tail + "1 2 3 4 5\n");
+  writeText("xxx.pcd", head + "FIELDS x x x\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n" + tail +
+                           "1 2 3\n");
+  writeText("noz.pcd", head + "FIELDS x y w\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n" + tail +
+                           "1 2 3\n");
+  const struct {
+    const char* name;
+    const char* message;
+  } cases[] = {{"count3.pcd", "field 'x' has COUNT 3"},
+               {"xxx.pcd", "field 'x' appears twice"},
+               {"noz.pcd", "no field 'z'"}};
+  for (const auto& c : cases) {
+    Points points;
+    pcl::PCLPointCloud2 cloud;
+    std::string error;
+    EXPECT_FALSE(loadPointCloud(path(c.name), cloud, error)) << c.name;
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.name << ": " << error;
+    error.clear();
+    EXPECT_FALSE(loadPoints(path(c.name), points, error)) << c.name;
+    EXPECT_NE(error.find(c.message), std::string::npos) << c.name << ": " << error;
+  }
+}
+
+TEST_F(PointIo, TextHeaderLinesAreSkipped)
+{
+  writeText("a.xyz", "x y z\n1 2 3\n4 5 6\n");
+  writeText("b.txt", "//X,Y,Z,R,G,B\n1,2,3,4,5,6\n4,5,6,7,8,9\n");
+  writeText("c.xyz", "# comment\n\nX Y Z Intensity\n1 2 3 9\n4 5 6 9\n");
+  for (const char* name : {"a.xyz", "b.txt", "c.xyz"}) {
+    Points points;
+    std::string error;
+    ASSERT_TRUE(loadPoints(path(name), points, error)) << name << ": " << error;
+    ASSERT_EQ(points.size(), 2u) << name;
+    EXPECT_EQ(points[1], Eigen::Vector3d(4, 5, 6)) << name;
+  }
+  // Only the first line can be a header.
+  writeText("late.xyz", "1 2 3\nx y z\n");
+  Points points;
+  std::string error;
+  EXPECT_FALSE(loadPoints(path("late.xyz"), points, error));
+  EXPECT_NE(error.find("line 2"), std::string::npos) << error;
+}
+
+TEST_F(PointIo, TextCloudsLoadAsDoublesWithPtsIntensityAndColour)
+{
+  writeText("scan.PTS", "2\n500000.125 4200000.5 10 -200 255 128 0\n1 2 3 7 0 0 255\n"
+                        "1\n4 5 6 8 1 2 3\n");
+  pcl::PCLPointCloud2 cloud;
+  std::string error;
+  ASSERT_TRUE(loadPointCloud(path("scan.PTS"), cloud, error)) << error;
+  ASSERT_EQ(cloud.width * cloud.height, 3u);
+  for (const pcl::PCLPointField& f : cloud.fields) {
+    if (f.name == "x" || f.name == "y" || f.name == "z") {
+      EXPECT_EQ(f.datatype, pcl::PCLPointField::FLOAT64) << f.name;
+    }
+  }
+  Points points;
+  ASSERT_TRUE(getPoints(cloud, points));
+  EXPECT_EQ(points[0], Eigen::Vector3d(500000.125, 4200000.5, 10));
+  std::vector<double> intensity, rgb;
+  ASSERT_TRUE(getFieldValues(cloud, "intensity", intensity));
+  EXPECT_EQ(intensity, (std::vector<double>{-200, 7, 8}));
+  pcl::PointCloud<pcl::PointXYZRGB> typed;
+  pcl::fromPCLPointCloud2(cloud, typed);
+  ASSERT_EQ(typed.size(), 3u);
+  EXPECT_EQ(int{typed[0].r}, 255);
+  EXPECT_EQ(int{typed[0].g}, 128);
+  EXPECT_EQ(int{typed[1].b}, 255);
+  EXPECT_EQ(int{typed[2].g}, 2);
+
+  writeText("xyzi.pts", "1 2 3 4\n5 6 7 8\n");
+  ASSERT_TRUE(loadPointCloud(path("xyzi.pts"), cloud, error)) << error;
+  EXPECT_TRUE(getFieldValues(cloud, "intensity", intensity));
+  EXPECT_FALSE(getFieldValues(cloud, "rgb", rgb));
+
+  writeText("ragged.pts", "2\n1 2 3 4\n5 6 7\n");
+  EXPECT_FALSE(loadPointCloud(path("ragged.pts"), cloud, error));
+  EXPECT_NE(error.find("line 3"), std::string::npos) << error;
+  writeText("five.pts", "1 2 3 4 5\n");
+  EXPECT_FALSE(loadPoints(path("five.pts"), points, error));
+  EXPECT_NE(error.find("line 1"), std::string::npos) << error;
+}
+
+TEST_F(PointIo, FieldValuesOfAnyType)
+{
+  writeText("u.pcd",
+            "VERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 1\nTYPE F F F U\nCOUNT 1 1 1 1\n"
+            "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3 200\n4 5 6 17\n");
+  pcl::PCLPointCloud2 cloud;
+  std::string error;
+  ASSERT_TRUE(loadPointCloud(path("u.pcd"), cloud, error)) << error;
+  std::vector<double> values;
+  ASSERT_TRUE(getFieldValues(cloud, "intensity", values));
+  EXPECT_EQ(values, (std::vector<double>{200, 17}));
+  EXPECT_FALSE(getFieldValues(cloud, "rgb", values));
+}
+
 TEST_F(PointIo, FailureCases)
 {
   writeText("empty.pcd", "");
@@ -226,6 +366,7 @@ TEST_F(PointIo, FailureCases)
   writeText("short.xyz", "1 2 3\n4 5\n");
   writeText("comments.xyz", "# nothing\n\n");
   writeText("cloud.foo", "1 2 3\n");
+  writeText("garbage.pts", "12\n1 2 x\n");
   const struct {
     const char* name;
     const char* message;
@@ -237,6 +378,7 @@ TEST_F(PointIo, FailureCases)
       {"short.xyz", "line 2"},
       {"comments.xyz", "no points"},
       {"cloud.foo", "unknown"},
+      {"garbage.pts", "line 2"},
   };
   for (const auto& c : cases) {
     Points points;

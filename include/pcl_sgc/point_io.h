@@ -9,6 +9,7 @@
 #include <pcl/PolygonMesh.h>
 
 #include <string>
+#include <vector>
 
 /** \file point_io.h
  * Loading point clouds and meshes, saving meshes atomically. Every function reports failure
@@ -24,14 +25,21 @@ namespace sgc {
 std::string
 lowerCaseExtension(const std::string& path);
 
-/** \brief Load a point cloud.
+/** \brief Load a point cloud, its fields as the file gives them (any PCL scalar type).
  *  - .pcd: ascii, binary or binary_compressed;
  *  - .ply: the vertex element only (faces of a mesh PLY are ignored);
- *  - .xyz / .txt: the first three whitespace- or comma-separated numbers of each line, blank
- *    lines and lines starting with '#' skipped; a line with fewer than three numbers is an
- *    error naming its (1-based) line number. Loaded as FLOAT32 fields x, y, z.
+ *  - .xyz / .txt: the first three whitespace- or comma-separated numbers of each line;
+ *  - .pts (Leica): lines of x y z, x y z intensity, x y z r g b or x y z intensity r g b
+ *    (as many columns on every line as on the first), a line holding one integer (the
+ *    point count before each scan) skipped.
+ *  In text files blank lines and lines starting with '#' are skipped, and so is a first line
+ *  whose first word is not a number (a header such as "x y z" or "//X Y Z"); a line with
+ *  too few numbers is an error naming its (1-based) line number. Text clouds are loaded as
+ *  FLOAT64 fields x, y, z (the file's precision), plus FLOAT32 intensity and rgb (PCL's
+ *  packed colour) from a .pts file that has them.
  * Fails on a missing or empty file, an unknown extension, a reader failure, a header
- * promising more data than the file holds, or zero points.
+ * promising more data than the file holds, zero points, a missing x, y or z field, an x,
+ * y or z with a COUNT other than 1, or a field name given twice.
  * \param[in] path file to read
  * \param[out] cloud the loaded cloud (unspecified on failure)
  * \param[out] error the reason on failure
@@ -44,6 +52,20 @@ loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string&
  * or z field or no finite point. Text files are parsed directly in double precision. */
 bool
 loadPoints(const std::string& path, Points& points, std::string& error);
+
+/** \brief The x, y, z of every point of cloud (as loadPointCloud() gives it) as doubles,
+ * whatever the scalar type of each field, non-finite points included. \return false when x,
+ * y or z is missing or does not lie inside the point records. */
+bool
+getPoints(const pcl::PCLPointCloud2& cloud, Points& points);
+
+/** \brief The values of the field called name of every point of cloud, converted to double
+ * from whatever PCL scalar type it has (its first element when its COUNT is above 1).
+ * \return false when the cloud has no such field or it does not lie inside the records. */
+bool
+getFieldValues(const pcl::PCLPointCloud2& cloud,
+               const std::string& name,
+               std::vector<double>& values);
 
 /** \brief Load a polygon mesh from .ply (PCL's PLY reader), .vtk, .obj or .stl.
  * Fails on a missing or empty file, an unknown extension, a PLY header promising more data

@@ -116,6 +116,10 @@ namespace pcl {
  *   result is coarser than the neural mesh and need not be manifold.
  *
  * Points with a non-finite coordinate are skipped whatever is_dense says.
+ * Large coordinates: with the float point types the input is already rounded to float32
+ * (a step of 0.5 at 4.2e6) and so are the FLOAT32 x, y, z of the output cloud, so move such a
+ * cloud near the origin first (subtract an offset in double, as pcl_sgc_reconstruct -offset
+ * does) and add it back to getTriangleMesh(), which is in double.
  * Failures (invalid parameters, fewer than 4 distinct valid points) are
  * reported with PCL_ERROR and give an empty result; nothing throws.
  *

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -336,22 +337,25 @@ loadPly(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
   return true;
 }
 
-/** Parses the first three numbers of a text line (commas count as blanks). */
+/** The whole token is a number (strtod reads it to its end). */
 bool
-parseXyzLine(std::string line, Eigen::Vector3d& p)
+parseNumber(const std::string& token, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0';
+}
+
+/** The words of a text line; commas count as blanks. */
+std::vector<std::string>
+textTokens(std::string line)
 {
   std::replace(line.begin(), line.end(), ',', ' ');
-  std::istringstream tokens(line);
-  std::string token;
-  for (int i = 0; i < 3; ++i) {
-    if (!(tokens >> token))
-      return false;
-    char* end = nullptr;
-    p[i] = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0')
-      return false;
-  }
-  return true;
+  std::istringstream words(line);
+  std::vector<std::string> tokens;
+  for (std::string word; words >> word;)
+    tokens.push_back(word);
+  return tokens;
 }
 
 bool
@@ -361,38 +365,172 @@ isBlankOrComment(const std::string& line)
   return first == std::string::npos || line[first] == '#';
 }
 
+/** A text cloud: coordinates, and the intensity and packed colour (0xRRGGBB) columns of a
+ * .pts file when it has them (else empty). */
+struct TextCloud {
+  Points xyz;
+  std::vector<float> intensity;
+  std::vector<std::uint32_t> rgb;
+};
+
+/** The columns of a .pts line beyond x, y, z: 4 = intensity, 6 = r g b, 7 = intensity r g b
+ * (Leica's order); any other count is an error. */
 bool
-readXyz(const std::string& path, Points& points, std::string& error)
+ptsColumnsValid(std::size_t columns)
+{
+  return columns == 3 || columns == 4 || columns == 6 || columns == 7;
+}
+
+std::uint32_t
+packRgb(const double* rgb)
+{
+  std::uint32_t packed = 0;
+  for (int k = 0; k < 3; ++k)
+    packed = (packed << 8) | static_cast<std::uint32_t>(std::clamp(std::lround(rgb[k]), 0L, 255L));
+  return packed;
+}
+
+/** Reads a text cloud. Blank lines and lines starting with '#' are skipped, and so is the
+ * first other line when its first word is not a number (a header such as "x y z" or
+ * "//X Y Z"). .xyz/.txt: the first three numbers of each line. .pts (pts true): a line
+ * holding a single integer is a point count (Leica PTS; one before each scan) and skipped;
+ * the first point line sets the columns (see ptsColumnsValid()), which every line must have. */
+bool
+readTextCloud(const std::string& path, bool pts, TextCloud& cloud, std::string& error)
 {
   std::ifstream in(path);
   if (!in)
     return fail(error, path, "cannot open");
-  points.clear();
+  cloud = TextCloud();
+  std::size_t columns = pts ? 0 : 3;
+  bool header_possible = true;
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
     if (isBlankOrComment(line))
       continue;
-    Eigen::Vector3d p;
-    if (!parseXyzLine(line, p))
-      return fail(error, path, "line " + std::to_string(number) + ": expected three numbers");
-    points.push_back(p);
+    const std::vector<std::string> tokens = textTokens(line);
+    double value[7];
+    const bool first_is_number = parseNumber(tokens[0], value[0]);
+    if (header_possible && !first_is_number) {
+      header_possible = false;
+      continue;
+    }
+    header_possible = false;
+    if (pts && tokens.size() == 1 && first_is_number && value[0] == std::floor(value[0]))
+      continue;
+    if (columns == 0) {
+      columns = tokens.size();
+      if (!ptsColumnsValid(columns))
+        return fail(error,
+                    path,
+                    "line " + std::to_string(number) + ": expected 3, 4, 6 or 7 numbers (x y z "
+                    "[intensity] [r g b]), found " + std::to_string(columns) + " columns");
+    }
+    bool numbers = tokens.size() >= columns;
+    for (std::size_t k = 0; numbers && k < columns; ++k)
+      numbers = parseNumber(tokens[k], value[k]);
+    if (!numbers)
+      return fail(error,
+                  path,
+                  "line " + std::to_string(number) + ": expected " + std::to_string(columns) +
+                      " numbers");
+    cloud.xyz.emplace_back(value[0], value[1], value[2]);
+    if (columns == 4 || columns == 7)
+      cloud.intensity.push_back(static_cast<float>(value[3]));
+    if (columns >= 6)
+      cloud.rgb.push_back(packRgb(value + columns - 3));
   }
   if (in.bad())
     return fail(error, path, "read error");
-  if (points.empty())
+  if (cloud.xyz.empty())
     return fail(error, path, "no points");
   return true;
 }
 
+bool
+isTextExtension(const std::string& extension)
+{
+  return extension == ".xyz" || extension == ".txt" || extension == ".pts";
+}
+
 pcl::PCLPointField
-floatField(const std::string& name, std::uint32_t offset)
+scalarField(const std::string& name, std::uint32_t offset, std::uint8_t datatype)
 {
   pcl::PCLPointField field;
   field.name = name;
   field.offset = offset;
-  field.datatype = pcl::PCLPointField::FLOAT32;
+  field.datatype = datatype;
   field.count = 1;
   return field;
+}
+
+/** A text cloud as an unorganized cloud: FLOAT64 x, y, z (the precision of the file), then
+ * FLOAT32 intensity and rgb (PCL's packed colour) when the file has them. */
+pcl::PCLPointCloud2
+textToPclCloud(const TextCloud& text)
+{
+  pcl::PCLPointCloud2 cloud;
+  std::uint32_t step = 0;
+  for (const char* name : {"x", "y", "z"}) {
+    cloud.fields.push_back(scalarField(name, step, pcl::PCLPointField::FLOAT64));
+    step += 8;
+  }
+  const std::size_t intensity_offset = step;
+  if (!text.intensity.empty()) {
+    cloud.fields.push_back(scalarField("intensity", step, pcl::PCLPointField::FLOAT32));
+    step += 4;
+  }
+  const std::size_t rgb_offset = step;
+  if (!text.rgb.empty()) {
+    cloud.fields.push_back(scalarField("rgb", step, pcl::PCLPointField::FLOAT32));
+    step += 4;
+  }
+  cloud.height = 1;
+  cloud.width = static_cast<std::uint32_t>(text.xyz.size());
+  cloud.point_step = step;
+  cloud.row_step = step * cloud.width;
+  cloud.is_bigendian = false;
+  cloud.is_dense = true;
+  cloud.data.resize(std::size_t{cloud.row_step});
+  for (std::size_t i = 0; i < text.xyz.size(); ++i) {
+    std::uint8_t* point = &cloud.data[i * step];
+    std::memcpy(point, text.xyz[i].data(), 3 * sizeof(double));
+    if (!text.intensity.empty())
+      std::memcpy(point + intensity_offset, &text.intensity[i], sizeof(float));
+    if (!text.rgb.empty())
+      std::memcpy(point + rgb_offset, &text.rgb[i], sizeof(std::uint32_t));
+    cloud.is_dense = cloud.is_dense && text.xyz[i].allFinite();
+  }
+  return cloud;
+}
+
+/** The cloud has x, y and z, each a single value of a known type, and no field name twice
+ * (PCL's padding fields "_" aside): PCL's readers accept "FIELDS x x x" and "COUNT 3" on x,
+ * which would give a cloud whose y and z are not what they say. */
+bool
+checkFields(const std::string& path, const pcl::PCLPointCloud2& cloud, std::string& error)
+{
+  for (std::size_t i = 0; i < cloud.fields.size(); ++i) {
+    const std::string& name = cloud.fields[i].name;
+    for (std::size_t j = 0; j < i && name != "_"; ++j)
+      if (cloud.fields[j].name == name)
+        return fail(error, path, "field '" + name + "' appears twice");
+  }
+  for (const char* name : {"x", "y", "z"}) {
+    const auto field = std::find_if(cloud.fields.begin(),
+                                    cloud.fields.end(),
+                                    [name](const pcl::PCLPointField& f) { return f.name == name; });
+    if (field == cloud.fields.end())
+      return fail(error, path, std::string("no field '") + name + "' (x, y and z are needed)");
+    if (field->count != 1)
+      return fail(error,
+                  path,
+                  std::string("field '") + name + "' has COUNT " + std::to_string(field->count) +
+                      "; a coordinate must be a single value");
+    if (pcl::getFieldSize(field->datatype) == 0)
+      return fail(error, path, std::string("field '") + name + "' has an unknown type");
+  }
+  return true;
 }
 
 /** Reads one scalar of any PCL datatype as double (NaN for an unknown datatype). */
@@ -512,7 +650,7 @@ floatCloud(const Points& points, const Points* normals)
   const char* names[] = {"x", "y", "z", "normal_x", "normal_y", "normal_z"};
   const std::uint32_t field_count = normals ? 6 : 3;
   for (std::uint32_t i = 0; i < field_count; ++i)
-    cloud.fields.push_back(floatField(names[i], 4 * i));
+    cloud.fields.push_back(scalarField(names[i], 4 * i, pcl::PCLPointField::FLOAT32));
   cloud.height = 1;
   cloud.width = static_cast<std::uint32_t>(points.size());
   cloud.point_step = 4 * field_count;
@@ -536,24 +674,13 @@ floatCloud(const Points& points, const Points* normals)
 bool
 extractTriples(const pcl::PCLPointCloud2& cloud, const char* const names[3], Points& triples)
 {
-  const pcl::PCLPointField* fields[3];
+  std::vector<double> values[3];
   for (int k = 0; k < 3; ++k)
-    if (!(fields[k] = findField(cloud, names[k])))
+    if (!getFieldValues(cloud, names[k], values[k]))
       return false;
-  // Every field read must lie inside the point record, and the records inside the data
-  // (a reader can produce a layout that promises otherwise from a malformed header).
-  for (const pcl::PCLPointField* field : fields)
-    if (std::uint64_t{field->offset} + pcl::getFieldSize(field->datatype) > cloud.point_step)
-      return false;
-  const std::size_t n = static_cast<std::size_t>(pointCount(cloud));
-  if (n != 0 && (cloud.point_step == 0 || cloud.data.size() < pointCount(cloud) * cloud.point_step))
-    return false;
-  triples.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* point = &cloud.data[i * cloud.point_step];
-    for (int k = 0; k < 3; ++k)
-      triples[i][k] = readScalar(point + fields[k]->offset, fields[k]->datatype);
-  }
+  triples.resize(values[0].size());
+  for (std::size_t i = 0; i < triples.size(); ++i)
+    triples[i] = Eigen::Vector3d(values[0][i], values[1][i], values[2][i]);
   return true;
 }
 
@@ -565,6 +692,32 @@ extractXyz(const pcl::PCLPointCloud2& cloud, Points& points)
 }
 
 } // namespace detail
+
+bool
+getPoints(const pcl::PCLPointCloud2& cloud, Points& points)
+{
+  return extractXyz(cloud, points);
+}
+
+bool
+getFieldValues(const pcl::PCLPointCloud2& cloud,
+               const std::string& name,
+               std::vector<double>& values)
+{
+  const pcl::PCLPointField* field = findField(cloud, name);
+  // The field must lie inside the point record, and the records inside the data (a reader
+  // can produce a layout that promises otherwise from a malformed header).
+  if (!field ||
+      std::uint64_t{field->offset} + pcl::getFieldSize(field->datatype) > cloud.point_step)
+    return false;
+  const std::size_t n = static_cast<std::size_t>(pointCount(cloud));
+  if (n != 0 && (cloud.point_step == 0 || cloud.data.size() < pointCount(cloud) * cloud.point_step))
+    return false;
+  values.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    values[i] = readScalar(&cloud.data[i * cloud.point_step + field->offset], field->datatype);
+  return true;
+}
 
 bool
 loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
@@ -580,28 +733,31 @@ loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string&
     if (!loadPly(path, cloud, error))
       return false;
   }
-  else if (extension == ".xyz" || extension == ".txt") {
-    Points points;
-    if (!readXyz(path, points, error))
+  else if (isTextExtension(extension)) {
+    TextCloud text;
+    if (!readTextCloud(path, extension == ".pts", text, error))
       return false;
-    cloud = floatCloud(points, nullptr);
+    cloud = textToPclCloud(text);
   }
   else {
     return fail(error,
                 path,
                 "unknown point cloud extension '" + extension +
-                    "' (expected .pcd, .ply, .xyz or .txt)");
+                    "' (expected .pcd, .ply, .xyz, .txt or .pts)");
   }
-  return checkCloudSize(path, cloud, error);
+  return checkCloudSize(path, cloud, error) && checkFields(path, cloud, error);
 }
 
 bool
 loadPoints(const std::string& path, Points& points, std::string& error)
 {
   const std::string extension = lowerCaseExtension(path);
-  if (extension == ".xyz" || extension == ".txt") {
-    if (!checkReadableFile(path, error) || !readXyz(path, points, error))
+  if (isTextExtension(extension)) {
+    TextCloud text;
+    if (!checkReadableFile(path, error) ||
+        !readTextCloud(path, extension == ".pts", text, error))
       return false;
+    points = std::move(text.xyz);
   }
   else {
     pcl::PCLPointCloud2 cloud;

@@ -46,6 +46,47 @@ sphere_ply() {
   sphere_xyz "$1"
 }
 
+# The same sphere as a PCD with the given SIZE and TYPE for x, y, z, coordinates times SCALE
+# (printed as integers for integer types).
+sphere_pcd() {
+  printf 'VERSION 0.7\nFIELDS x y z\nSIZE %s %s %s\nTYPE %s %s %s\nCOUNT 1 1 1\n' "$2" "$2" "$2" \
+    "$3" "$3" "$3"
+  printf 'WIDTH %d\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA ascii\n' "$1" "$1"
+  sphere_xyz "$1" | awk -v s="$4" -v t="$3" '{
+    if (t == "F") printf "%.17g %.17g %.17g\n", $1 * s, $2 * s, $3 * s;
+    else printf "%d %d %d\n", int($1 * s + 1000.5) - 1000, int($2 * s + 1000.5) - 1000,
+      int($3 * s + 1000.5) - 1000 }'
+}
+
+# The same sphere as an ASCII PLY whose x, y, z have the PLY type $2 (coordinates times $3,
+# moved by $4 when given, integers for integer types), with extra properties $5 (lines of
+# "property TYPE NAME") whose values are the words of $6 on every vertex.
+sphere_ply_typed() {
+  printf 'ply\nformat ascii 1.0\nelement vertex %d\n' "$1"
+  printf 'property %s x\nproperty %s y\nproperty %s z\n%bend_header\n' "$2" "$2" "$2" "${5:-}"
+  sphere_xyz "$1" | awk -v s="$3" -v o="${4:-0}" -v t="$2" -v extra="${6:-}" '{
+    if (t == "float" || t == "double") printf "%.17g %.17g %.17g", $1 * s + o, $2 * s + o, $3 * s + o;
+    else printf "%d %d %d", int($1 * s + o + 0.5), int($2 * s + o + 0.5), int($3 * s + o + 0.5);
+    print (extra == "" ? "" : " " extra) }'
+}
+
+# A sphere of radius $2 with centre $3 $4 $5, N = $1 points in full double precision.
+sphere_at() {
+  awk -v n="$1" -v r="$2" -v cx="$3" -v cy="$4" -v cz="$5" 'BEGIN {
+    golden = 3.14159265358979 * (3 - sqrt(5));
+    for (i = 0; i < n; i++) {
+      z = 1 - (2 * i + 1) / n; rr = sqrt(1 - z * z); phi = i * golden;
+      printf "%.17g %.17g %.17g\n", cx + r * rr * cos(phi), cy + r * rr * sin(phi), cz + r * z;
+    }
+  }'
+}
+
+# Runs the reconstruction and asserts that no field was dropped by PCL's conversion.
+expect_no_field_mismatch() {
+  expect_success "$RECONSTRUCT" "$@"
+  ! grep -q "Failed to find match" stderr.txt || fail "PCL dropped a field: $(cat stderr.txt)"
+}
+
 # Runs the command, keeping stdout in stdout.txt and stderr in stderr.txt; sets RC.
 run() {
   "$@" > stdout.txt 2> stderr.txt
@@ -189,6 +230,135 @@ reconstruct_fail_invalid_parameter)
   sphere_xyz 100 > in/sphere.xyz
   expect_clean_failure "$RECONSTRUCT" in/sphere.xyz out/mesh.ply -epsilon_winner 5
   grep -q "epsilon_winner" stderr.txt || fail "the message does not name epsilon_winner"
+  ;;
+reconstruct_any_coordinate_type)
+  # Open3D's default PLY (double), double and integer PCDs, integer PLYs: every type loads.
+  sphere_xyz 600 > in/sphere.xyz
+  sphere_ply_typed 600 double 1 > in/double.ply
+  sphere_pcd 600 8 F 1 > in/double.pcd
+  sphere_pcd 600 4 I 1000 > in/int.pcd
+  sphere_ply_typed 600 uchar 100 128 > in/uchar.ply
+  sphere_ply_typed 600 int 1000 > in/int.ply
+  for input in double.ply double.pcd int.pcd uchar.ply int.ply; do
+    expect_no_field_mismatch in/$input out/$input.ply -vertices 300
+    grep -q "Loaded 600 points (600 finite)" stdout.txt || fail "$input: $(cat stdout.txt)"
+    evaluate_closed_sphere out/$input.ply
+  done
+  ;;
+reconstruct_fail_bad_coordinate_fields)
+  sphere_xyz 100 | awk 'BEGIN { printf "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT 3 1\n";
+    printf "WIDTH 100\nHEIGHT 1\nPOINTS 100\nDATA ascii\n" } { print $0, 0 }' > in/count3.pcd
+  expect_clean_failure "$RECONSTRUCT" in/count3.pcd out/mesh.ply
+  grep -q "field 'x' has COUNT 3" stderr.txt || fail "the message does not name x: $(cat stderr.txt)"
+  sphere_pcd 100 4 F 1 | sed 's/^FIELDS x y z/FIELDS x x x/' > in/xxx.pcd
+  expect_clean_failure "$RECONSTRUCT" in/xxx.pcd out/mesh.ply
+  grep -q "field 'x' appears twice" stderr.txt || fail "the message does not name x: $(cat stderr.txt)"
+  ;;
+reconstruct_carries_colour_intensity_normals)
+  sphere_xyz 600 > in/sphere.xyz
+  sphere_ply_typed 600 float 1 0 'property uchar red\nproperty uchar green\nproperty uchar blue\n' \
+    '200 100 50' > in/rgb.ply
+  expect_no_field_mismatch in/rgb.ply out/rgb.ply -vertices 300
+  grep -q "carried to the mesh: rgb" stdout.txt || fail "rgb not carried: $(cat stdout.txt)"
+  head -c 600 out/rgb.ply | grep -aq "property uchar red" || fail "no red in out/rgb.ply"
+  evaluate_closed_sphere out/rgb.ply
+  # Intensity as uchar and as double: converted, not dropped (PCL's mesh writers do not write
+  # an intensity field, so only the tool's report can show it).
+  for type in uchar double; do
+    sphere_ply_typed 600 float 1 0 "property $type intensity\n" '42' > in/i_$type.ply
+    expect_no_field_mismatch in/i_$type.ply out/i_$type.ply -vertices 300
+    grep -q "carried to the mesh: intensity" stdout.txt || fail "$type intensity: $(cat stdout.txt)"
+  done
+  # Normals and colour together (PointXYZRGBNormal), with the filters on the same type.
+  sphere_xyz 600 | awk '{ print $1, $2, $3, $1, $2, $3, 10, 20, 30 }' |
+    { printf 'ply\nformat ascii 1.0\nelement vertex 600\nproperty float x\nproperty float y\n';
+      printf 'property float z\nproperty float nx\nproperty float ny\nproperty float nz\n';
+      printf 'property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n'; cat; } \
+    > in/rgbn.ply
+  expect_no_field_mismatch in/rgbn.ply out/rgbn.ply -vertices 300 -sor 8 3 -voxel 0.001
+  grep -q "carried to the mesh: rgb, normals" stdout.txt || fail "rgb+normals: $(cat stdout.txt)"
+  head -c 600 out/rgbn.ply | grep -aq "property uchar red" || fail "no red in out/rgbn.ply"
+  evaluate_closed_sphere out/rgbn.ply
+  ;;
+reconstruct_text_headers_and_pts)
+  sphere_xyz 600 > in/sphere.xyz
+  { echo "x y z"; sphere_xyz 600; } > in/header.xyz
+  { echo "//X,Y,Z"; sphere_xyz 600 | tr ' ' ','; } > in/header.txt
+  { echo 600; sphere_xyz 600 | awk '{ print $0, -100, 10, 200, 30 }'; } > in/scan.pts
+  for input in header.xyz header.txt scan.pts; do
+    expect_no_field_mismatch in/$input out/$input.ply -vertices 300
+    grep -q "Loaded 600 points" stdout.txt || fail "$input: $(cat stdout.txt)"
+    cp stdout.txt $input.stdout.txt
+    evaluate_closed_sphere out/$input.ply
+  done
+  grep -q "carried to the mesh: rgb" scan.pts.stdout.txt ||
+    fail "pts colour not carried: $(cat scan.pts.stdout.txt)"
+  head -c 600 out/scan.pts.ply | grep -aq "property uchar red" || fail "no red in out/scan.pts.ply"
+  ;;
+reconstruct_range_scans_conf)
+  # Two halves of the sphere as two scans: the lower half stored turned by 180 degrees about x
+  # (q = 1 0 0 0), the upper half moved by -5 along z (t = 0 0 5).
+  sphere_xyz 1200 > in/sphere.xyz
+  awk '$3 < 0 { printf "%.7f %.7f %.7f\n", $1, -$2, -$3 }' in/sphere.xyz > in/lower.xyz
+  awk '$3 >= 0 { printf "%.7f %.7f %.7f\n", $1, $2, $3 - 5 }' in/sphere.xyz > in/upper.xyz
+  printf 'camera 0 0 0 0 0 0 1\nbmesh lower.xyz 0 0 0 1 0 0 0\nbmesh upper.xyz 0 0 5 0 0 0 1\n' \
+    > in/scans.conf
+  expect_success "$RECONSTRUCT" in/scans.conf out/scans.ply -vertices 400
+  grep -q "Loaded 1200 points" stdout.txt || fail "unexpected load: $(cat stdout.txt)"
+  evaluate_closed_sphere out/scans.ply
+  expect_success "$EVALUATE" in/sphere.xyz out/scans.ply -json
+  check_json 'd["distance"]["max_samples_to_mesh"] < 0.05' < stdout.txt ||
+    fail "the scans were not merged in place: $(cat stdout.txt)"
+  rm -f out/*
+  printf 'bmesh missing.xyz 0 0 0 0 0 0 1\n' > in/missing.conf
+  expect_clean_failure "$RECONSTRUCT" in/missing.conf out/mesh.ply
+  ;;
+reconstruct_local_frame_choice)
+  # A 10 m sphere at the origin keeps its frame; at UTM-like coordinates it gets the rounded
+  # bounding-box centre as offset; -offset none and X,Y,Z override.
+  sphere_at 3000 10 0 0 0 > in/origin.xyz
+  sphere_at 3000 10 500000 4200000 0 > in/utm.xyz
+  expect_success "$RECONSTRUCT" in/origin.xyz out/origin.ply -vertices 500
+  ! grep -q "Local frame" stdout.txt || fail "offset at the origin: $(cat stdout.txt)"
+  run "$RECONSTRUCT" in/utm.xyz out/utm.ply -vertices 500
+  grep -q "Local frame: offset 500000, 4200000, 0;" stdout.txt ||
+    fail "no automatic offset at UTM coordinates: $(cat stdout.txt)"
+  run "$RECONSTRUCT" in/utm.xyz out/utm.ply -vertices 500 -offset 499990,4200010,1.5
+  grep -q "Local frame: offset 499990, 4200010, 1.5;" stdout.txt ||
+    fail "-offset X,Y,Z not used: $(cat stdout.txt)"
+  expect_success "$RECONSTRUCT" in/utm.xyz out/utm_none.ply -vertices 500 -offset none
+  ! grep -q "Local frame" stdout.txt || fail "-offset none used an offset: $(cat stdout.txt)"
+  rm -f out/*
+  expect_clean_failure "$RECONSTRUCT" in/utm.xyz out/mesh.ply -offset 1,2
+  expect_clean_failure "$RECONSTRUCT" in/utm.xyz out/mesh.ply -offset far
+  ;;
+reconstruct_double_output)
+  # Needs pcl::sgc::savePolygonMesh to write FLOAT64 x, y, z (branch meshio): PCL's writers
+  # do not; skipped until then. A 10 m sphere at UTM coordinates comes out as precise as at
+  # the origin, and so does a unit sphere at 1e7 and one of radius 1e-40.
+  sphere_at 3000 10 500000 4200000 0 > in/utm.xyz
+  sphere_at 3000 10 0 0 0 > in/origin.xyz
+  sphere_at 3000 1 1e7 1e7 0 > in/far.xyz
+  sphere_at 3000 1e-40 0 0 0 > in/tiny.xyz
+  run "$RECONSTRUCT" in/utm.xyz out/utm.ply -vertices 500
+  if [ "$RC" -ne 0 ] && grep -q "cannot save" stderr.txt; then
+    echo "the mesh writer cannot write FLOAT64 coordinates yet: skipped"
+    exit 77
+  fi
+  expect_success "$RECONSTRUCT" in/origin.xyz out/origin.ply -vertices 500
+  expect_success "$EVALUATE" in/origin.xyz out/origin.ply -json
+  origin_rms=$(python3 -c 'import json,sys; print(json.load(sys.stdin)["distance"]["rms_samples_to_mesh"])' < stdout.txt)
+  for input in utm far tiny; do
+    expect_success "$RECONSTRUCT" in/$input.xyz out/$input.ply -vertices 500
+    head -c 400 out/$input.ply | grep -aq "property double x" || fail "$input: no double x"
+    expect_success "$EVALUATE" in/$input.xyz out/$input.ply -json
+    check_json 'd["quality"]["degenerate_faces"] == 0 and d["quality"]["delaunay_fraction"] > 0.95
+and d["topology"]["components"] == 1 and d["topology"]["boundary_loops"] == 0' < stdout.txt ||
+      fail "$input: $(cat stdout.txt)"
+  done
+  expect_success "$EVALUATE" in/utm.xyz out/utm.ply -json
+  check_json "d['distance']['rms_samples_to_mesh'] < 2 * $origin_rms" < stdout.txt ||
+    fail "UTM sphere less precise than at the origin ($origin_rms): $(cat stdout.txt)"
   ;;
 evaluate_happy)
   expect_success "$EVALUATE" -h

@@ -19,6 +19,13 @@ set(_pcl_sgc_tool_cases
   reconstruct_fail_unknown_output_extension
   reconstruct_fail_unwritable_output_dir
   reconstruct_fail_invalid_parameter
+  reconstruct_any_coordinate_type
+  reconstruct_fail_bad_coordinate_fields
+  reconstruct_carries_colour_intensity_normals
+  reconstruct_text_headers_and_pts
+  reconstruct_range_scans_conf
+  reconstruct_local_frame_choice
+  reconstruct_double_output
   evaluate_happy
   evaluate_fail_missing_mesh
   compare_sphere
@@ -38,6 +45,6 @@ foreach(_case IN LISTS _pcl_sgc_tool_cases)
       $<TARGET_FILE:pcl_sgc_render>)
   set_tests_properties(tools_${_case} PROPERTIES LABELS tools TIMEOUT 60)
 endforeach()
-# 77: xvfb-run is not installed.
-set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index PROPERTIES
-  SKIP_RETURN_CODE 77)
+# 77: xvfb-run is not installed; the mesh writer has no FLOAT64 coordinates (branch meshio).
+set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index
+  tools_reconstruct_double_output PROPERTIES SKIP_RETURN_CODE 77)

@@ -2,28 +2,25 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-/** \file pcl_sgc_reconstruct.cpp
- * Reconstructs a triangle mesh from a point cloud with pcl::SmartGrowingCells.
+/** \file main.cpp
+ * pcl_sgc_reconstruct: reconstructs a triangle mesh from a point cloud (or a set of Stanford
+ * range scans) with pcl::SmartGrowingCells, on the point type that carries the cloud's
+ * colour, intensity and normals, in a local frame that keeps float32 coordinates precise.
  * The summary goes to stdout; the progress bar (only when stderr is a
  * terminal) and errors go to stderr. On any failure the tool prints a one-line
  * reason, exits with a non-zero code and writes no output file. */
 
+#include "common/cloud_conversion.h"
 #include "common/command_line.h"
-#include "common/finite_points.h"
 #include "common/parameter_options.h"
+#include "common/range_scans.h"
+#include "reconstruction.h"
 
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/parameters.h>
 #include <pcl_sgc/point_io.h>
-#include <pcl_sgc/smart_growing_cells.h>
-#include <pcl/common/io.h>
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
-#include <pcl/filters/statistical_outlier_removal.h>
-#include <pcl/filters/voxel_grid.h>
-#include <pcl/conversions.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 
 #include <unistd.h>
 
@@ -31,7 +28,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -114,6 +113,11 @@ optionTable()
        format("stop growing below this relative RMS error, 0 = off (default %g)", d.target_error)},
       {"-sor", 2, "K STDDEV", "statistical outlier removal first (K neighbours)"},
       {"-voxel", 1, "LEAF", "voxel-grid downsampling with this leaf size"},
+      {"-offset", 1, "auto|none|X,Y,Z",
+       "local frame: subtracted from the coordinates before they are\n"
+       "rounded to float, added back in double on output; auto = the\n"
+       "rounded bounding-box centre when float32 would round by more\n"
+       "than 1/1000 of the point spacing (default auto)"},
       {"-q", 0, "", "quiet: errors only, no progress bar"},
       {"-h", 0, "", "print this help and exit"}};
 }
@@ -123,7 +127,8 @@ printHelp(const char* program)
 {
   print_info("Reconstruct a triangle mesh from a point cloud with Smart Growing Cells.\n"
              "Usage: %s INPUT OUTPUT [options]\n"
-             "  INPUT   point cloud: .pcd, .ply, .xyz or .txt\n"
+             "  INPUT   point cloud: .pcd, .ply, .xyz, .txt or .pts, or a .conf\n"
+             "          file listing registered Stanford range scans\n"
              "  OUTPUT  triangle mesh: .ply, .vtk, .obj or .stl\n"
              "Options:\n%s",
              program,
@@ -139,17 +144,9 @@ struct Options {
   std::uint64_t sor_neighbours = 0; ///< 0: no outlier removal
   double sor_stddev = 0.0;
   double voxel_leaf = 0.0; ///< 0: no voxel grid
+  enum class Offset { automatic, none, given } offset = Offset::automatic;
+  Eigen::Vector3d given_offset = Eigen::Vector3d::Zero(); ///< with Offset::given
 };
-
-bool
-hasXyz(const pcl::PCLPointCloud2& cloud)
-{
-  int found = 0;
-  for (const auto& f : cloud.fields)
-    if (f.name == "x" || f.name == "y" || f.name == "z")
-      ++found;
-  return found == 3;
-}
 
 /** A text progress bar on stderr, redrawn when the percentage changes. */
 class ProgressBar {
@@ -211,6 +208,36 @@ readFilters(const apps::CommandLine& line, Options& options, std::string& error)
   return true;
 }
 
+/** The value of -offset: auto, none or X,Y,Z. */
+bool
+readOffset(const apps::CommandLine& line, Options& options, std::string& error)
+{
+  if (!line.has("-offset"))
+    return true;
+  const std::string& value = line.values("-offset").front();
+  if (value == "auto" || value == "none") {
+    options.offset = value == "auto" ? Options::Offset::automatic : Options::Offset::none;
+    return true;
+  }
+  std::string rest = value + ",";
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = rest.find(',');
+    if (comma == std::string::npos ||
+        !apps::toDouble(rest.substr(0, comma), options.given_offset[k]) ||
+        !std::isfinite(options.given_offset[k])) {
+      error = "invalid value for -offset (auto, none or X,Y,Z)";
+      return false;
+    }
+    rest.erase(0, comma + 1);
+  }
+  if (!rest.empty()) {
+    error = "invalid value for -offset (auto, none or X,Y,Z)";
+    return false;
+  }
+  options.offset = Options::Offset::given;
+  return true;
+}
+
 /** Parses and checks the whole command line before anything is loaded. */
 bool
 parseOptions(int argc, char** argv, Options& options, std::string& error)
@@ -227,109 +254,115 @@ parseOptions(int argc, char** argv, Options& options, std::string& error)
       !apps::readParameters(line, options.parameters, error))
     return false;
   error = options.parameters.validate();
-  return error.empty() && readFilters(line, options, error);
+  return error.empty() && readFilters(line, options, error) && readOffset(line, options, error);
 }
 
-void
-printFilterResult(const char* name, std::size_t before, std::size_t after)
-{
-  print_info("%s: ", name);
-  print_value("%zu", before);
-  print_info(" -> ");
-  print_value("%zu", after);
-  print_info(" points\n");
-}
-
-/** Statistical outlier removal and voxel grid, as requested. */
-void
-preFilter(const Options& options, pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud)
-{
-  if (options.sor_neighbours > 0) {
-    pcl::StatisticalOutlierRemoval<pcl::PointXYZ> filter;
-    filter.setInputCloud(cloud);
-    filter.setMeanK(static_cast<int>(options.sor_neighbours));
-    filter.setStddevMulThresh(options.sor_stddev);
-    pcl::PointCloud<pcl::PointXYZ>::Ptr filtered(new pcl::PointCloud<pcl::PointXYZ>);
-    filter.filter(*filtered);
-    printFilterResult("Outlier removal", cloud->size(), filtered->size());
-    cloud = filtered;
-  }
-  if (options.voxel_leaf > 0.0) {
-    pcl::VoxelGrid<pcl::PointXYZ> filter;
-    filter.setInputCloud(cloud);
-    const auto l = static_cast<float>(options.voxel_leaf);
-    filter.setLeafSize(l, l, l);
-    pcl::PointCloud<pcl::PointXYZ>::Ptr filtered(new pcl::PointCloud<pcl::PointXYZ>);
-    filter.filter(*filtered);
-    printFilterResult("Voxel grid", cloud->size(), filtered->size());
-    cloud = filtered;
-  }
-}
-
-/** Loads the input as finite PointXYZ points; an organized cloud (a depth image) makes the
- * automatic initial surface a sheet. input_points counts the points before that filtering. */
 bool
-loadCloud(Options& options,
-          pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
-          std::size_t& input_points,
-          std::string& error)
+endsWithConf(const std::string& path)
 {
-  pcl::console::TicToc timer;
-  timer.tic();
-  pcl::PCLPointCloud2 blob;
+  return path.size() > 5 && pcl::sgc::lowerCaseExtension(path) == ".conf";
+}
+
+/** Merged range scans as an unorganized cloud of FLOAT64 x, y, z. */
+pcl::PCLPointCloud2
+xyzCloud(const pcl::sgc::Points& points)
+{
+  pcl::PCLPointCloud2 cloud;
+  for (const char* name : {"x", "y", "z"}) {
+    pcl::PCLPointField field;
+    field.name = name;
+    field.offset = static_cast<std::uint32_t>(8 * cloud.fields.size());
+    field.datatype = pcl::PCLPointField::FLOAT64;
+    field.count = 1;
+    cloud.fields.push_back(field);
+  }
+  cloud.height = 1;
+  cloud.width = static_cast<std::uint32_t>(points.size());
+  cloud.point_step = 24;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.data.resize(std::size_t{cloud.row_step});
+  for (std::size_t i = 0; i < points.size(); ++i)
+    std::memcpy(&cloud.data[24 * i], points[i].data(), 24);
+  return cloud;
+}
+
+/** Loads the input: a point cloud with its fields as the file gives them, or the range scans
+ * a .conf file lists. An organized cloud (a depth image) makes the automatic initial surface
+ * a sheet. */
+bool
+loadInput(Options& options, pcl::PCLPointCloud2& blob, std::string& error)
+{
+  if (endsWithConf(options.input_path)) {
+    pcl::sgc::Points points;
+    if (!apps::loadRangeScans(options.input_path, points, error)) {
+      error = "cannot load the range scans: " + error;
+      return false;
+    }
+    blob = xyzCloud(points);
+    return true;
+  }
   if (!pcl::sgc::loadPointCloud(options.input_path, blob, error)) {
     error = "cannot load " + error;
     return false;
   }
-  if (!hasXyz(blob)) {
-    error = options.input_path + " has no x, y and z fields";
-    return false;
-  }
-  // An organized cloud is a depth image (one sheet); removing its invalid
-  // pixels below loses the organization, so it is noted here.
   if (blob.height > 1 &&
       options.parameters.initial_surface == pcl::sgc::InitialSurface::automatic)
     options.parameters.initial_surface = pcl::sgc::InitialSurface::sheet;
-  cloud.reset(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::fromPCLPointCloud2(blob, *cloud);
-  input_points = cloud->size();
-  // The reconstruction skips non-finite points anyway; removing them first
-  // keeps the filters' neighbourhoods meaningful.
-  apps::removeNonFinite(*cloud);
-  print_info("Loaded ");
-  print_value("%zu", input_points);
-  print_info(" points (");
-  print_value("%zu", cloud->size());
-  print_info(" finite) from ");
-  print_value("%s", options.input_path.c_str());
-  print_info(" in ");
-  print_value("%.0f", timer.toc());
-  print_info(" ms\n");
   return true;
 }
 
-/** Runs pcl::SmartGrowingCells, with a progress bar when stderr is a terminal. */
-bool
-reconstruct(const Options& options,
-            const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
-            pcl::SmartGrowingCells<pcl::PointXYZ>& sgc,
-            pcl::PolygonMesh& mesh,
-            std::string& error)
+/** The local frame -offset asks for (see pcl::sgc::apps::automaticFrame for auto); counts
+ * the finite points on the way. */
+apps::LocalFrame
+chooseFrame(const Options& options, const pcl::sgc::Points& points)
 {
-  sgc.setParameters(options.parameters);
-  sgc.setInputCloud(cloud);
-  ProgressBar bar;
-  const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) == 1;
-  if (show_progress)
-    sgc.setProgressCallback([&bar](const pcl::sgc::Progress& p) { return bar.update(p); }, 10000);
-  sgc.reconstruct(mesh);
-  if (show_progress)
-    bar.finish();
-  if (mesh.polygons.empty()) {
-    error = "the reconstruction produced no mesh (reason above)";
-    return false;
+  apps::LocalFrame frame;
+  if (options.offset == Options::Offset::automatic)
+    frame = apps::automaticFrame(points);
+  else if (options.offset == Options::Offset::given)
+    frame.offset = options.given_offset;
+  return frame;
+}
+
+void
+printLoaded(const Options& options,
+            std::size_t input_points,
+            std::size_t finite_points,
+            double milliseconds)
+{
+  print_info("Loaded ");
+  print_value("%zu", input_points);
+  print_info(" points (");
+  print_value("%zu", finite_points);
+  print_info(" finite) from ");
+  print_value("%s", options.input_path.c_str());
+  print_info(" in ");
+  print_value("%.0f", milliseconds);
+  print_info(" ms\n");
+}
+
+/** Which fields reach the mesh, and the local frame when there is one. */
+void
+printCarried(const apps::CloudFields& fields, apps::PointKind kind, const apps::LocalFrame& frame)
+{
+  const std::string carried = apps::carriedFields(kind);
+  print_info("Point fields carried to the mesh: ");
+  print_value("%s", carried.empty() ? "none besides x, y, z" : carried.c_str());
+  print_info("\n");
+  const std::string dropped = apps::droppedFields(fields, kind);
+  if (!dropped.empty())
+    pcl::console::print_warn("Warning: not carried (no precompiled point type has them with the "
+                             "others): %s\n",
+                             dropped.c_str());
+  if (frame.isIdentity())
+    return;
+  print_info("Local frame: offset ");
+  print_value("%.17g, %.17g, %.17g", frame.offset.x(), frame.offset.y(), frame.offset.z());
+  if (frame.scale != 1.0) {
+    print_info(", scale ");
+    print_value("2^%d", std::ilogb(frame.scale));
   }
-  return true;
+  print_info("; the mesh is written with double coordinates\n");
 }
 
 bool
@@ -413,23 +446,43 @@ main(int argc, char** argv)
 
   pcl::console::TicToc total;
   total.tic();
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
-  std::size_t input_points = 0;
-  if (!loadCloud(options, cloud, input_points, error))
+  pcl::PCLPointCloud2 blob;
+  if (!loadInput(options, blob, error))
     return fail(error);
-  preFilter(options, cloud);
-  if (cloud->size() < 4)
-    return fail("need at least 4 finite points, have " + std::to_string(cloud->size()));
+  apps::LocalFrame frame;
+  {
+    pcl::sgc::Points points;
+    if (!pcl::sgc::getPoints(blob, points))
+      return fail(options.input_path + ": the cloud has no x, y and z fields inside its records");
+    frame = chooseFrame(options, points);
+    const auto finite = static_cast<std::size_t>(std::count_if(
+        points.begin(), points.end(), [](const Eigen::Vector3d& p) { return p.allFinite(); }));
+    printLoaded(options, points.size(), finite, total.toc());
+  }
+  const apps::CloudFields fields = apps::cloudFields(blob);
+  const apps::PointKind kind = apps::pointKind(fields);
+  printCarried(fields, kind, frame);
 
-  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
-  pcl::PolygonMesh mesh;
-  if (!reconstruct(options, cloud, sgc, mesh, error) ||
-      !saveMesh(options.output_path, mesh, error))
+  apps::ReconstructionSettings settings;
+  settings.parameters = options.parameters;
+  settings.sor_neighbours = options.sor_neighbours;
+  settings.sor_stddev = options.sor_stddev;
+  settings.voxel_leaf = options.voxel_leaf;
+  ProgressBar bar;
+  const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) == 1;
+  if (show_progress)
+    settings.progress = [&bar](const pcl::sgc::Progress& p) { return bar.update(p); };
+  const std::size_t input_points = static_cast<std::size_t>(blob.width) * blob.height;
+  apps::ReconstructionResult result;
+  const bool reconstructed =
+      apps::reconstructCloud(kind, std::move(blob), frame, settings, result, error);
+  bar.finish();
+  if (!reconstructed || !saveMesh(options.output_path, result.mesh, error))
     return fail(error);
   printSummary(total.toc() / 1000.0,
                input_points,
-               cloud->size(),
-               sgc.getTriangleMesh(),
-               sgc.getStatistics());
+               result.samples,
+               result.triangle_mesh,
+               result.statistics);
   return 0;
 }
