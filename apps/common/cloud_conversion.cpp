@@ -43,6 +43,7 @@ automaticFrame(const Points& points)
   if (float_step > spacing / 1000.0) {
     const double unit = std::pow(10.0, std::floor(std::log10(extent)));
     frame.offset = (box.center() / unit).array().round().matrix() * unit;
+    frame.offset += Eigen::Vector3d::Zero(); // -0 + 0 = +0: no "-0" in the summary
   }
   if (extent < std::ldexp(1.0, -40) || extent > std::ldexp(1.0, 40))
     frame.scale = std::ldexp(1.0, -std::ilogb(extent));

@@ -328,6 +328,11 @@ reconstruct_local_frame_choice)
     fail "-offset X,Y,Z not used: $(cat stdout.txt)"
   expect_success "$RECONSTRUCT" in/utm.xyz out/utm_none.ply -vertices 500 -offset none
   ! grep -q "Local frame" stdout.txt || fail "-offset none used an offset: $(cat stdout.txt)"
+  # Coordinates near 1e-44 (float32 denormals) get a power-of-two scale.
+  sphere_at 3000 1e-44 0 0 0 > in/tiny.xyz
+  run "$RECONSTRUCT" in/tiny.xyz out/tiny.ply -vertices 500
+  grep -q "Local frame: offset 0, 0, 0, scale 2^146;" stdout.txt ||
+    fail "no scale for coordinates near 1e-44: $(cat stdout.txt)"
   rm -f out/*
   expect_clean_failure "$RECONSTRUCT" in/utm.xyz out/mesh.ply -offset 1,2
   expect_clean_failure "$RECONSTRUCT" in/utm.xyz out/mesh.ply -offset far
