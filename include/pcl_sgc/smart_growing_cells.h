@@ -128,10 +128,11 @@ namespace pcl {
  * distinct valid points, a run that would need more than 2e9 training steps)
  * are reported with PCL_ERROR and give an empty result; nothing throws.
  *
- * PointInT's float coordinates are taken as they are: georeferenced clouds
- * (UTM and the like) lose precision already in the point type, so shift them
- * near the origin first, in double (pcl_sgc_reconstruct does, see its
- * -offset); inside, the engine works in a frame centred on the cloud.
+ * Large coordinates: with the float point types the input is already rounded
+ * to float32 (a step of 0.5 at 4.2e6) and so are the FLOAT32 x, y, z of the
+ * output cloud, so move such a cloud near the origin first (subtract an offset
+ * in double, as pcl_sgc_reconstruct -offset does) and add it back to
+ * getTriangleMesh(), which is in double.
  *
  * Each reconstruct() starts a new network, so the object can be reused in the
  * usual PCL loop (setInputCloud(), reconstruct(), next cloud): the same input
