@@ -4,18 +4,18 @@
  */
 /** \file example_pipeline.cpp
  * A complete, minimal PCL pipeline around pcl::SmartGrowingCells:
- *   load a PCD -> remove outliers -> downsample -> reconstruct -> save a PLY.
- * Usage: pcl_sgc_example_pipeline INPUT.pcd OUTPUT.ply */
+ *   load a point cloud -> remove outliers -> downsample -> reconstruct -> save a mesh.
+ * Usage: pcl_sgc_example_pipeline INPUT OUTPUT (the formats of pcl_sgc_reconstruct). */
 
 #include "common/command_line.h"
+#include "common/voxel_leaf.h"
 
+#include <pcl_sgc/point_io.h>
 #include <pcl_sgc/smart_growing_cells.h>
 #include <pcl/common/common.h>
 #include <pcl/console/print.h>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
 #include <algorithm>
@@ -28,6 +28,23 @@ namespace {
 
 namespace apps = pcl::sgc::apps;
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+/** Loads any point cloud the tools read (.pcd, .ply, .xyz, .txt; every field type) through
+ * pcl_sgc's guarded loader, which rejects malformed files with a reason instead of letting
+ * PCL's readers crash on them; points with a non-finite coordinate are left out. */
+bool
+load(const std::string& path, Cloud& cloud, std::string& error)
+{
+  pcl::sgc::Points points;
+  if (!pcl::sgc::loadPoints(path, points, error))
+    return false;
+  cloud.clear();
+  cloud.reserve(points.size());
+  for (const Eigen::Vector3d& p : points)
+    cloud.push_back(pcl::PointXYZ(
+        static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  return true;
+}
 
 /** Drops isolated points: a point whose mean distance to its 16 nearest neighbours is more
  * than 2 standard deviations above the cloud's average is removed. */
@@ -44,13 +61,19 @@ removeOutliers(const Cloud::Ptr& cloud)
 }
 
 /** Evens out the density: one point (the centroid) per cubic voxel. The leaf size is
- * absolute; here 1/100 of the bounding box's longest edge. */
+ * absolute; here 1/100 of the bounding box's longest edge. A leaf too small for PCL's voxel
+ * numbering is an error (PCL would only warn and pass the cloud through). */
 Cloud::Ptr
-downsample(const Cloud::Ptr& cloud)
+downsample(const Cloud::Ptr& cloud, std::string& error)
 {
   pcl::PointXYZ lo, hi;
   pcl::getMinMax3D(*cloud, lo, hi);
   const float leaf = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) / 100.0f;
+  if (!pcl::sgc::apps::checkVoxelLeaf(lo.getVector3fMap().cast<double>(),
+                                      hi.getVector3fMap().cast<double>(),
+                                      leaf,
+                                      error))
+    return nullptr;
   Cloud::Ptr downsampled(new Cloud);
   pcl::VoxelGrid<pcl::PointXYZ> voxels;
   voxels.setInputCloud(cloud);
@@ -73,52 +96,67 @@ reconstruct(const Cloud::Ptr& cloud,
   sgc.reconstruct(mesh);
 }
 
+void
+printHelp(const char* program)
+{
+  pcl::console::print_info(
+      "A PCL pipeline: load -> StatisticalOutlierRemoval -> VoxelGrid -> SmartGrowingCells "
+      "-> save.\n"
+      "Usage: %s INPUT OUTPUT\n"
+      "  INPUT   point cloud: .pcd, .ply, .xyz or .txt\n"
+      "  OUTPUT  triangle mesh: .ply, .vtk, .obj or .stl\n"
+      "Options:\n%s",
+      program,
+      apps::helpRows(apps::helpRows(apps::OptionTable{}), 14).c_str());
+}
+
 } // namespace
 
 int
 main(int argc, char** argv)
 {
-  const std::string usage = std::string("Usage: ") + argv[0] + " INPUT.pcd OUTPUT.ply\n";
-  if (apps::helpRequested(argc, argv)) {
-    pcl::console::print_info("%s", usage.c_str());
+  if (apps::answeredInfoOption(argc, argv, printHelp))
     return 0;
-  }
+  const auto fail = [](const std::string& error) {
+    pcl::console::print_error("Error: %s\n", error.c_str());
+    return 1;
+  };
   apps::CommandLine line;
   std::string error;
-  if (!line.parse(argc, argv, {}, {"INPUT", "OUTPUT"}, error)) {
-    pcl::console::print_error("%s", usage.c_str());
-    return 1;
-  }
+  if (!line.parse(argc, argv, {}, {"INPUT", "OUTPUT"}, error))
+    return fail(error);
   const std::string& input = line.positional()[0];
   const std::string& output = line.positional()[1];
+  if (!apps::checkOutputPath(output, {".ply", ".vtk", ".obj", ".stl"}, error))
+    return fail(error);
 
-  // 1. Load the point cloud (any PCD encoding: ascii, binary, binary_compressed).
+  // 1. Load the point cloud.
   Cloud::Ptr cloud(new Cloud);
-  if (pcl::io::loadPCDFile(input, *cloud) != 0 || cloud->empty()) {
-    pcl::console::print_error("Cannot load %s\n", input.c_str());
-    return 1;
-  }
+  if (!load(input, *cloud, error))
+    return fail("cannot load " + error);
   // 2. and 3. Clean and thin the cloud, 4. reconstruct.
   const Cloud::Ptr inliers = removeOutliers(cloud);
-  const Cloud::Ptr downsampled = downsample(inliers);
+  if (inliers->size() < 4)
+    return fail("fewer than 4 points are left after outlier removal");
+  const Cloud::Ptr downsampled = downsample(inliers, error);
+  if (!downsampled)
+    return fail(error);
   pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
   pcl::PolygonMesh mesh;
   reconstruct(downsampled, sgc, mesh);
   if (mesh.polygons.empty())
-    return 1;
+    return fail("the reconstruction produced no mesh (reason above)");
 
-  // 5. Save as binary PLY: vertices with normals, and the triangles.
-  if (pcl::io::savePLYFileBinary(output, mesh) != 0) {
-    pcl::console::print_error("Cannot write %s\n", output.c_str());
-    return 1;
-  }
-  std::printf("%zu points -> %zu after outlier removal -> %zu after voxel grid -> "
-              "%zu vertices, %zu triangles in %.2f s\n",
-              cloud->size(),
-              inliers->size(),
-              downsampled->size(),
-              sgc.getStatistics().vertices,
-              sgc.getStatistics().faces,
-              sgc.getStatistics().seconds_total);
+  // 5. Save: vertices with normals, and the triangles (atomically: no partial file).
+  if (!pcl::sgc::savePolygonMesh(output, mesh, error))
+    return fail("cannot save " + error);
+  pcl::console::print_info("%zu points -> %zu after outlier removal -> %zu after voxel grid -> "
+                           "%zu vertices, %zu triangles in %.2f s\n",
+                           cloud->size(),
+                           inliers->size(),
+                           downsampled->size(),
+                           sgc.getStatistics().vertices,
+                           sgc.getStatistics().faces,
+                           sgc.getStatistics().seconds_total);
   return 0;
 }

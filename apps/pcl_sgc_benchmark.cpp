@@ -297,9 +297,11 @@ appendReportRow(const Measurements& m, const std::string& report_file)
 int
 main(int argc, char** argv)
 {
-  if (apps::helpRequested(argc, argv) || argc < 2) {
+  if (apps::answeredInfoOption(argc, argv, printUsage))
+    return 0;
+  if (argc < 2) {
     printUsage(argv[0]);
-    return argc < 2 ? 1 : 0;
+    return 1;
   }
   Options options;
   pcl::sgc::Points samples;

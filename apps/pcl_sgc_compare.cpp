@@ -97,8 +97,7 @@ optionTable()
   static const apps::OptionTable table{
       {"-outdir", 1, "DIR", "where sgc.ply, gp3.ply and poisson.ply are written (default .)"},
       {"-vertices", 1, "N", "SGC vertices to grow to; 0 = from the input size (default 0)"},
-      {"-json", 0, "", "print the comparison as one JSON object instead of a table"},
-      {"-h", 0, "", "print this help and exit"}};
+      {"-json", 0, "", "print the comparison as one JSON object instead of a table"}};
   return table;
 }
 
@@ -682,10 +681,8 @@ evaluateAll(const pcl::sgc::Points& samples, std::vector<MethodResult>& results)
 int
 main(int argc, char** argv)
 {
-  if (apps::helpRequested(argc, argv)) {
-    printHelp(argv[0]);
+  if (apps::answeredInfoOption(argc, argv, printHelp))
     return 0;
-  }
   Options options;
   Cloud::Ptr cloud;
   pcl::sgc::Points samples;

@@ -33,8 +33,7 @@ optionTable()
        "mesh) near its sharp edges and everywhere (text only)"},
       {"-feature_angle", 1, "DEG",
        "angle between face normals from which an edge of\n"
-       "TRUTH is sharp, (0, 180) (default 30)"},
-      {"-h", 0, "", "print this help and exit"}};
+       "TRUTH is sharp, (0, 180) (default 30)"}};
   return table;
 }
 
@@ -151,10 +150,8 @@ printReport(const Options& options,
 int
 main(int argc, char** argv)
 {
-  if (apps::helpRequested(argc, argv)) {
-    printHelp(argv[0]);
+  if (apps::answeredInfoOption(argc, argv, printHelp))
     return 0;
-  }
   Options options;
   if (!parseOptions(argc, argv, options))
     return 1;

@@ -83,8 +83,7 @@ optionTable()
                     "(default %.2f,%.2f,%.2f, light clay)",
                     kDefaultColor[0],
                     kDefaultColor[1],
-                    kDefaultColor[2])},
-      {"-h", 0, "", "print this help and exit"}};
+                    kDefaultColor[2])}};
   return table;
 }
 
@@ -495,10 +494,8 @@ hasDisplay()
 int
 main(int argc, char** argv)
 {
-  if (apps::helpRequested(argc, argv)) {
-    printHelp(argv[0]);
+  if (apps::answeredInfoOption(argc, argv, printHelp))
     return 0;
-  }
   const auto fail = [](const std::string& error) {
     print_error("%s: %s\n", kProgram, error.c_str());
     return 1;

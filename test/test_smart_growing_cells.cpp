@@ -187,11 +187,10 @@ TEST(SmartGrowingCells, SettersAndGettersRoundTrip)
   EXPECT_EQ(sgc.getTargetVertices(), 77u);
 }
 
-/** The default sphere cloud reconstructed with configure()'s parameters. */
+/** The default sphere cloud reconstructed by sgc with configure()'s parameters. */
 pcl::PolygonMesh
-sphereMesh()
+sphereMesh(pcl::SmartGrowingCells<pcl::PointXYZ>& sgc)
 {
-  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
   configure(sgc);
   sgc.setInputCloud(sphereCloud<pcl::PointXYZ>());
   pcl::PolygonMesh mesh;
@@ -201,7 +200,8 @@ sphereMesh()
 
 TEST(SmartGrowingCells, SpherePolygonMesh)
 {
-  const pcl::PolygonMesh mesh = sphereMesh();
+  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+  const pcl::PolygonMesh mesh = sphereMesh(sgc);
   ASSERT_FALSE(mesh.polygons.empty());
 
   for (const char* name : {"x", "y", "z", "normal_x", "normal_y", "normal_z"}) {
@@ -379,7 +379,8 @@ TEST(SmartGrowingCells, IncrementalContinuesTheNetwork)
 // fromPCLPointCloud2(mesh.cloud, PointNormal) warns "Failed to find match for field".
 TEST(SmartGrowingCells, OutputHasPclCurvature)
 {
-  const pcl::PolygonMesh mesh = sphereMesh();
+  pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+  const pcl::PolygonMesh mesh = sphereMesh(sgc);
   ASSERT_FALSE(mesh.polygons.empty());
   const pcl::PCLPointField* f = findField(mesh.cloud, "curvature");
   ASSERT_NE(f, nullptr);

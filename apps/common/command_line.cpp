@@ -5,7 +5,10 @@
 #include "command_line.h"
 
 #include <pcl_sgc/point_io.h>
+#include <pcl_sgc/version.h>
 #include <pcl/console/parse.h>
+#include <pcl/console/print.h>
+#include <pcl/pcl_config.h>
 
 #include <unistd.h>
 
@@ -16,17 +19,61 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace pcl {
 namespace sgc {
 namespace apps {
 
+namespace fs = std::filesystem;
+
 bool
 helpRequested(int argc, char** argv)
 {
   return pcl::console::find_switch(argc, argv, "-h") ||
          pcl::console::find_switch(argc, argv, "--help");
+}
+
+namespace {
+
+/** The options every tool takes, whether its table lists them or not. */
+const OptionTable&
+commonOptions()
+{
+  static const OptionTable options = {
+      {"-q", 0, "", "quiet: errors only"},
+      {"-v", 0, "", "verbose: debug messages too"},
+      {"-h", 0, "", "print this help and exit"},
+      {"--help", 0, "", ""},
+      {"--version", 0, "", "print the version and exit"}};
+  return options;
+}
+
+const OptionSpec*
+findOption(const OptionTable& table, const std::string& name)
+{
+  const auto spec = std::find_if(
+      table.begin(), table.end(), [&](const OptionSpec& option) { return option.name == name; });
+  return spec == table.end() ? nullptr : &*spec;
+}
+
+} // namespace
+
+bool
+answeredInfoOption(int argc, char** argv, void (*print_help)(const char* program))
+{
+  if (helpRequested(argc, argv)) {
+    print_help(argv[0]);
+    return true;
+  }
+  if (!pcl::console::find_switch(argc, argv, "--version"))
+    return false;
+  std::printf("%s (pcl_sgc) %s, PCL %s\n",
+              fs::path(argv[0]).filename().c_str(),
+              PCL_SGC_VERSION_STRING,
+              PCL_VERSION_PRETTY);
+  return true;
 }
 
 std::string
@@ -49,10 +96,16 @@ std::vector<HelpRow>
 helpRows(const OptionTable& options)
 {
   std::vector<HelpRow> rows;
-  for (const OptionSpec& option : options)
+  const auto add = [&rows](const OptionSpec& option) {
     if (!option.help.empty())
       rows.push_back(
           {option.values.empty() ? option.name : option.name + " " + option.values, option.help});
+  };
+  for (const OptionSpec& option : options)
+    add(option);
+  for (const OptionSpec& option : commonOptions())
+    if (!findOption(options, option.name))
+      add(option);
   return rows;
 }
 
@@ -128,12 +181,10 @@ CommandLine::parse(int argc,
       positional_.push_back(argument);
       continue;
     }
-    const auto spec = std::find_if(table.begin(), table.end(), [&](const OptionSpec& option) {
-      return option.name == argument;
-    });
-    if (spec == table.end() && (argument == "-h" || argument == "--help"))
-      continue; // every tool takes them (see helpRequested()), listed in its help or not
-    if (spec == table.end()) {
+    const OptionSpec* spec = findOption(table, argument);
+    if (!spec)
+      spec = findOption(commonOptions(), argument);
+    if (!spec) {
       error = "unknown option " + argument + " (see -h)";
       return false;
     }
@@ -152,6 +203,14 @@ CommandLine::parse(int argc,
     error = positionalError(positional_names);
     return false;
   }
+  if (has("-q") && has("-v")) {
+    error = "-q and -v exclude each other";
+    return false;
+  }
+  if (has("-q"))
+    pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  if (has("-v"))
+    pcl::console::setVerbosityLevel(pcl::console::L_DEBUG);
   return true;
 }
 

@@ -15,8 +15,8 @@
  * The command line of the pcl_sgc tools: one option table per tool (name, number of values,
  * help), strict number parsing, the positional arguments, output-path checks and the help
  * text. Like PCL's tools, an argument starting with '-' (and longer than "-") is an option;
- * every option but -h and --help (which every tool takes) must be in the table, and when one
- * is given twice the last one counts. */
+ * every option but those every tool takes (-h, --help, --version, -q: errors only, -v: debug
+ * messages too) must be in the table, and when one is given twice the last one counts. */
 
 namespace pcl {
 namespace sgc {
@@ -41,12 +41,19 @@ struct HelpRow {
 bool
 helpRequested(int argc, char** argv);
 
+/** What every tool answers before it parses its own options: with -h or --help it calls
+ * print_help(argv[0]), with --version it prints "NAME (pcl_sgc) VERSION, PCL VERSION".
+ * True when one of them was answered (the tool then exits with 0). */
+bool
+answeredInfoOption(int argc, char** argv, void (*print_help)(const char* program));
+
 /** The rows as "  SYNTAX TEXT" lines, TEXT starting in column width + 3 (two blanks after a
  * longer SYNTAX); continuation lines of TEXT are indented to the same column. */
 std::string
 helpRows(const std::vector<HelpRow>& rows, std::size_t width);
 
-/** The listed options of the table as help rows. */
+/** The listed options of the table as help rows, followed by the options every tool takes
+ * (-q, -v, -h, --version) that the table does not list itself. */
 std::vector<HelpRow>
 helpRows(const OptionTable& options);
 
@@ -66,8 +73,9 @@ toUnsigned(const std::string& text, std::uint64_t max, std::uint64_t& value);
 class CommandLine {
 public:
   /** Splits argv into positional arguments and the options of table; false with a reason on an
-   * unknown option, one that misses its values, or positional arguments other than the ones
-   * named in positional_names (e.g. {"INPUT", "OUTPUT"}). */
+   * unknown option, one that misses its values, -q with -v, or positional arguments other
+   * than the ones named in positional_names (e.g. {"INPUT", "OUTPUT"}). Sets PCL's console
+   * verbosity: L_ERROR with -q, L_DEBUG with -v. */
   bool
   parse(int argc,
         char** argv,

@@ -118,8 +118,7 @@ optionTable()
        "rounded to float, added back in double on output; auto = the\n"
        "rounded bounding-box centre when float32 would round by more\n"
        "than 1/1000 of the point spacing (default auto)"},
-      {"-q", 0, "", "quiet: errors only, no progress bar"},
-      {"-h", 0, "", "print this help and exit"}};
+      {"-q", 0, "", "quiet: errors only, no progress bar"}};
 }
 
 void
@@ -247,9 +246,7 @@ parseOptions(int argc, char** argv, Options& options, std::string& error)
     return false;
   options.input_path = line.positional()[0];
   options.output_path = line.positional()[1];
-  options.quiet = line.has("-q");
-  if (options.quiet)
-    pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  options.quiet = line.has("-q"); // the verbosity itself is set by parse()
   if (!apps::checkOutputPath(options.output_path, {".ply", ".vtk", ".obj", ".stl"}, error) ||
       !apps::readParameters(line, options.parameters, error))
     return false;
@@ -431,10 +428,8 @@ printSummary(double seconds,
 int
 main(int argc, char** argv)
 {
-  if (apps::helpRequested(argc, argv)) {
-    printHelp(argv[0]);
+  if (apps::answeredInfoOption(argc, argv, printHelp))
     return 0;
-  }
   const auto fail = [](const std::string& error) {
     print_error("Error: %s\n", error.c_str());
     return 1;

@@ -4,7 +4,10 @@
  */
 #include "reconstruction.h"
 
+#include "common/voxel_leaf.h"
+
 #include <pcl_sgc/smart_growing_cells.h>
+#include <pcl/common/common.h>
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
 #include <pcl/filters/statistical_outlier_removal.h>
@@ -34,12 +37,14 @@ printFilterResult(const char* name, std::size_t before, std::size_t after)
   pcl::console::print_info(" points\n");
 }
 
-/** Statistical outlier removal and voxel grid, as requested (the leaf in the local frame). */
+/** Statistical outlier removal and voxel grid, as requested (the leaf in the local frame);
+ * false when the leaf is too small for PCL's voxel grid (checkVoxelLeaf()). */
 template <typename PointT>
-void
+bool
 preFilter(const ReconstructionSettings& settings,
           const LocalFrame& frame,
-          typename pcl::PointCloud<PointT>::Ptr& cloud)
+          typename pcl::PointCloud<PointT>::Ptr& cloud,
+          std::string& error)
 {
   if (settings.sor_neighbours > 0) {
     pcl::StatisticalOutlierRemoval<PointT> filter;
@@ -51,16 +56,24 @@ preFilter(const ReconstructionSettings& settings,
     printFilterResult("Outlier removal", cloud->size(), filtered->size());
     cloud = filtered;
   }
-  if (settings.voxel_leaf > 0.0) {
+  if (settings.voxel_leaf > 0.0 && !cloud->empty()) {
+    const auto l = static_cast<float>(settings.voxel_leaf * frame.scale);
+    PointT lo, hi;
+    pcl::getMinMax3D(*cloud, lo, hi);
+    if (!checkVoxelLeaf(lo.getVector3fMap().template cast<double>() / frame.scale,
+                        hi.getVector3fMap().template cast<double>() / frame.scale,
+                        settings.voxel_leaf,
+                        error))
+      return false;
     pcl::VoxelGrid<PointT> filter;
     filter.setInputCloud(cloud);
-    const auto l = static_cast<float>(settings.voxel_leaf * frame.scale);
     filter.setLeafSize(l, l, l);
     typename pcl::PointCloud<PointT>::Ptr filtered(new pcl::PointCloud<PointT>);
     filter.filter(*filtered);
     printFilterResult("Voxel grid", cloud->size(), filtered->size());
     cloud = filtered;
   }
+  return true;
 }
 
 template <typename PointT>
@@ -75,7 +88,8 @@ reconstructAs(pcl::PCLPointCloud2&& blob,
   if (!toPointCloud(blob, frame, *cloud, error))
     return false;
   blob = pcl::PCLPointCloud2(); // converted: not needed during the reconstruction
-  preFilter<PointT>(settings, frame, cloud);
+  if (!preFilter<PointT>(settings, frame, cloud, error))
+    return false;
   if (cloud->size() < 4) {
     error = "need at least 4 finite points, have " + std::to_string(cloud->size());
     return false;

@@ -19,6 +19,7 @@ EVALUATE=$5
 COMPARE=$6
 RENDER=$7
 BUNNY=$SOURCE_DIR/data/bunny.pcd
+TOOL_DIR=$(dirname "$RECONSTRUCT") # the other tools are built beside it
 
 fail() {
   echo "FAIL [$CASE]: $*" >&2
@@ -275,7 +276,7 @@ reconstruct_carries_colour_intensity_normals)
       printf 'property float z\nproperty float nx\nproperty float ny\nproperty float nz\n';
       printf 'property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n'; cat; } \
     > in/rgbn.ply
-  expect_no_field_mismatch in/rgbn.ply out/rgbn.ply -vertices 300 -sor 8 3 -voxel 0.001
+  expect_no_field_mismatch in/rgbn.ply out/rgbn.ply -vertices 300 -sor 8 3 -voxel 0.01
   grep -q "carried to the mesh: rgb, normals" stdout.txt || fail "rgb+normals: $(cat stdout.txt)"
   head -c 600 out/rgbn.ply | grep -aq "property uchar red" || fail "no red in out/rgbn.ply"
   evaluate_closed_sphere out/rgbn.ply
@@ -439,6 +440,48 @@ render_no_display)
   fi
   grep -q "xvfb-run" stderr.txt || fail "the message does not suggest xvfb-run: $(cat stderr.txt)"
   [ -z "$(ls -A out)" ] || fail "an image was written without a display"
+  ;;
+version_every_tool)
+  for tool in "$RECONSTRUCT" "$EVALUATE" "$COMPARE" "$RENDER" "$TOOL_DIR/pcl_sgc_benchmark" \
+    "$TOOL_DIR/pcl_sgc_example_pipeline"; do
+    expect_success "$tool" --version
+    grep -q "^$(basename "$tool") (pcl_sgc) [0-9]*\.[0-9]*\.[0-9]*, PCL 1\." stdout.txt ||
+      fail "$tool --version printed: $(cat stdout.txt)"
+    expect_success "$tool" -h
+    for option in -q -v --version; do
+      grep -q -- "^  $option " stdout.txt || fail "$tool -h does not list $option"
+    done
+  done
+  ;;
+verbose_and_quiet)
+  sphere_xyz 600 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/v.ply -vertices 100 -v
+  rm -f out/v.ply
+  expect_clean_failure "$RECONSTRUCT" in/sphere.xyz out/qv.ply -q -v
+  grep -q "exclude" stderr.txt || fail "no reason given for -q with -v"
+  ;;
+reconstruct_fail_voxel_leaf_too_small)
+  # PCL's VoxelGrid only warned and passed the cloud through when its voxel indices would
+  # overflow; and its own count overflows for leaves this small.
+  sphere_xyz 600 > in/sphere.xyz
+  for leaf in 1e-4 1e-9 1e-300; do
+    expect_clean_failure "$RECONSTRUCT" in/sphere.xyz out/s.ply -voxel "$leaf" -q
+    grep -q "too small" stderr.txt || fail "-voxel $leaf: $(cat stderr.txt)"
+  done
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/s.ply -voxel 0.05 -vertices 100 -q
+  ;;
+example_pipeline_files)
+  # It read PCD only, through PCL's loader, and crashed on junk (exit 139).
+  sphere_xyz 2000 > in/sphere.xyz
+  expect_success "$TOOL_DIR/pcl_sgc_example_pipeline" in/sphere.xyz out/sphere.obj
+  expect_file out/sphere.obj
+  rm -f out/sphere.obj
+  head -c 3000 /dev/urandom > in/junk.pcd
+  cp in/junk.pcd in/junk.ply
+  for input in in/junk.pcd in/junk.ply in/missing.pcd; do
+    expect_clean_failure "$TOOL_DIR/pcl_sgc_example_pipeline" "$input" out/junk.ply
+  done
+  expect_clean_failure "$TOOL_DIR/pcl_sgc_example_pipeline" in/sphere.xyz out/sphere.xyz
   ;;
 *)
   fail "unknown case"

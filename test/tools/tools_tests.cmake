@@ -32,6 +32,10 @@ set(_pcl_sgc_tool_cases
   render_xvfb
   render_fail_bad_face_index
   render_no_display
+  version_every_tool
+  verbose_and_quiet
+  example_pipeline_files
+  reconstruct_fail_voxel_leaf_too_small
 )
 
 foreach(_case IN LISTS _pcl_sgc_tool_cases)
