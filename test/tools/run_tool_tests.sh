@@ -470,6 +470,25 @@ reconstruct_fail_voxel_leaf_too_small)
   done
   expect_success "$RECONSTRUCT" in/sphere.xyz out/s.ply -voxel 0.05 -vertices 100 -q
   ;;
+readme_matches_help)
+  # Every option a tool's -h lists is in the README, and every tool flag of the README's
+  # parameter table is an option of pcl_sgc_reconstruct.
+  README=$SOURCE_DIR/README.md
+  for tool in "$RECONSTRUCT" "$EVALUATE" "$COMPARE" "$RENDER" "$TOOL_DIR/pcl_sgc_benchmark"; do
+    expect_success "$tool" -h
+    for option in $(grep -o '^  -[-a-z0-9_]*' stdout.txt | tr -d ' '); do
+      grep -q -E -- "(^|[^a-z0-9_-])$option([^a-z0-9_]|\$)" "$README" ||
+        fail "$(basename "$tool") -h lists $option, the README does not"
+    done
+  done
+  table_flags=$(sed -n '/^| parameter | tool flag |/,/^$/p' "$README" | awk -F'|' 'NR > 2 { print $3 }' |
+    grep -o -- '-[a-z_]*')
+  [ -n "$table_flags" ] || fail "no parameter table with a tool flag column in the README"
+  expect_success "$RECONSTRUCT" -h
+  for flag in $table_flags; do
+    grep -q -- "^  $flag " stdout.txt || fail "pcl_sgc_reconstruct -h does not list $flag"
+  done
+  ;;
 example_pipeline_files)
   # It read PCD only, through PCL's loader, and crashed on junk (exit 139).
   sphere_xyz 2000 > in/sphere.xyz

@@ -36,6 +36,7 @@ set(_pcl_sgc_tool_cases
   verbose_and_quiet
   example_pipeline_files
   reconstruct_fail_voxel_leaf_too_small
+  readme_matches_help
 )
 
 foreach(_case IN LISTS _pcl_sgc_tool_cases)
