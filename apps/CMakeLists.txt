@@ -19,5 +19,6 @@ target_link_libraries(pcl_sgc_render PRIVATE pcl_sgc_apps_vtk VTK::CommonCore VT
   VTK::CommonExecutionModel VTK::FiltersCore VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS pcl_sgc_render MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-pcl_sgc_add_app(pcl_sgc_compare pcl_sgc_compare.cpp)
+pcl_sgc_add_app(pcl_sgc_compare pcl_sgc_compare.cpp compare/child_process.cpp
+  compare/normals.cpp compare/surface_distance.cpp)
 pcl_sgc_add_app(pcl_sgc_example_pipeline example_pipeline.cpp)

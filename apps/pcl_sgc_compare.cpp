@@ -8,73 +8,66 @@
  *  (b) PCL's greedy projection triangulation (pcl::GreedyProjectionTriangulation, "GP3"),
  *  (c) PCL's Poisson reconstruction (pcl::Poisson).
  *
- * GP3 and Poisson need normals; SGC does not. They are estimated with pcl::NormalEstimation
- * over a kd-tree with k = 16 neighbours, and their estimation time is part of those methods'
- * time. PCA normals have no sign; Poisson needs consistently outward ones, so every normal
- * is flipped to point away from the centroid of the cloud. This heuristic is exact for
- * star-shaped objects (sphere, bunny body) and wrong where the surface folds back towards
- * the centroid (deep concavities, thin parts seen from the wrong side), which then shows as
- * artefacts in the Poisson mesh. GP3 gets the same normals (it ignores their sign, normal
- * consistency being off).
+ * Each method gets its best standard set-up. GP3 and Poisson need normals; SGC does not.
+ * They are PCA normals (pcl::NormalEstimation, k nearest neighbours) oriented consistently
+ * (compare/normals.h): towards the sensor for one view (an organized PCD, or one whose
+ * VIEWPOINT is off the origin), else along a minimum spanning tree of the k-NN graph
+ * (Hoppe 1992). GP3 is told that they are consistent (setNormalConsistency) and orders
+ * its triangles' corners consistently (setConsistentVertexOrdering), as PCL's documentation
+ * asks for oriented normals.
  *
- * Parameters of GP3 and Poisson are derived from the cloud so they work without tuning,
- * with s = the mean distance from each point to its nearest other point (exact duplicates,
- * at distance 0, are left out of the mean):
+ * Parameters of GP3 and Poisson are derived from the cloud unless given, with s = the mean
+ * distance from each point to its nearest other point (exact duplicates, at distance 0, are
+ * left out of the mean):
  *  - GP3: search radius (longest edge) 4 s, mu 2.5 (an edge may be up to 2.5 times the
  *    local nearest-neighbour distance), at most 100 nearest neighbours, maximum surface
- *    angle 45 deg, triangle angles between 10 deg and 120 deg, normal consistency off.
+ *    angle 45 deg, triangle angles between 10 deg and 120 deg (PCL's tutorial values);
  *  - Poisson: octree depth 8 for up to 100000 points, 9 above (a depth-d octree has about
  *    4^d cells on a surface filling its bounding cube: 65536 at depth 8, so deeper levels
  *    would hold less than one sample per cell below that size), 1.5 samples per node, the
- *    other settings PCL's defaults (scale 1.1, one thread, triangles out).
+ *    other settings PCL's defaults (scale 1.1, manifold, triangles out).
  *
- * Each method runs in a child process (fork), so its wall time and memory are its own:
- * "peak MB" is the child's peak resident set size (getrusage ru_maxrss) minus its resident
- * size when it started, i.e. the memory the method itself needed on top of the loaded cloud.
- * The child writes its mesh (DIR/sgc.ply, DIR/gp3.ply, DIR/poisson.ply, binary PLY) after
- * the measurements (an existing file of that name is removed first, so a failed method
- * leaves none); the parent then reloads each file and evaluates it against the input
- * points with pcl::sgc::evaluateMesh (what pcl_sgc_evaluate prints).
+ * Each method runs in a child process (compare/child_process.h) that loads the input,
+ * builds the mesh and writes it (DIR/sgc.ply, DIR/gp3.ply, DIR/poisson.ply, binary PLY), as
+ * a user's program would: "total" is its whole wall time, "method" the time of the
+ * reconstruction (normals included), "peak MB" the memory the method needed on top of the
+ * loaded cloud. The parent then reloads each mesh and evaluates it against the input points
+ * with pcl::sgc::evaluateMesh (what pcl_sgc_evaluate prints), and measures the distance
+ * from the mesh's faces to the samples (compare/surface_distance.h).
  *
  * Output: one table on stdout (or one JSON object with -json); progress and errors go to
  * stderr. Exit codes: 0 all three methods succeeded, 1 bad command line, unreadable input
- * or unwritable output directory, 3 at least one method failed (its row says why). */
-
-#include "common/command_line.h"
-#include "common/finite_points.h"
+ * or output directory that cannot be created, 3 at least one method failed (its row says
+ * why). */
 
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
 #include <pcl_sgc/smart_growing_cells.h>
-#include <pcl/common/centroid.h>
-#include <pcl/common/io.h>
 #include <pcl/console/print.h>
-#include <pcl/conversions.h>
-#include <pcl/features/normal_3d.h>
+#include <pcl/io/pcd_io.h>
 #include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/gp3.h>
 #include <pcl/surface/poisson.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
-#include <sys/resource.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "common/command_line.h"
+#include "compare/child_process.h"
+#include "compare/normals.h"
+#include "compare/surface_distance.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace {
@@ -83,20 +76,60 @@ namespace apps = pcl::sgc::apps;
 using pcl::console::print_error;
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-constexpr int kNormalNeighbours = 16;
+constexpr unsigned kNormalNeighbours = 16;
 constexpr double kGp3RadiusFactor = 4.0;
 constexpr double kGp3Mu = 2.5;
-constexpr int kGp3MaxNeighbours = 100;
+constexpr unsigned kGp3MaxNeighbours = 100;
 constexpr std::size_t kPoissonDeepCloud = 100000;
-constexpr float kPoissonSamplesPerNode = 1.5f;
+constexpr double kPoissonSamplesPerNode = 1.5;
+constexpr unsigned kPoissonMaxDepth = 14;
+constexpr double kFarSpacings = 2.0;
 constexpr int kExitMethodFailed = 3;
 
 const apps::OptionTable&
 optionTable()
 {
   static const apps::OptionTable table{
-      {"-outdir", 1, "DIR", "where sgc.ply, gp3.ply and poisson.ply are written (default .)"},
+      {"-outdir",
+       1,
+       "DIR",
+       "where sgc.ply, gp3.ply and poisson.ply are written; created when\n"
+       "missing (default .)"},
       {"-vertices", 1, "N", "SGC vertices to grow to; 0 = from the input size (default 0)"},
+      {"-normal_k",
+       1,
+       "K",
+       apps::format("neighbours of the PCA normals of GP3 and Poisson, >= 3 (default %u)",
+                    kNormalNeighbours)},
+      {"-orientation",
+       1,
+       "MODE",
+       "sign of those normals: sensor (towards the PCD's VIEWPOINT, the\n"
+       "origin for other files), tree (minimum spanning tree of the k-NN\n"
+       "graph, Hoppe 1992) or auto: sensor for an organized PCD or one\n"
+       "whose VIEWPOINT is off the origin, else tree (default auto)"},
+      {"-gp3_radius",
+       1,
+       "R",
+       apps::format("GP3 search radius, input units, > 0 (default %g s)", kGp3RadiusFactor)},
+      {"-gp3_mu",
+       1,
+       "MU",
+       apps::format("GP3 edge length over the local spacing, > 0 (default %g)", kGp3Mu)},
+      {"-gp3_max_neighbours",
+       1,
+       "N",
+       apps::format("GP3 neighbours searched, >= 3 (default %u)", kGp3MaxNeighbours)},
+      {"-poisson_depth",
+       1,
+       "D",
+       apps::format("Poisson octree depth, 2..%u (default 8, 9 above %zu points)",
+                    kPoissonMaxDepth,
+                    kPoissonDeepCloud)},
+      {"-poisson_samples_per_node",
+       1,
+       "X",
+       apps::format("Poisson samples per octree node, > 0 (default %g)", kPoissonSamplesPerNode)},
       {"-json", 0, "", "print the comparison as one JSON object instead of a table"},
       {"-h", 0, "", "print this help and exit"}};
   return table;
@@ -111,30 +144,59 @@ printHelp(const char* program)
   pcl::console::print_info(
       "Reconstruct a point cloud with Smart Growing Cells, PCL's greedy projection\n"
       "triangulation (GP3) and PCL's Poisson reconstruction, and compare the meshes.\n"
-      "Usage: %s INPUT [-outdir DIR] [-vertices N] [-json]\n"
+      "Usage: %s INPUT [options]\n"
       "%s"
-      "GP3 and Poisson get PCA normals (k = %d) flipped away from the centroid, and\n"
-      "parameters derived from the mean nearest-neighbour distance s: GP3 radius %g s,\n"
-      "mu %g; Poisson depth 8 (9 above %zu points), %g samples per node.\n"
-      "Each method runs in its own process; time and peak memory are that process's.\n",
+      "s is the mean nearest-neighbour distance of the input. Each method runs in its own\n"
+      "process, which loads the input, builds the mesh and writes it.\n",
       program,
-      apps::helpRows(rows, 12).c_str(),
-      kNormalNeighbours,
-      kGp3RadiusFactor,
-      kGp3Mu,
-      kPoissonDeepCloud,
-      static_cast<double>(kPoissonSamplesPerNode));
+      apps::helpRows(rows, 28).c_str());
 }
 
-/** What the command line asks for. */
+/** How GP3 and Poisson get their normals. */
+struct NormalSettings {
+  unsigned k = kNormalNeighbours;
+  std::string mode = "auto"; ///< as given: auto, tree or sensor
+  apps::NormalOrientation orientation = apps::NormalOrientation::tree;
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
+};
+
+/** What the command line asks for; 0 for a derived parameter: derived from the cloud. */
 struct Options {
   std::string input_path;
   std::string outdir = ".";
-  std::uint32_t target_vertices = 0; ///< 0: from the input size
+  std::uint32_t target_vertices = 0;
+  NormalSettings normals;
+  double gp3_radius = 0.0;
+  double gp3_mu = kGp3Mu;
+  unsigned gp3_max_neighbours = kGp3MaxNeighbours;
+  unsigned poisson_depth = 0;
+  double poisson_samples_per_node = kPoissonSamplesPerNode;
   bool json = false;
 };
 
-/** Parses and checks the command line, the output directory included. */
+/** Reads option name as a number and checks it with valid; false with the reason (which
+ * names the accepted range) otherwise. */
+template <typename T, typename Valid>
+bool
+readChecked(const apps::CommandLine& line,
+            const std::string& name,
+            const char* range,
+            Valid valid,
+            T& target,
+            std::string& error)
+{
+  if (!line.has(name))
+    return true;
+  T value = target;
+  if (!line.readNumber(name, value, error) || !valid(value)) {
+    error = "invalid value '" + line.values(name).front() + "' for " + name + " (" + range + ")";
+    return false;
+  }
+  target = value;
+  return true;
+}
+
+/** Parses and checks the command line. */
 bool
 parseOptions(int argc, char** argv, Options& options, std::string& error)
 {
@@ -144,28 +206,58 @@ parseOptions(int argc, char** argv, Options& options, std::string& error)
   options.input_path = line.positional().front();
   options.json = line.has("-json");
   line.readText("-outdir", options.outdir);
-  if (line.has("-vertices") &&
-      (!line.readNumber("-vertices", options.target_vertices, error) ||
-       (options.target_vertices != 0 && options.target_vertices < 4))) {
-    error = "invalid value '" + line.values("-vertices").front() + "' for -vertices (0 or >= 4)";
+  line.readText("-orientation", options.normals.mode);
+  const std::string& mode = options.normals.mode;
+  if (mode != "auto" && mode != "tree" && mode != "sensor") {
+    error = "invalid value '" + mode + "' for -orientation (auto, tree or sensor)";
     return false;
   }
-  if (!apps::checkWritableDirectory(options.outdir, error)) {
+  const auto positive = [](double v) { return v > 0.0; };
+  const auto atLeast3 = [](unsigned v) { return v >= 3; };
+  return readChecked(
+             line,
+             "-vertices",
+             "0 or >= 4",
+             [](std::uint32_t v) { return v == 0 || v >= 4; },
+             options.target_vertices,
+             error) &&
+         readChecked(line, "-normal_k", ">= 3", atLeast3, options.normals.k, error) &&
+         readChecked(line, "-gp3_radius", "> 0", positive, options.gp3_radius, error) &&
+         readChecked(line, "-gp3_mu", "> 0", positive, options.gp3_mu, error) &&
+         readChecked(
+             line, "-gp3_max_neighbours", ">= 3", atLeast3, options.gp3_max_neighbours, error) &&
+         readChecked(
+             line,
+             "-poisson_depth",
+             apps::format("2..%u", kPoissonMaxDepth).c_str(),
+             [](unsigned v) { return v >= 2 && v <= kPoissonMaxDepth; },
+             options.poisson_depth,
+             error) &&
+         readChecked(line,
+                     "-poisson_samples_per_node",
+                     "> 0",
+                     positive,
+                     options.poisson_samples_per_node,
+                     error);
+}
+
+/** Creates dir (and its parents) when missing; fails unless it then is a writable
+ * directory. */
+bool
+prepareOutputDirectory(const std::string& dir, std::string& error)
+{
+  std::error_code status;
+  std::filesystem::create_directories(dir, status);
+  if (status) {
+    error = "cannot create the output directory '" + dir + "': " + status.message();
+    return false;
+  }
+  if (!apps::checkWritableDirectory(dir, error)) {
     error = "output " + error;
     return false;
   }
   return true;
 }
-
-/** What a child process reports back through its pipe (plain data). */
-struct ChildReport {
-  int ok = 0;                 ///< 1 when the mesh was built and written
-  double seconds = 0.0;       ///< wall time of the method (normals included)
-  double normal_seconds = 0.0; ///< of which normal estimation
-  long rss_start_kb = 0;      ///< ru_maxrss when the child started
-  long rss_peak_kb = 0;       ///< ru_maxrss after the method, before writing
-  char message[512] = {};     ///< the reason when ok == 0
-};
 
 /** Everything known about one method after its run and evaluation. */
 struct MethodResult {
@@ -173,27 +265,40 @@ struct MethodResult {
   std::string parameters; ///< human-readable settings
   std::string parameters_json;
   std::string mesh_path;
-  ChildReport report;
+  apps::ChildReport report;
   bool evaluated = false;
   std::string error; ///< why it failed (run or evaluation)
   pcl::sgc::MeshEvaluation evaluation;
+  apps::SurfaceToSamples surface;
   std::size_t vertices = 0; ///< referenced vertices
   std::size_t faces = 0;
 };
 
-long
-maxRssKb()
+/** The input points: doubles (any scalar type of the file, through the library's loader)
+ * and the same as PointXYZ for the methods. */
+bool
+loadCloud(const std::string& path, pcl::sgc::Points& samples, Cloud& cloud, std::string& error)
 {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
+  if (!pcl::sgc::loadPoints(path, samples, error)) {
+    error = "cannot load " + error;
+    return false;
+  }
+  cloud.clear();
+  cloud.reserve(samples.size());
+  for (const Eigen::Vector3d& p : samples)
+    cloud.push_back(pcl::PointXYZ(
+        static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  return true;
 }
 
-double
-secondsSince(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+/** What the parent knows of the input before the methods run. */
+struct Input {
+  pcl::sgc::Points samples; ///< for the evaluation
+  std::size_t points = 0;
+  double spacing = 0.0; ///< mean nearest-neighbour distance
+  bool single_view = false;
+  Eigen::Vector3f sensor_origin = Eigen::Vector3f::Zero();
+};
 
 /** Mean distance from each point to its nearest other point, duplicates left out; 0 when
  * every point is a duplicate. */
@@ -221,130 +326,57 @@ meanSpacing(const Cloud::ConstPtr& cloud)
   return count == 0 ? 0.0 : sum / static_cast<double>(count);
 }
 
-/** PCA normals (k neighbours), flipped to point away from the centroid; points whose normal
- * could not be estimated (NaN) are dropped. */
-pcl::PointCloud<pcl::PointNormal>::Ptr
-orientedNormals(const Cloud::ConstPtr& cloud)
+/** A PCD's header tells whether the cloud is one view: organized (height > 1), or with a
+ * VIEWPOINT off the origin; that VIEWPOINT is the sensor's position. */
+void
+readSensor(const std::string& path, Input& input)
 {
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  estimation.setInputCloud(cloud);
-  estimation.setSearchMethod(tree);
-  estimation.setKSearch(kNormalNeighbours);
-  pcl::PointCloud<pcl::Normal> normals;
-  estimation.compute(normals);
-
-  Eigen::Vector4f centroid;
-  pcl::compute3DCentroid(*cloud, centroid);
-  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
-  out->reserve(cloud->size());
-  for (std::size_t i = 0; i < cloud->size(); ++i) {
-    const pcl::PointXYZ& p = (*cloud)[i];
-    const pcl::Normal& n = normals[i];
-    if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z))
-      continue;
-    pcl::PointNormal q;
-    q.x = p.x;
-    q.y = p.y;
-    q.z = p.z;
-    const Eigen::Vector3f outward = p.getVector3fMap() - centroid.head<3>();
-    const float sign = n.getNormalVector3fMap().dot(outward) < 0.0f ? -1.0f : 1.0f;
-    q.normal_x = sign * n.normal_x;
-    q.normal_y = sign * n.normal_y;
-    q.normal_z = sign * n.normal_z;
-    q.curvature = n.curvature;
-    out->push_back(q);
-  }
-  out->width = static_cast<std::uint32_t>(out->size());
-  out->height = 1;
-  out->is_dense = true;
-  return out;
+  if (pcl::sgc::lowerCaseExtension(path) != ".pcd")
+    return;
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  int type = 0;
+  unsigned int data_index = 0;
+  if (pcl::PCDReader().readHeader(path, header, origin, orientation, version, type, data_index) < 0)
+    return;
+  input.sensor_origin = origin.head<3>();
+  input.single_view = header.height > 1 || !input.sensor_origin.isZero();
 }
 
-/** Runs build in a child process: build fills the mesh (or a reason) and the time spent on
- * normals; the child writes the mesh to path and reports through a pipe. */
-ChildReport
-runInChild(const std::string& path,
-           const std::function<bool(pcl::PolygonMesh&, double&, std::string&)>& build)
+/** Loads the input once in the parent (for the evaluation and the derived parameters). */
+bool
+loadInput(const Options& options, Input& input, std::string& error)
 {
-  ChildReport report;
-  // A mesh left by an earlier run must not pass for this run's result if the method fails.
-  std::remove(path.c_str());
-  int fds[2];
-  if (::pipe(fds) != 0) {
-    std::snprintf(report.message, sizeof(report.message), "pipe failed: %s", std::strerror(errno));
-    return report;
+  const std::string& path = options.input_path;
+  Cloud::Ptr cloud(new Cloud);
+  if (!loadCloud(path, input.samples, *cloud, error))
+    return false;
+  input.points = cloud->size();
+  if (input.points < std::max<std::size_t>(options.normals.k, kNormalNeighbours)) {
+    error = path + " has " + std::to_string(input.points) +
+            " finite points; the comparison needs at least " +
+            std::to_string(std::max(options.normals.k, kNormalNeighbours));
+    return false;
   }
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    std::snprintf(report.message, sizeof(report.message), "fork failed: %s", std::strerror(errno));
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return report;
+  input.spacing = meanSpacing(cloud);
+  if (!(input.spacing > 0.0)) {
+    error = path + ": all points coincide";
+    return false;
   }
-  if (pid == 0) {
-    ::close(fds[0]);
-    // Stdout carries only the parent's table or JSON: anything a method prints (PCL's
-    // Poisson writes diagnostics to stdout) goes to stderr.
-    ::dup2(STDERR_FILENO, STDOUT_FILENO);
-    ChildReport r;
-    r.rss_start_kb = maxRssKb();
-    pcl::PolygonMesh mesh;
-    std::string error;
-    const auto t0 = std::chrono::steady_clock::now();
-    bool ok = build(mesh, r.normal_seconds, error);
-    r.seconds = secondsSince(t0);
-    r.rss_peak_kb = maxRssKb();
-    if (ok && mesh.polygons.empty()) {
-      ok = false;
-      error = "the method produced no triangles";
-    }
-    if (ok && !pcl::sgc::savePolygonMesh(path, mesh, error))
-      ok = false;
-    r.ok = ok ? 1 : 0;
-    if (!ok)
-      std::snprintf(r.message, sizeof(r.message), "%s", error.c_str());
-    const char* bytes = reinterpret_cast<const char*>(&r);
-    std::size_t done = 0;
-    while (done < sizeof(r)) {
-      const ssize_t w = ::write(fds[1], bytes + done, sizeof(r) - done);
-      if (w <= 0)
-        break;
-      done += static_cast<std::size_t>(w);
-    }
-    ::close(fds[1]);
-    std::fflush(nullptr);
-    ::_exit(ok ? 0 : 1);
-  }
-  ::close(fds[1]);
-  char* bytes = reinterpret_cast<char*>(&report);
-  std::size_t done = 0;
-  while (done < sizeof(report)) {
-    const ssize_t r = ::read(fds[0], bytes + done, sizeof(report) - done);
-    if (r < 0 && errno == EINTR)
-      continue;
-    if (r <= 0)
-      break;
-    done += static_cast<std::size_t>(r);
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (done != sizeof(report)) {
-    report = ChildReport();
-    if (WIFSIGNALED(status))
-      std::snprintf(report.message,
-                    sizeof(report.message),
-                    "the process died of signal %d (%s)",
-                    WTERMSIG(status),
-                    strsignal(WTERMSIG(status)));
-    else
-      std::snprintf(report.message, sizeof(report.message), "the process reported nothing");
-  }
-  report.message[sizeof(report.message) - 1] = '\0';
-  return report;
+  readSensor(path, input);
+  return true;
+}
+
+/** The normal orientation -orientation asks for, on this input. */
+NormalSettings
+resolveNormals(NormalSettings normals, const Input& input)
+{
+  const bool sensor = normals.mode == "sensor" || (normals.mode == "auto" && input.single_view);
+  normals.orientation = sensor ? apps::NormalOrientation::sensor : apps::NormalOrientation::tree;
+  normals.viewpoint = input.sensor_origin;
+  return normals;
 }
 
 std::string
@@ -357,7 +389,7 @@ joinPath(const std::string& dir, const std::string& file)
 
 /** Reloads the written mesh and evaluates it against the samples. */
 void
-evaluate(const pcl::sgc::Points& samples, MethodResult& result)
+evaluate(const Input& input, MethodResult& result)
 {
   if (!result.report.ok) {
     result.error = result.report.message;
@@ -369,7 +401,9 @@ evaluate(const pcl::sgc::Points& samples, MethodResult& result)
     result.error = "cannot reload the mesh: " + error;
     return;
   }
-  result.evaluation = pcl::sgc::evaluateMesh(samples, mesh);
+  result.evaluation = pcl::sgc::evaluateMesh(input.samples, mesh);
+  result.surface =
+      apps::surfaceToSamples(mesh, input.samples, input.spacing, kFarSpacings * input.spacing);
   result.vertices = mesh.vertices.size() - result.evaluation.topology.unreferenced_vertices;
   result.faces = mesh.triangles.size();
   result.evaluated = true;
@@ -406,7 +440,7 @@ jsonNumber(double value)
 }
 
 double
-peakMb(const ChildReport& r)
+peakMb(const apps::ChildReport& r)
 {
   return static_cast<double>(std::max(0L, r.rss_peak_kb - r.rss_start_kb)) / 1024.0;
 }
@@ -418,25 +452,30 @@ largestGenus(const pcl::sgc::TopologyReport& topology)
 }
 
 void
-printJson(const std::string& input,
-          std::size_t points,
-          double spacing,
+printJson(const std::string& input_path,
+          const Input& input,
           const std::vector<MethodResult>& results)
 {
   std::ostringstream out;
-  out << "{\"input\":" << jsonString(input) << ",\"points\":" << points
-      << ",\"mean_spacing\":" << jsonNumber(spacing) << ",\"methods\":[";
+  out << "{\"input\":" << jsonString(input_path) << ",\"points\":" << input.points
+      << ",\"mean_spacing\":" << jsonNumber(input.spacing) << ",\"methods\":[";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const MethodResult& r = results[i];
     out << (i ? "," : "") << "{\"method\":" << jsonString(r.name)
-        << ",\"ok\":" << (r.evaluated ? "true" : "false")
-        << ",\"parameters\":" << r.parameters_json << ",\"mesh\":" << jsonString(r.mesh_path);
+        << ",\"ok\":" << (r.evaluated ? "true" : "false") << ",\"parameters\":" << r.parameters_json
+        << ",\"mesh\":" << jsonString(r.mesh_path);
     if (r.evaluated) {
-      out << ",\"seconds\":" << jsonNumber(r.report.seconds)
+      out << ",\"total_seconds\":" << jsonNumber(r.report.total_seconds)
+          << ",\"load_seconds\":" << jsonNumber(r.report.load_seconds)
+          << ",\"seconds\":" << jsonNumber(r.report.seconds)
           << ",\"normal_seconds\":" << jsonNumber(r.report.normal_seconds)
-          << ",\"peak_mb\":" << jsonNumber(peakMb(r.report))
-          << ",\"vertices\":" << r.vertices << ",\"faces\":" << r.faces
-          << ",\"evaluation\":" << pcl::sgc::toJson(r.evaluation);
+          << ",\"peak_mb\":" << jsonNumber(peakMb(r.report)) << ",\"vertices\":" << r.vertices
+          << ",\"faces\":" << r.faces
+          << ",\"surface_to_samples\":{\"rms\":" << jsonNumber(r.surface.rms)
+          << ",\"max\":" << jsonNumber(r.surface.max)
+          << ",\"far_area_fraction\":" << jsonNumber(r.surface.far_area_fraction)
+          << ",\"points\":" << r.surface.points
+          << "},\"evaluation\":" << pcl::sgc::toJson(r.evaluation);
     }
     else
       out << ",\"error\":" << jsonString(r.error);
@@ -447,26 +486,28 @@ printJson(const std::string& input,
 }
 
 void
-printTable(const std::string& input,
-           std::size_t points,
-           double spacing,
+printTable(const std::string& input_path,
+           const Input& input,
            const std::vector<MethodResult>& results)
 {
-  std::printf("Input %s: %zu points, mean nearest-neighbour spacing %g\n",
-              input.c_str(),
-              points,
-              spacing);
-  std::printf("%-8s %8s %8s %8s %8s %7s %7s %7s %9s %9s %6s %5s %7s %5s\n",
+  std::printf("Input %s: %zu points, mean nearest-neighbour spacing s = %g\n",
+              input_path.c_str(),
+              input.points,
+              input.spacing);
+  std::printf("%-8s %7s %7s %7s %7s %8s %6s %6s %8s %8s %8s %8s %6s %6s %5s %6s %5s\n",
               "method",
-              "time s",
+              "total s",
+              "meth s",
               "peak MB",
               "verts",
               "faces",
               "Del %",
               ">=30 %",
-              "val6 %",
-              "RMS/size",
-              "max/size",
+              "s>m rms",
+              "s>m max",
+              "m>s rms",
+              "m>s max",
+              "far %",
               "bloops",
               "comps",
               "nm e+v",
@@ -479,69 +520,46 @@ printTable(const std::string& input,
     const pcl::sgc::TopologyReport& t = r.evaluation.topology;
     const pcl::sgc::QualityReport& q = r.evaluation.quality;
     const pcl::sgc::DistanceReport& d = r.evaluation.distance;
-    const double size = d.bbox_longest_edge > 0.0 ? d.bbox_longest_edge
-                                                  : std::numeric_limits<double>::quiet_NaN();
-    std::printf("%-8s %8.2f %8.1f %8zu %8zu %7.1f %7.1f %7.1f %9.2e %9.2e %6zu %5zu %7zu %5ld\n",
+    const double size =
+        d.bbox_longest_edge > 0.0 ? d.bbox_longest_edge : std::numeric_limits<double>::quiet_NaN();
+    std::printf("%-8s %7.2f %7.2f %7.1f %7zu %8zu %6.1f %6.1f %8.2e %8.2e %8.2e %8.2e %6.2f %6zu "
+                "%5zu %6zu %5ld\n",
                 r.name.c_str(),
+                r.report.total_seconds,
                 r.report.seconds,
                 peakMb(r.report),
                 r.vertices,
                 r.faces,
                 100.0 * q.delaunay_fraction,
                 100.0 * q.min_angle_30_fraction,
-                100.0 * q.valence6_fraction,
                 d.rms_samples_to_mesh / size,
-                d.max_mesh_to_samples / size,
+                d.max_samples_to_mesh / size,
+                r.surface.rms / size,
+                r.surface.max / size,
+                100.0 * r.surface.far_area_fraction,
                 t.boundary_loops,
                 t.components,
                 t.non_manifold_edges + t.non_manifold_vertices,
                 largestGenus(t));
   }
-  std::printf("time: wall seconds of the method (GP3 and Poisson include normal estimation:");
+  std::string normal_times;
   for (const MethodResult& r : results)
     if (r.evaluated && r.name != "sgc")
-      std::printf(" %s %.2f s", r.name.c_str(), r.report.normal_seconds);
-  std::printf(")\n"
-              "peak MB: peak resident memory of the method's process above its start;\n"
-              "RMS/size: RMS sample-to-mesh distance, max/size: largest mesh-vertex-to-"
-              "nearest-sample\ndistance, both over the longest bounding-box edge; bloops: "
-              "boundary loops; comps:\ncomponents; nm e+v: non-manifold edges + vertices; "
-              "genus: of the largest component.\n");
+      normal_times += apps::format(
+          "%s%s %.2f s", normal_times.empty() ? "" : ", ", r.name.c_str(), r.report.normal_seconds);
+  std::printf(
+      "total: wall seconds of the method's process, fork to mesh written (loading included);\n"
+      "meth: of which the reconstruction, normals included (%s);\n"
+      "peak MB: peak resident memory of the reconstruction above the loaded input;\n"
+      "s>m: from each sample to the mesh surface; m>s: from points spread over the faces (at\n"
+      "most s apart, area-weighted) to their nearest sample; both over the longest bounding-\n"
+      "box edge; far: share of the mesh area farther than %g s from every sample; bloops:\n"
+      "boundary loops; comps: components; nm e+v: non-manifold edges + vertices; genus: of\n"
+      "the largest component.\n",
+      normal_times.c_str(),
+      kFarSpacings);
   for (const MethodResult& r : results)
     std::printf("%-8s %s -> %s\n", r.name.c_str(), r.parameters.c_str(), r.mesh_path.c_str());
-}
-
-/** The input, loaded once before the children are forked (so loading is in no method's
- * time or memory): finite PointXYZ points for the methods, doubles for the evaluation, and
- * the mean nearest-neighbour spacing the methods' parameters derive from. */
-bool
-loadInput(const std::string& path,
-          Cloud::Ptr& cloud,
-          pcl::sgc::Points& samples,
-          double& spacing,
-          std::string& error)
-{
-  pcl::PCLPointCloud2 blob;
-  if (!pcl::sgc::loadPointCloud(path, blob, error) ||
-      !pcl::sgc::loadPoints(path, samples, error)) {
-    error = "cannot load " + error;
-    return false;
-  }
-  cloud.reset(new Cloud);
-  pcl::fromPCLPointCloud2(blob, *cloud);
-  apps::removeNonFinite(*cloud);
-  if (cloud->size() < static_cast<std::size_t>(kNormalNeighbours)) {
-    error = path + " has " + std::to_string(cloud->size()) +
-            " finite points; the comparison needs at least " + std::to_string(kNormalNeighbours);
-    return false;
-  }
-  blob = pcl::PCLPointCloud2(); // not needed any more: keep the children's baseline small
-  spacing = meanSpacing(cloud);
-  if (!(spacing > 0.0)) {
-    error = path + ": all points coincide";
-    return false;
-  }
-  return true;
 }
 
 /** A method's result before its run: its name and where its mesh goes (DIR/NAME.ply). */
@@ -554,122 +572,168 @@ namedResult(const std::string& name, const std::string& outdir)
   return r;
 }
 
+/** Runs build in a child that first loads the input into a PointXYZ cloud. */
+apps::ChildReport
+runMethod(const std::string& input_path,
+          const std::string& mesh_path,
+          const std::function<bool(const Cloud::ConstPtr&, pcl::PolygonMesh&, double&)>& build)
+{
+  Cloud::Ptr cloud(new Cloud);
+  return apps::runInChild(
+      mesh_path,
+      [&](std::string& error) {
+        pcl::sgc::Points points;
+        return loadCloud(input_path, points, *cloud, error);
+      },
+      [&](pcl::PolygonMesh& mesh, double& normal_seconds, std::string& error) {
+        if (build(cloud, mesh, normal_seconds))
+          return true;
+        error = "the method made no mesh (reason above)";
+        return false;
+      });
+}
+
 /** orientedNormals(), with the seconds it took. */
 pcl::PointCloud<pcl::PointNormal>::Ptr
-timedNormals(const Cloud::ConstPtr& cloud, double& seconds)
+timedNormals(const Cloud::ConstPtr& cloud, const NormalSettings& settings, double& seconds)
 {
   const auto t0 = std::chrono::steady_clock::now();
-  const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals = orientedNormals(cloud);
-  seconds = secondsSince(t0);
+  const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals = apps::orientedNormals(
+      cloud, static_cast<int>(settings.k), settings.orientation, settings.viewpoint);
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return with_normals;
+}
+
+std::string
+normalsText(const NormalSettings& normals)
+{
+  return apps::format("k=%u normals oriented %s",
+                      normals.k,
+                      normals.orientation == apps::NormalOrientation::sensor
+                          ? "towards the sensor"
+                          : "along a spanning tree");
+}
+
+std::string
+normalsJson(const NormalSettings& normals)
+{
+  std::string json =
+      "\"normal_k\":" + std::to_string(normals.k) + ",\"orientation\":" +
+      jsonString(normals.orientation == apps::NormalOrientation::sensor ? "sensor" : "tree");
+  if (normals.orientation == apps::NormalOrientation::sensor)
+    json += apps::format(",\"viewpoint\":[%s,%s,%s]",
+                         jsonNumber(normals.viewpoint.x()).c_str(),
+                         jsonNumber(normals.viewpoint.y()).c_str(),
+                         jsonNumber(normals.viewpoint.z()).c_str());
+  return json;
 }
 
 /** (a) Smart Growing Cells: no normals, default parameters. */
 MethodResult
-runSgc(const Cloud::ConstPtr& cloud, std::uint32_t target_vertices, const std::string& outdir)
+runSgc(const Options& options)
 {
-  MethodResult r = namedResult("sgc", outdir);
-  r.parameters = "defaults, target vertices " +
-                 (target_vertices ? std::to_string(target_vertices) : std::string("auto"));
-  r.parameters_json = "{\"target_vertices\":" + std::to_string(target_vertices) + "}";
-  r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double&, std::string& e) {
-    pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
-    sgc.setInputCloud(cloud);
-    if (target_vertices)
-      sgc.setTargetVertices(target_vertices);
-    sgc.reconstruct(mesh);
-    e = "pcl::SmartGrowingCells failed (reason above)";
-    return !mesh.polygons.empty();
-  });
+  MethodResult r = namedResult("sgc", options.outdir);
+  const std::uint32_t target = options.target_vertices;
+  r.parameters =
+      "defaults, target vertices " + (target ? std::to_string(target) : std::string("auto"));
+  r.parameters_json = "{\"target_vertices\":" + std::to_string(target) + "}";
+  r.report = runMethod(options.input_path,
+                       r.mesh_path,
+                       [&](const Cloud::ConstPtr& cloud, pcl::PolygonMesh& mesh, double&) {
+                         pcl::SmartGrowingCells<pcl::PointXYZ> sgc;
+                         sgc.setInputCloud(cloud);
+                         if (target)
+                           sgc.setTargetVertices(target);
+                         sgc.reconstruct(mesh);
+                         return !mesh.polygons.empty();
+                       });
   return r;
 }
 
-/** (b) Greedy projection triangulation on the oriented PCA normals. */
+/** (b) Greedy projection triangulation on the oriented normals. */
 MethodResult
-runGp3(const Cloud::ConstPtr& cloud, double spacing, const std::string& outdir)
+runGp3(const Options& options, const Input& input, const NormalSettings& normals)
 {
-  const double gp3_radius = kGp3RadiusFactor * spacing;
-  MethodResult r = namedResult("gp3", outdir);
-  char text[256];
-  std::snprintf(text,
-                sizeof(text),
-                "k=%d normals, radius %g (%g s), mu %g, max neighbours %d, angles 45/10/120 deg",
-                kNormalNeighbours,
-                gp3_radius,
-                kGp3RadiusFactor,
-                kGp3Mu,
-                kGp3MaxNeighbours);
-  r.parameters = text;
-  r.parameters_json = "{\"normal_k\":" + std::to_string(kNormalNeighbours) +
-                      ",\"search_radius\":" + jsonNumber(gp3_radius) +
-                      ",\"mu\":" + jsonNumber(kGp3Mu) +
-                      ",\"max_nearest_neighbors\":" + std::to_string(kGp3MaxNeighbours) +
+  const double radius =
+      options.gp3_radius > 0.0 ? options.gp3_radius : kGp3RadiusFactor * input.spacing;
+  const double mu = options.gp3_mu;
+  const unsigned neighbours = options.gp3_max_neighbours;
+  MethodResult r = namedResult("gp3", options.outdir);
+  r.parameters =
+      normalsText(normals) + apps::format(", radius %g (%g s), mu %g, max neighbours %u, angles "
+                                          "45/10/120 deg, consistent normals and vertex ordering",
+                                          radius,
+                                          radius / input.spacing,
+                                          mu,
+                                          neighbours);
+  r.parameters_json = "{" + normalsJson(normals) + ",\"search_radius\":" + jsonNumber(radius) +
+                      ",\"mu\":" + jsonNumber(mu) +
+                      ",\"max_nearest_neighbors\":" + std::to_string(neighbours) +
                       ",\"max_surface_angle_deg\":45,\"min_angle_deg\":10,"
-                      "\"max_angle_deg\":120}";
-  r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double& normal_seconds,
-                                         std::string& e) {
-    const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals =
-        timedNormals(cloud, normal_seconds);
-    pcl::search::KdTree<pcl::PointNormal>::Ptr tree(new pcl::search::KdTree<pcl::PointNormal>);
-    tree->setInputCloud(with_normals);
-    pcl::GreedyProjectionTriangulation<pcl::PointNormal> gp3;
-    gp3.setSearchRadius(gp3_radius);
-    gp3.setMu(kGp3Mu);
-    gp3.setMaximumNearestNeighbors(kGp3MaxNeighbours);
-    gp3.setMaximumSurfaceAngle(M_PI / 4.0);
-    gp3.setMinimumAngle(M_PI / 18.0);
-    gp3.setMaximumAngle(2.0 * M_PI / 3.0);
-    gp3.setNormalConsistency(false);
-    gp3.setInputCloud(with_normals);
-    gp3.setSearchMethod(tree);
-    gp3.reconstruct(mesh);
-    e = "pcl::GreedyProjectionTriangulation failed (reason above)";
-    return !mesh.polygons.empty();
-  });
+                      "\"max_angle_deg\":120,\"normal_consistency\":true,"
+                      "\"consistent_vertex_ordering\":true}";
+  r.report = runMethod(
+      options.input_path,
+      r.mesh_path,
+      [&](const Cloud::ConstPtr& cloud, pcl::PolygonMesh& mesh, double& normal_seconds) {
+        const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals =
+            timedNormals(cloud, normals, normal_seconds);
+        pcl::search::KdTree<pcl::PointNormal>::Ptr tree(new pcl::search::KdTree<pcl::PointNormal>);
+        tree->setInputCloud(with_normals);
+        pcl::GreedyProjectionTriangulation<pcl::PointNormal> gp3;
+        gp3.setSearchRadius(radius);
+        gp3.setMu(mu);
+        gp3.setMaximumNearestNeighbors(static_cast<int>(neighbours));
+        gp3.setMaximumSurfaceAngle(M_PI / 4.0);
+        gp3.setMinimumAngle(M_PI / 18.0);
+        gp3.setMaximumAngle(2.0 * M_PI / 3.0);
+        gp3.setNormalConsistency(true);
+        gp3.setConsistentVertexOrdering(true);
+        gp3.setInputCloud(with_normals);
+        gp3.setSearchMethod(tree);
+        gp3.reconstruct(mesh);
+        return !mesh.polygons.empty();
+      });
   return r;
 }
 
-/** (c) Poisson on the oriented PCA normals. */
+/** (c) Poisson on the oriented normals. */
 MethodResult
-runPoisson(const Cloud::ConstPtr& cloud, const std::string& outdir)
+runPoisson(const Options& options, const Input& input, const NormalSettings& normals)
 {
-  const int depth = cloud->size() > kPoissonDeepCloud ? 9 : 8;
-  MethodResult r = namedResult("poisson", outdir);
-  char text[256];
-  std::snprintf(text,
-                sizeof(text),
-                "k=%d normals flipped away from the centroid, depth %d, samples per node %g",
-                kNormalNeighbours,
-                depth,
-                static_cast<double>(kPoissonSamplesPerNode));
-  r.parameters = text;
-  r.parameters_json = "{\"normal_k\":" + std::to_string(kNormalNeighbours) +
-                      ",\"depth\":" + std::to_string(depth) + ",\"samples_per_node\":" +
-                      jsonNumber(static_cast<double>(kPoissonSamplesPerNode)) + "}";
-  r.report = runInChild(r.mesh_path, [&](pcl::PolygonMesh& mesh, double& normal_seconds,
-                                         std::string& e) {
-    const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals =
-        timedNormals(cloud, normal_seconds);
-    pcl::Poisson<pcl::PointNormal> poisson;
-    poisson.setDepth(depth);
-    poisson.setSamplesPerNode(kPoissonSamplesPerNode);
-    poisson.setInputCloud(with_normals);
-    poisson.reconstruct(mesh);
-    e = "pcl::Poisson failed (reason above)";
-    return !mesh.polygons.empty();
-  });
+  const int depth = options.poisson_depth ? static_cast<int>(options.poisson_depth)
+                                          : (input.points > kPoissonDeepCloud ? 9 : 8);
+  const double samples_per_node = options.poisson_samples_per_node;
+  MethodResult r = namedResult("poisson", options.outdir);
+  r.parameters = normalsText(normals) +
+                 apps::format(", depth %d, samples per node %g", depth, samples_per_node);
+  r.parameters_json = "{" + normalsJson(normals) + ",\"depth\":" + std::to_string(depth) +
+                      ",\"samples_per_node\":" + jsonNumber(samples_per_node) + "}";
+  r.report =
+      runMethod(options.input_path,
+                r.mesh_path,
+                [&](const Cloud::ConstPtr& cloud, pcl::PolygonMesh& mesh, double& normal_seconds) {
+                  const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals =
+                      timedNormals(cloud, normals, normal_seconds);
+                  pcl::Poisson<pcl::PointNormal> poisson;
+                  poisson.setDepth(depth);
+                  poisson.setSamplesPerNode(static_cast<float>(samples_per_node));
+                  poisson.setInputCloud(with_normals);
+                  poisson.reconstruct(mesh);
+                  return !mesh.polygons.empty();
+                });
   return r;
 }
 
 /** Evaluates every method's mesh, in the parent, after every child has finished; true when
  * all of them succeeded. */
 bool
-evaluateAll(const pcl::sgc::Points& samples, std::vector<MethodResult>& results)
+evaluateAll(const Input& input, std::vector<MethodResult>& results)
 {
   bool all_ok = true;
   for (MethodResult& r : results) {
     pcl::console::print_info(stderr, "Evaluating %s\n", r.name.c_str());
-    evaluate(samples, r);
+    evaluate(input, r);
     all_ok = all_ok && r.evaluated;
   }
   return all_ok;
@@ -685,27 +749,26 @@ main(int argc, char** argv)
     return 0;
   }
   Options options;
-  Cloud::Ptr cloud;
-  pcl::sgc::Points samples;
-  double spacing = 0.0;
+  Input input;
   std::string error;
-  if (!parseOptions(argc, argv, options, error) ||
-      !loadInput(options.input_path, cloud, samples, spacing, error)) {
+  if (!parseOptions(argc, argv, options, error) || !loadInput(options, input, error) ||
+      !prepareOutputDirectory(options.outdir, error)) {
     print_error("Error: %s\n", error.c_str());
     return 1;
   }
-  const std::size_t points = cloud->size();
-  pcl::console::print_info(stderr, "Loaded %zu points, mean spacing %g\n", points, spacing);
+  pcl::console::print_info(
+      stderr, "Loaded %zu points, mean spacing %g\n", input.points, input.spacing);
+  const NormalSettings normals = resolveNormals(options.normals, input);
 
   // The methods run one after the other, each in its own child process.
   std::vector<MethodResult> results;
-  results.push_back(runSgc(cloud, options.target_vertices, options.outdir));
-  results.push_back(runGp3(cloud, spacing, options.outdir));
-  results.push_back(runPoisson(cloud, options.outdir));
-  const bool all_ok = evaluateAll(samples, results);
+  results.push_back(runSgc(options));
+  results.push_back(runGp3(options, input, normals));
+  results.push_back(runPoisson(options, input, normals));
+  const bool all_ok = evaluateAll(input, results);
   if (options.json)
-    printJson(options.input_path, points, spacing, results);
+    printJson(options.input_path, input, results);
   else
-    printTable(options.input_path, points, spacing, results);
+    printTable(options.input_path, input, results);
   return all_ok ? 0 : kExitMethodFailed;
 }

@@ -115,6 +115,32 @@ d["topology"]["per_component"][0]["genus"] == 0' < stdout.txt ||
     fail "the mesh $1 is not a closed genus-0 sphere: $(cat stdout.txt)"
 }
 
+# The z component of the area vector (sum of the faces' cross products) of a binary PLY
+# mesh with float vertex properties: negative when the mesh faces -z.
+area_vector_z() {
+  python3 -c '
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+end = data.index(b"end_header\n") + len("end_header\n")
+counts, properties, element = {}, 0, None
+for words in (line.split() for line in data[:end].decode().splitlines()):
+    if words[:1] == ["element"]:
+        element = words[1]
+        counts[element] = int(words[2])
+    elif words[:1] == ["property"] and element == "vertex":
+        properties += 1
+stride = 4 * properties
+vertices = [struct.unpack_from("<3f", data, end + i * stride) for i in range(counts["vertex"])]
+offset, z = end + counts["vertex"] * stride, 0.0
+for _ in range(counts["face"]):
+    n = data[offset]
+    a, b, c = (vertices[i] for i in struct.unpack_from("<3i", data, offset + 1))
+    offset += 1 + 4 * n
+    z += (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+print(z)
+' "$1"
+}
+
 case "$CASE" in
 reconstruct_help)
   expect_success "$RECONSTRUCT" -h
@@ -224,9 +250,95 @@ compare_sphere)
   expect_success "$COMPARE" in/sphere.xyz -outdir meshes -vertices 500
   grep -q '^sgc ' stdout.txt && grep -q '^gp3 ' stdout.txt && grep -q '^poisson ' stdout.txt ||
     fail "table misses a method row: $(cat stdout.txt)"
-  # Failures: missing input, missing output directory.
+  # Failures: missing input, an output directory that cannot be created.
   expect_clean_failure "$COMPARE" in/does_not_exist.xyz -outdir out
-  expect_clean_failure "$COMPARE" in/sphere.xyz -outdir out/no_such_dir
+  expect_clean_failure "$COMPARE" in/sphere.xyz -outdir in/sphere.xyz/meshes
+  ;;
+compare_double_precision_input)
+  # Open3D's PLY (property double) and a PCD with SIZE 8 TYPE F: the same sphere as floats.
+  sphere_xyz 1500 > in/sphere.xyz
+  {
+    printf 'ply\nformat ascii 1.0\nelement vertex 1500\nproperty double x\n'
+    printf 'property double y\nproperty double z\nend_header\n'
+    cat in/sphere.xyz
+  } > in/sphere_double.ply
+  {
+    printf '# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\n'
+    printf 'SIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1500\nHEIGHT 1\n'
+    printf 'VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1500\nDATA ascii\n'
+    cat in/sphere.xyz
+  } > in/sphere_double.pcd
+  for input in in/sphere_double.ply in/sphere_double.pcd; do
+    expect_success "$COMPARE" "$input" -outdir out -vertices 300 -json
+    check_json 'd["points"] == 1500 and all(m["ok"] for m in d["methods"]) and
+all(m["evaluation"]["topology"]["components"] == 1 and
+    m["evaluation"]["topology"]["boundary_loops"] == 0 for m in d["methods"])' < stdout.txt ||
+      fail "$input: unexpected comparison: $(cat stdout.txt) $(cat stderr.txt)"
+  done
+  ;;
+compare_outdir_created)
+  sphere_xyz 1500 > in/sphere.xyz
+  expect_success "$COMPARE" in/sphere.xyz -outdir out/new/meshes -vertices 300
+  for mesh in sgc gp3 poisson; do expect_file "out/new/meshes/$mesh.ply"; done
+  ;;
+compare_method_parameters)
+  sphere_xyz 1500 > in/sphere.xyz
+  expect_success "$COMPARE" in/sphere.xyz -outdir out -vertices 300 -json -gp3_radius 0.2 \
+    -gp3_mu 3 -gp3_max_neighbours 50 -poisson_depth 7 -poisson_samples_per_node 2 \
+    -normal_k 12 -orientation tree
+  check_json 'all(m["ok"] for m in d["methods"]) and d["methods"][1]["parameters"] ==
+{**d["methods"][1]["parameters"], "search_radius": 0.2, "mu": 3, "max_nearest_neighbors": 50,
+ "normal_k": 12, "orientation": "tree", "normal_consistency": True,
+ "consistent_vertex_ordering": True} and d["methods"][2]["parameters"] ==
+{"normal_k": 12, "orientation": "tree", "depth": 7, "samples_per_node": 2}' < stdout.txt ||
+    fail "the parameters are not the ones asked for: $(cat stdout.txt)"
+  rm -f out/*
+  for bad in "-gp3_radius abc" "-gp3_radius 0" "-gp3_radius -1" "-gp3_mu nan" \
+             "-gp3_max_neighbours 2" "-poisson_depth 15" "-poisson_depth 1.5" \
+             "-poisson_samples_per_node 0" "-normal_k 2" "-orientation centroid" \
+             "-gp3_radius"; do
+    expect_clean_failure "$COMPARE" in/sphere.xyz -outdir out $bad
+    [ "$RC" -eq 1 ] || fail "expected exit 1, got $RC for $bad"
+    grep -q -- "${bad%% *}" stderr.txt || fail "the message does not name ${bad%% *}"
+  done
+  ;;
+compare_consistent_normals)
+  # A torus, where flipping normals away from the centroid turns the inner half inwards
+  # (PCL's Poisson then made genus 18 of it): with normals oriented along a spanning tree,
+  # Poisson gives one closed torus and GP3 orders its triangles consistently.
+  awk 'BEGIN { pi = 3.14159265358979; nu = 90; nv = 36;
+    for (i = 0; i < nu; i++) for (j = 0; j < nv; j++) {
+      u = 2 * pi * (i + 0.5 * (j % 2)) / nu; v = 2 * pi * j / nv;
+      printf "%.7f %.7f %.7f\n", (1 + 0.4 * cos(v)) * cos(u), (1 + 0.4 * cos(v)) * sin(u),
+        0.4 * sin(v);
+    } }' > in/torus.xyz
+  expect_success "$COMPARE" in/torus.xyz -outdir out -vertices 500 -json
+  check_json 'd["methods"][2]["parameters"]["orientation"] == "tree" and
+[(t["components"], t["boundary_loops"], t["per_component"][0]["genus"], t["non_manifold_edges"])
+ for t in [d["methods"][2]["evaluation"]["topology"]]] == [(1, 0, 1, 0)] and
+d["methods"][1]["evaluation"]["topology"]["oriented"]' < stdout.txt ||
+    fail "Poisson did not make one closed torus, or GP3 is not oriented: $(cat stdout.txt)"
+  # One view (an organized PCD: a depth frame of a wavy wall 2 m away): the normals turn
+  # towards the sensor unless the tree is asked for.
+  {
+    printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 40\n'
+    printf 'HEIGHT 30\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1200\nDATA ascii\n'
+    awk 'BEGIN { for (j = 0; j < 30; j++) for (i = 0; i < 40; i++) {
+      x = (i - 19.5) * 0.025; y = (j - 14.5) * 0.025;
+      printf "%.6f %.6f %.6f\n", x, y, 2 + 0.05 * sin(8 * x) * cos(6 * y);
+    } }'
+  } > in/wall.pcd
+  expect_success "$COMPARE" in/wall.pcd -outdir out -vertices 300 -json
+  check_json 'd["methods"][1]["parameters"]["orientation"] == "sensor" and
+d["methods"][2]["parameters"]["orientation"] == "sensor"' < stdout.txt ||
+    fail "an organized cloud did not get normals towards the sensor: $(cat stdout.txt)"
+  for mesh in gp3 poisson; do
+    python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0 else 1)" \
+      "$(area_vector_z out/$mesh.ply)" || fail "the $mesh mesh does not face the sensor"
+  done
+  expect_success "$COMPARE" in/wall.pcd -outdir out -vertices 300 -json -orientation tree
+  check_json 'd["methods"][2]["parameters"]["orientation"] == "tree"' < stdout.txt ||
+    fail "-orientation tree was not used: $(cat stdout.txt)"
   ;;
 render_xvfb)
   if ! command -v xvfb-run > /dev/null 2>&1; then

@@ -22,6 +22,10 @@ set(_pcl_sgc_tool_cases
   evaluate_happy
   evaluate_fail_missing_mesh
   compare_sphere
+  compare_double_precision_input
+  compare_outdir_created
+  compare_method_parameters
+  compare_consistent_normals
   render_xvfb
   render_fail_bad_face_index
   render_no_display
