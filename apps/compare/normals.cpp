@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -120,19 +121,12 @@ orientAlongSpanningTree(pcl::PointCloud<pcl::PointNormal>& cloud, int k)
   pcl::KdTreeFLANN<pcl::PointNormal> tree;
   tree.setInputCloud(cloud.makeShared());
 
-  // Both directions of every k-NN edge (the graph is undirected), then the root's edges.
-  std::vector<Vertex> sources;
-  std::vector<Vertex> targets;
+  // The edges from each point to its k nearest neighbours, in the order of their sources as
+  // the graph stores them, then the root's edges (the root is the last vertex).
+  std::vector<std::pair<Vertex, Vertex>> edges;
   std::vector<EdgeCost> costs;
-  const std::size_t edge_count = n * (2 * static_cast<std::size_t>(neighbours - 1) + 1);
-  sources.reserve(edge_count);
-  targets.reserve(edge_count);
-  costs.reserve(edge_count);
-  const auto addEdge = [&](Vertex from, Vertex to, float cost) {
-    sources.push_back(from);
-    targets.push_back(to);
-    costs.push_back(EdgeCost{cost});
-  };
+  edges.reserve(n * static_cast<std::size_t>(neighbours));
+  costs.reserve(edges.capacity());
   pcl::Indices indices;
   std::vector<float> squared;
   float z_min = std::numeric_limits<float>::max();
@@ -147,19 +141,19 @@ orientAlongSpanningTree(pcl::PointCloud<pcl::PointNormal>& cloud, int k)
         continue;
       const float alignment =
           std::abs(p.getNormalVector3fMap().dot(cloud[j].getNormalVector3fMap()));
-      const float cost = std::max(0.0f, 1.0f - alignment);
-      addEdge(static_cast<Vertex>(i), static_cast<Vertex>(j), cost);
-      addEdge(static_cast<Vertex>(j), static_cast<Vertex>(i), cost);
+      edges.emplace_back(static_cast<Vertex>(i), static_cast<Vertex>(j));
+      costs.push_back(EdgeCost{std::max(0.0f, 1.0f - alignment)});
     }
   }
   const auto root = static_cast<Vertex>(n);
   const float height = z_max > z_min ? z_max - z_min : 1.0f;
-  for (std::size_t i = 0; i < n; ++i)
-    addEdge(root, static_cast<Vertex>(i), 2.0f + (z_max - cloud[i].z) / height);
-
-  // Built in place: the edge arrays become the graph's (they are left empty).
-  const Graph graph(
-      boost::construct_inplace_from_sources_and_targets, sources, targets, costs, n + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    edges.emplace_back(root, static_cast<Vertex>(i));
+    costs.push_back(EdgeCost{2.0f + (z_max - cloud[i].z) / height});
+  }
+  const Graph graph(boost::edges_are_sorted, edges.begin(), edges.end(), costs.begin(), n + 1);
+  edges = {};
+  costs = {};
   std::vector<Vertex> predecessor(n + 1);
   boost::prim_minimum_spanning_tree(graph,
                                     predecessor.data(),
