@@ -245,6 +245,12 @@ compare_sphere)
   check_json 'all(m["ok"] for m in d["methods"]) and [m["method"] for m in d["methods"]] ==
 ["sgc", "gp3", "poisson"] and d["points"] == 3000' < stdout.txt ||
     fail "unexpected comparison: $(cat stdout.txt) $(cat stderr.txt)"
+  # The whole process's time holds the method's; the faces' distance to the samples is
+  # measured both ways (a face-spread point on the unit sphere's mesh is within a spacing).
+  check_json 'all(m["total_seconds"] >= m["load_seconds"] + m["seconds"] > 0 and
+0 < m["surface_to_samples"]["rms"] <= m["surface_to_samples"]["max"] < 2 * d["mean_spacing"]
+and m["evaluation"]["distance"]["rms_samples_to_mesh"] > 0 for m in d["methods"])' \
+    < stdout.txt || fail "times or distances missing or wrong: $(cat stdout.txt)"
   for mesh in sgc gp3 poisson; do expect_file "meshes/$mesh.ply"; done
   # The table form.
   expect_success "$COMPARE" in/sphere.xyz -outdir meshes -vertices 500
