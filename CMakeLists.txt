@@ -84,7 +84,8 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/engine.cpp
   src/smart_growing_cells.cpp
 )
-pcl_sgc_add_library(pcl_sgc_io io src/io/point_io.cpp src/io/mesh_io.cpp)
+pcl_sgc_add_library(pcl_sgc_io io src/io/point_io.cpp src/io/mesh_io.cpp
+  src/io/mesh_readers.cpp src/io/mesh_writers.cpp)
 pcl_sgc_add_library(pcl_sgc_eval eval
   src/eval/edge_table.cpp
   src/eval/statistics.cpp

@@ -62,3 +62,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/downstream/downstream_test.cmake)
 if(PCL_SGC_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_tests.cmake)
 endif()
+
+# The mesh files: precision, integrity on a full disk, guarded loaders.
+target_sources(pcl_sgc_tests PRIVATE test_mesh_io.cpp)

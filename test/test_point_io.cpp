@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "procedural_shapes.h"
+#include "scratch_directory.h"
 
 #include <filesystem>
 #include <fstream>
@@ -27,58 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Debian's PCL is built without AddressSanitizer: under ASan, Eigen switches to its own aligned
-// allocator in our code only, so a PointCloud<PointXYZ> that PCL's VTK readers (vtk2mesh)
-// allocate and our inline code frees is reported as a bad free. Those two readers are
-// exercised in non-sanitized builds only.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kVtkReadersUsable = false;
-#else
-constexpr bool kVtkReadersUsable = true;
-#endif
-
-/** Each test gets its own empty directory, removed afterwards. */
-class PointIo : public ::testing::Test {
-protected:
-  void
-  SetUp() override
-  {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::random_device entropy;
-    dir_ = fs::temp_directory_path() /
-           ("pcl_sgc_point_io_" + std::string(info->name()) + "_" + std::to_string(entropy()));
-    fs::create_directories(dir_);
-  }
-
-  void
-  TearDown() override
-  {
-    std::error_code ec;
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_, ec);
-  }
-
-  std::string
-  path(const std::string& name) const
-  {
-    return (dir_ / name).string();
-  }
-
-  void
-  writeText(const std::string& name, const std::string& content) const
-  {
-    std::ofstream(path(name), std::ios::binary) << content;
-  }
-
-  std::size_t
-  entryCount() const
-  {
-    return static_cast<std::size_t>(
-        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
-  }
-
-  fs::path dir_;
-};
+class PointIo : public ScratchDirectoryTest {};
 
 pcl::PointCloud<pcl::PointXYZ>
 floatCloud(const Points& points)

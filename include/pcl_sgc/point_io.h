@@ -8,6 +8,7 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/PolygonMesh.h>
 
+#include <cstdint>
 #include <string>
 
 /** \file point_io.h
@@ -45,17 +46,23 @@ loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string&
 bool
 loadPoints(const std::string& path, Points& points, std::string& error);
 
-/** \brief Load a polygon mesh from .ply (PCL's PLY reader), .vtk, .obj or .stl.
- * Fails on a missing or empty file, an unknown extension, a PLY header promising more data
- * than the file holds, a binary STL shorter than its triangle count says, a reader failure
- * or no vertex. */
+/** \brief Load a polygon mesh from .ply (PCL's PLY reader), .vtk (VTK's legacy reader),
+ * .obj (v, vn and f lines) or .stl.
+ * x, y and z come as FLOAT64 fields when the file holds double coordinates (PLY
+ * `property double`, VTK `double` points, OBJ numbers with more digits than a float keeps),
+ * else as FLOAT32. Fails on a missing or empty file, an unknown extension, a header that
+ * declares more data than the file holds (PLY elements or obj_info grid, VTK counts), a
+ * binary STL shorter than its triangle count says, a reader failure, no vertex or a polygon
+ * with a vertex index out of range. */
 bool
 loadPolygonMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& error);
 
-/** \brief Convert a polygon mesh to a TriangleMesh: x, y, z (and normal_x/y/z when all three
- * are present) from the cloud, polygons with more than three vertices fan-triangulated
- * around their first vertex, polygons with fewer than three vertices skipped.
- * Fails when x, y or z is missing or a polygon index is out of range. */
+/** \brief Convert a polygon mesh to a TriangleMesh: x, y, z (of any datatype, read as
+ * double; and normal_x/y/z when all three are present) from the cloud, polygons with more
+ * than three vertices fan-triangulated around their first vertex, polygons with fewer than
+ * three vertices skipped.
+ * Fails when x, y or z is missing, a vertex has a NaN or infinite coordinate or a polygon
+ * index is out of range. */
 bool
 toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::string& error);
 
@@ -63,10 +70,18 @@ toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::st
 bool
 loadTriangleMesh(const std::string& path, TriangleMesh& mesh, std::string& error);
 
-/** \brief Save a polygon mesh as .ply (binary), .vtk, .obj or .stl. The mesh is written to a
- * temporary file in the destination directory and renamed into place, so a failure leaves
- * neither a partial file nor a changed destination. Fails on an unknown extension, a missing
- * or unwritable directory, a mesh without vertices or a writer failure. */
+/** \brief Save a polygon mesh as .ply (binary), .vtk (legacy binary), .obj or .stl (binary).
+ * x, y and z are written in the datatype of the mesh cloud's fields: FLOAT64 as PLY
+ * `property double`, VTK `double` points and OBJ numbers of 17 significant digits, anything
+ * else as float (9 digits in OBJ); STL holds float only (a PCL_WARN says when double
+ * coordinates lose precision). PLY also keeps normal_x/y/z (as nx, ny, nz), rgb / rgba (as
+ * red, green, blue [, alpha]) and every other single-valued field; OBJ the normals; VTK the
+ * normals and colours.
+ * The mesh is written to a temporary file in the destination directory, every write
+ * checked and the file synced to the disk, then renamed into place, so a failure (a full
+ * disk included) leaves neither a partial file nor a changed destination. Fails on an
+ * unknown extension, a missing or unwritable directory, a mesh without vertices, a polygon
+ * with a vertex index out of range or a write failure. */
 bool
 savePolygonMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& error);
 
@@ -74,6 +89,12 @@ savePolygonMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::stri
  * normal_x, normal_y, normal_z when mesh.normals has one normal per vertex. */
 pcl::PolygonMesh
 toPolygonMesh(const TriangleMesh& mesh);
+
+/** \brief toPolygonMesh() with x, y, z of coordinate_datatype: pcl::PCLPointField::FLOAT64
+ * keeps the double coordinates of mesh (savePolygonMesh() then writes them as double), any
+ * other value gives FLOAT32. The normals stay FLOAT32. */
+pcl::PolygonMesh
+toPolygonMesh(const TriangleMesh& mesh, std::uint8_t coordinate_datatype);
 
 } // namespace sgc
 } // namespace pcl

@@ -5,7 +5,7 @@
 #include <pcl_sgc/point_io.h>
 #include "io_detail.h"
 #include <pcl/console/print.h>
-#include <pcl/io/obj_io.h>
+#include "mesh_files.h"
 #include <pcl/io/ply_io.h>
 #include <pcl/io/vtk_lib_io.h>
 
@@ -16,6 +16,9 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace pcl {
 namespace sgc {
@@ -58,33 +61,76 @@ checkStlSize(const std::string& path, std::string& error)
   return true;
 }
 
+/** Reads a mesh file whose extension isMeshExtension(); the header guards run first (the
+ * readers must not see a file whose header promises more than it holds). */
 bool
-readPolygonMesh(const std::string& path, const std::string& extension, pcl::PolygonMesh& mesh)
+readPolygonMesh(const std::string& path,
+                const std::string& extension,
+                pcl::PolygonMesh& mesh,
+                std::string& error)
 {
-  return guardedRead([&] {
-    if (extension == ".ply")
-      return pcl::io::loadPLYFile(path, mesh) >= 0;
-    if (extension == ".obj")
-      return pcl::io::loadOBJFile(path, mesh) >= 0;
-    if (extension == ".vtk")
-      return pcl::io::loadPolygonFileVTK(path, mesh) >= 0;
-    return pcl::io::loadPolygonFileSTL(path, mesh) >= 0;
-  });
+  std::string reason;
+  if (extension == ".ply") {
+    if (!checkPlyDeclaredSize(path, error))
+      return false;
+    if (!checkPlyGridSize(path, reason))
+      return fail(error, path, reason);
+    if (!guardedRead([&] { return pcl::io::loadPLYFile(path, mesh) >= 0; }))
+      return fail(error, path, "mesh reader failed");
+    return true;
+  }
+  if (extension == ".stl") {
+    if (!checkStlSize(path, error))
+      return false;
+    if (!guardedRead([&] { return pcl::io::loadPolygonFileSTL(path, mesh) >= 0; }))
+      return fail(error, path, "mesh reader failed");
+    return true;
+  }
+  const bool read =
+      extension == ".obj"
+          ? guardedRead([&] { return readObjMesh(path, mesh, reason); })
+          : checkVtkDeclaredSize(path, reason) &&
+                guardedRead([&] { return readVtkMesh(path, mesh, reason); });
+  return read || fail(error, path, reason.empty() ? "mesh reader failed" : reason);
 }
 
 bool
 writePolygonMesh(const std::string& path,
                  const std::string& extension,
-                 const pcl::PolygonMesh& mesh)
+                 const pcl::PolygonMesh& mesh,
+                 std::string& reason)
 {
-  constexpr unsigned kObjPrecision = 9; // enough digits to round-trip a float
   if (extension == ".ply")
-    return pcl::io::savePLYFileBinary(path, mesh) == 0;
+    return writePlyMesh(path, mesh, reason);
   if (extension == ".obj")
-    return pcl::io::saveOBJFile(path, mesh, kObjPrecision) == 0;
+    return writeObjMesh(path, mesh, reason);
   if (extension == ".vtk")
-    return pcl::io::savePolygonFileVTK(path, mesh, true);
-  return pcl::io::savePolygonFileSTL(path, mesh, true);
+    return writeVtkMesh(path, mesh, reason);
+  return writeStlMesh(path, mesh, reason);
+}
+
+/** The index of the first polygon with a vertex index out of range, or -1. */
+long long
+firstBadPolygon(const pcl::PolygonMesh& mesh)
+{
+  const std::uint64_t vertex_count = pointCount(mesh.cloud);
+  for (std::size_t i = 0; i < mesh.polygons.size(); ++i)
+    for (const auto index : mesh.polygons[i].vertices)
+      if (index < 0 || static_cast<std::uint64_t>(index) >= vertex_count)
+        return static_cast<long long>(i);
+  return -1;
+}
+
+/** Makes a rename in directory durable; file systems that cannot sync a directory are
+ * not an error (the file itself was synced before the rename). */
+void
+syncDirectory(const fs::path& directory)
+{
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
 }
 
 /** A hidden, unique sibling of path with the same extension. */
@@ -124,16 +170,20 @@ loadPolygonMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& er
     return fail(error,
                 path,
                 "unknown mesh extension '" + extension + "' (expected .ply, .vtk, .obj or .stl)");
-  // The readers must not see a file whose header promises more than it holds.
-  if ((extension == ".ply" && !checkPlyDeclaredSize(path, error)) ||
-      (extension == ".stl" && !checkStlSize(path, error)))
-    return false;
   mesh = pcl::PolygonMesh();
-  if (!readPolygonMesh(path, extension, mesh))
-    return fail(error, path, "mesh reader failed");
+  if (!readPolygonMesh(path, extension, mesh, error))
+    return false;
   if (pointCount(mesh.cloud) == 0)
     return fail(error, path, "the mesh has no vertices");
-  return checkCloudSize(path, mesh.cloud, error);
+  if (!checkCloudSize(path, mesh.cloud, error))
+    return false;
+  const long long bad = firstBadPolygon(mesh);
+  if (bad >= 0)
+    return fail(error,
+                path,
+                "polygon " + std::to_string(bad) + " has a vertex index out of range (" +
+                    std::to_string(pointCount(mesh.cloud)) + " vertices)");
+  return true;
 }
 
 bool
@@ -150,6 +200,11 @@ toTriangleMesh(const pcl::PolygonMesh& polygon_mesh, TriangleMesh& mesh, std::st
     error = "polygon mesh: the cloud has no x, y and z fields";
     return false;
   }
+  for (std::size_t i = 0; i < result.vertices.size(); ++i)
+    if (!result.vertices[i].allFinite()) {
+      error = "polygon mesh: vertex " + std::to_string(i) + " has a non-finite coordinate";
+      return false;
+    }
   const char* const normal_names[3] = {"normal_x", "normal_y", "normal_z"};
   if (!extractTriples(cloud, normal_names, result.normals))
     result.normals.clear();
@@ -176,7 +231,10 @@ bool
 loadTriangleMesh(const std::string& path, TriangleMesh& mesh, std::string& error)
 {
   pcl::PolygonMesh polygon_mesh;
-  return loadPolygonMesh(path, polygon_mesh, error) && toTriangleMesh(polygon_mesh, mesh, error);
+  if (!loadPolygonMesh(path, polygon_mesh, error))
+    return false;
+  std::string reason;
+  return toTriangleMesh(polygon_mesh, mesh, reason) || fail(error, path, reason);
 }
 
 bool
@@ -196,26 +254,47 @@ savePolygonMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::stri
   if (fs::is_directory(destination, ec))
     return fail(error, path, "the destination is a directory");
 
+  const long long bad = firstBadPolygon(mesh);
+  if (bad >= 0)
+    return fail(error,
+                path,
+                "refusing to write polygon " + std::to_string(bad) +
+                    ", which has a vertex index out of range");
+
   const fs::path temporary = temporarySibling(destination);
-  const bool written = writePolygonMesh(temporary.string(), extension, mesh);
+  std::string reason;
+  const bool written = writePolygonMesh(temporary.string(), extension, mesh, reason);
   if (!written || !fs::is_regular_file(temporary, ec) || fs::file_size(temporary, ec) == 0) {
-    fs::remove(temporary, ec);
-    return fail(error, path, "cannot write the file (writer failed or directory not writable)");
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    return fail(error,
+                path,
+                "cannot write the file" + (reason.empty() ? std::string() : ": " + reason));
   }
   fs::rename(temporary, destination, ec);
   if (ec) {
-    fs::remove(temporary, ec);
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
     return fail(error, path, "cannot move the temporary file into place: " + ec.message());
   }
+  syncDirectory(destination.parent_path());
   return true;
 }
 
 pcl::PolygonMesh
 toPolygonMesh(const TriangleMesh& mesh)
 {
+  return toPolygonMesh(mesh, pcl::PCLPointField::FLOAT32);
+}
+
+pcl::PolygonMesh
+toPolygonMesh(const TriangleMesh& mesh, std::uint8_t coordinate_datatype)
+{
   pcl::PolygonMesh result;
   const bool has_normals = mesh.normals.size() == mesh.vertices.size() && !mesh.vertices.empty();
   result.cloud = floatCloud(mesh.vertices, has_normals ? &mesh.normals : nullptr);
+  if (coordinate_datatype == pcl::PCLPointField::FLOAT64)
+    result.cloud = withCoordinates(result.cloud, mesh.vertices, coordinate_datatype);
   result.polygons.reserve(mesh.triangles.size());
   for (const Triangle& t : mesh.triangles) {
     pcl::Vertices polygon;

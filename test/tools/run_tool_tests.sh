@@ -115,6 +115,14 @@ d["topology"]["per_component"][0]["genus"] == 0' < stdout.txt ||
     fail "the mesh $1 is not a closed genus-0 sphere: $(cat stdout.txt)"
 }
 
+# Skips the case (exit 77) when xvfb-run is not installed.
+require_xvfb() {
+  if ! command -v xvfb-run > /dev/null 2>&1; then
+    echo "xvfb-run not installed: skipped"
+    exit 77
+  fi
+}
+
 case "$CASE" in
 reconstruct_help)
   expect_success "$RECONSTRUCT" -h
@@ -264,6 +272,74 @@ render_no_display)
   fi
   grep -q "xvfb-run" stderr.txt || fail "the message does not suggest xvfb-run: $(cat stderr.txt)"
   [ -z "$(ls -A out)" ] || fail "an image was written without a display"
+  ;;
+evaluate_fail_nonfinite_mesh)
+  sphere_xyz 100 > in/sphere.xyz
+  # A NaN vertex (PLY), an infinite one (OBJ), and random bytes named .stl whose triangle
+  # count fits the file (random floats: NaN and Inf among them). PCL's kd-tree used to abort.
+  printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n' > in/nan.ply
+  printf 'property float z\nelement face 2\nproperty list uchar int vertex_indices\n' >> in/nan.ply
+  printf 'end_header\n0 0 0\n1 0 0\n0 1 0\nnan 0 1\n3 0 1 2\n3 0 2 3\n' >> in/nan.ply
+  printf 'v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n' > in/inf.obj
+  python3 -c '
+import random, struct, sys
+random.seed(1)
+b = bytearray(random.getrandbits(8) for _ in range(84 + 50 * 78))
+b[80:84] = struct.pack("<I", 78)
+sys.stdout.buffer.write(b)' > in/random.stl
+  for mesh in in/nan.ply in/inf.obj in/random.stl; do
+    expect_clean_failure "$EVALUATE" in/sphere.xyz "$mesh"
+    [ "$RC" -eq 1 ] || fail "expected exit 1 on $mesh, got $RC"
+    grep -q "non-finite" stderr.txt || fail "the message does not name the bad vertex: $(cat stderr.txt)"
+  done
+  ;;
+evaluate_fail_declared_size)
+  sphere_xyz 100 > in/sphere.xyz
+  # Headers that declare far more than the file holds: PCL sizes the vertex buffer by the
+  # obj_info grid (300,000,000 points, 3.6 GB), VTK allocates POINTS (1e9, 12 GB). Under a
+  # 2 GB address-space limit the allocation would fail; the message must name the header.
+  printf 'ply\nformat ascii 1.0\nobj_info num_cols 300000000\nobj_info num_rows 1\n' > in/grid.ply
+  printf 'element vertex 3\nproperty float x\nproperty float y\nproperty float z\n' >> in/grid.ply
+  printf 'element face 1\nproperty list uchar int vertex_indices\nend_header\n' >> in/grid.ply
+  printf '0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >> in/grid.ply
+  printf '# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 1000000000 float\n' > in/points.vtk
+  printf '0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n' >> in/points.vtk
+  for mesh in in/grid.ply in/points.vtk; do
+    expect_clean_failure bash -c 'ulimit -v 2000000 && exec "$@"' limited "$EVALUATE" in/sphere.xyz "$mesh"
+    grep -q "declares" stderr.txt || fail "the message does not name the header: $(cat stderr.txt)"
+  done
+  ;;
+reconstruct_disk_full)
+  sphere_xyz 600 > in/sphere.xyz
+  # A file-size limit of 8 KiB (SIGXFSZ ignored: write() fails with EFBIG, as on a full
+  # disk) while a mesh of about 15 KiB is saved over a good one: the tool must fail and the
+  # good mesh stay as it was, with no temporary file left.
+  for ext in ply obj vtk stl; do
+    expect_success "$RECONSTRUCT" in/sphere.xyz out/mesh.$ext -vertices 300 -q
+    cp out/mesh.$ext good.$ext
+    run bash -c 'trap "" XFSZ; ulimit -f 8 && exec "$@"' limited "$RECONSTRUCT" in/sphere.xyz \
+      out/mesh.$ext -vertices 300 -seed 2 -q
+    [ "$RC" -eq 1 ] || { show_output; fail "expected exit 1 on a full disk ($ext), got $RC"; }
+    grep -q "^Error: " stderr.txt || { show_output; fail "no error message ($ext)"; }
+    cmp -s good.$ext out/mesh.$ext || fail "the existing mesh.$ext was changed"
+    [ "$(ls -A out | wc -l)" -eq 1 ] || { ls -la out >&2; fail "a temporary file was left ($ext)"; }
+    rm out/mesh.$ext
+  done
+  ;;
+render_fail_bad_face_index_formats)
+  require_xvfb
+  # Face indices out of range in each mesh format (the old tool segfaulted in VTK).
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n' > in/bad.obj
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 100000000000000000000\n' > in/huge.obj
+  printf '# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n' > in/bad.vtk
+  printf '0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 7\n' >> in/bad.vtk
+  printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n' > in/neg.ply
+  printf 'property float z\nelement face 1\nproperty list uchar int vertex_indices\n' >> in/neg.ply
+  printf 'end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n' >> in/neg.ply
+  for mesh in in/bad.obj in/huge.obj in/bad.vtk in/neg.ply; do
+    expect_clean_failure xvfb-run -a "$RENDER" "$mesh" out/bad.png
+    [ "$RC" -eq 1 ] || fail "expected exit 1 on $mesh, got $RC"
+  done
   ;;
 *)
   fail "unknown case"

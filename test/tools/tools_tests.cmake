@@ -25,6 +25,10 @@ set(_pcl_sgc_tool_cases
   render_xvfb
   render_fail_bad_face_index
   render_no_display
+  evaluate_fail_nonfinite_mesh
+  evaluate_fail_declared_size
+  reconstruct_disk_full
+  render_fail_bad_face_index_formats
 )
 
 foreach(_case IN LISTS _pcl_sgc_tool_cases)
@@ -41,3 +45,5 @@ endforeach()
 # 77: xvfb-run is not installed.
 set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index PROPERTIES
   SKIP_RETURN_CODE 77)
+
+set_tests_properties(tools_render_fail_bad_face_index_formats PROPERTIES SKIP_RETURN_CODE 77)
