@@ -4,8 +4,10 @@
  */
 /** \file pcl_sgc_render.cpp
  * Renders a triangle mesh (.ply, .vtk, .obj or .stl) offscreen to a PNG image with smooth
- * shading, an optional wireframe overlay and a camera that frames the whole object. Meant for
- * quick visual checks of reconstructions, e.g. in reports or continuous integration.
+ * shading in its vertex colours (or one colour), an optional wireframe overlay and a camera
+ * that frames the whole object or sits where a depth sensor's frame puts it (the origin,
+ * looking along +z with y down). Meant for quick visual checks of reconstructions, e.g. in
+ * reports or continuous integration.
  *
  * Debian's VTK needs an X server even for offscreen rendering, so without a display the tool
  * stops with exit code 2 and suggests xvfb-run instead of letting VTK abort the process.
@@ -26,6 +28,7 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
+#include <vtkPointData.h>
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -76,11 +79,16 @@ optionTable()
       {"-width", 1, "W", "image width in pixels (default 800)"},
       {"-height", 1, "H", "image height in pixels (default 600)"},
       {"-edges", 0, "", "draw the triangle edges as thin dark lines"},
+      {"-view", 1, "VIEW",
+       "object (default): the whole object, turned by -azimuth\n"
+       "and -elevation; sensor: from the origin along +z with y\n"
+       "down, as PCL's viewer shows a depth camera's frame"},
       {"-azimuth", 1, "DEG", "camera rotation about the view-up axis (default 30)"},
       {"-elevation", 1, "DEG", "camera rotation up over the object (default 20)"},
       {"-color", 1, "r,g,b",
        apps::format("surface colour, components in [0,1] or 0..255\n"
-                    "(default %.2f,%.2f,%.2f, light clay)",
+                    "(default: the vertex colours when the mesh has\n"
+                    "rgb/rgba or red/green/blue, else %.2f,%.2f,%.2f)",
                     kDefaultColor[0],
                     kDefaultColor[1],
                     kDefaultColor[2])},
@@ -114,7 +122,9 @@ struct Options {
   int height = 600;
   double azimuth = 30.0;
   double elevation = 20.0;
+  bool sensor_view = false;
   std::array<double, 3> color = kDefaultColor;
+  bool color_given = false; ///< -color overrides the vertex colours
   bool edges = false;
 };
 
@@ -165,6 +175,25 @@ readColor(const apps::CommandLine& line, std::array<double, 3>& color, std::stri
   return true;
 }
 
+/** Parses -view; the camera angles belong to the object view only. */
+bool
+readView(const apps::CommandLine& line, bool& sensor_view, std::string& error)
+{
+  if (!line.has("-view"))
+    return true;
+  const std::string& view = line.values("-view").front();
+  if (view != "object" && view != "sensor") {
+    error = "option -view expects object or sensor, got '" + view + "'";
+    return false;
+  }
+  sensor_view = view == "sensor";
+  if (sensor_view && (line.has("-azimuth") || line.has("-elevation"))) {
+    error = "-azimuth and -elevation turn the object view; -view sensor has a fixed camera";
+    return false;
+  }
+  return true;
+}
+
 /** Parses and checks the command line, the output path included. */
 bool
 parseOptions(int argc, char** argv, Options& options, std::string& error)
@@ -175,7 +204,9 @@ parseOptions(int argc, char** argv, Options& options, std::string& error)
   options.mesh_path = line.positional()[0];
   options.output_path = line.positional()[1];
   options.edges = line.has("-edges");
-  return readImageSide(line, "-width", options.width, error) &&
+  options.color_given = line.has("-color");
+  return readView(line, options.sensor_view, error) &&
+         readImageSide(line, "-width", options.width, error) &&
          readImageSide(line, "-height", options.height, error) &&
          line.readNumber("-azimuth", options.azimuth, error) &&
          line.readNumber("-elevation", options.elevation, error) &&
@@ -273,7 +304,8 @@ private:
 vtkStandardNewMacro(CapturingOutputWindow);
 
 /** Loads path with the library's guarded loader (the file is checked before any reader sees
- * it, and every face index after) and hands the mesh to VTK. */
+ * it, and every face index after) and hands the mesh, with its vertex colours if it has
+ * them, to VTK. */
 vtkSmartPointer<vtkPolyData>
 loadMesh(const std::string& path, std::string& error)
 {
@@ -285,9 +317,44 @@ loadMesh(const std::string& path, std::string& error)
     error = "cannot read " + path + ": " + error;
   else if (mesh.triangles.empty())
     error = path + " has no faces (a point cloud, or a truncated file)";
-  else
-    return apps::toPolyData(mesh);
+  else {
+    vtkSmartPointer<vtkPolyData> poly_data = apps::toPolyData(mesh);
+    apps::addVertexColors(polygon_mesh.cloud, *poly_data);
+    return poly_data;
+  }
   return nullptr;
+}
+
+/** The camera of a depth sensor: at the origin, looking along +z with y down, its view
+ * angle the smallest that shows every vertex in front of it within kFillFraction of the
+ * image (at most kMaxSensorViewAngle); false when no vertex lies in front (z > 0). */
+bool
+frameFromSensor(vtkRenderer& renderer, vtkPolyData& mesh, double aspect)
+{
+  constexpr double kMaxSensorViewAngle = 150.0;
+  vtkPoints& points = *mesh.GetPoints();
+  double tan_y = 0.0;
+  bool in_front = false;
+  for (vtkIdType i = 0; i < points.GetNumberOfPoints(); ++i) {
+    double p[3];
+    points.GetPoint(i, p);
+    if (!(p[2] > 0.0))
+      continue;
+    in_front = true;
+    tan_y = std::max({tan_y,
+                      std::abs(p[1]) / p[2] / kFillFraction,
+                      std::abs(p[0]) / p[2] / (kFillFraction * aspect)});
+  }
+  if (!in_front)
+    return false;
+  const double pi = std::acos(-1.0);
+  vtkCamera& camera = *renderer.GetActiveCamera();
+  camera.SetPosition(0.0, 0.0, 0.0);
+  camera.SetFocalPoint(0.0, 0.0, 1.0);
+  camera.SetViewUp(0.0, -1.0, 0.0);
+  camera.SetViewAngle(std::clamp(2.0 * std::atan(tan_y) * 180.0 / pi, 1.0, kMaxSensorViewAngle));
+  renderer.ResetCameraClippingRange();
+  return true;
 }
 
 /** Points the camera at \a mesh from the given direction and sets its distance so that the
@@ -415,14 +482,22 @@ smoothNormals(vtkPolyData* mesh)
   return normals;
 }
 
-/** The surface from normals in the options' colour (with its edges if asked for), on the
- * background, lit by a light kit. */
+/** The surface from normals in its vertex colours, or the options' colour when -color is
+ * given or the mesh has none (with its edges if asked for), on the background, lit by a
+ * light kit. */
 vtkSmartPointer<vtkRenderer>
-makeScene(vtkPolyDataNormals& normals, const Options& options)
+makeScene(vtkPolyDataNormals& normals, bool has_colors, const Options& options)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(normals.GetOutputPort());
-  mapper->ScalarVisibilityOff(); // solid colour even if the file carries vertex colours
+  if (has_colors && !options.color_given) {
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointData();
+    mapper->SetColorModeToDirectScalars();
+  }
+  else {
+    mapper->ScalarVisibilityOff();
+  }
 
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
@@ -463,11 +538,14 @@ render(vtkPolyDataNormals& normals,
     error = "cannot compute normals of " + options.mesh_path + ": " + vtk_messages.problem();
     return false;
   }
-  frameObject(renderer,
-              *normals.GetOutput(),
-              options.azimuth,
-              options.elevation,
-              static_cast<double>(options.width) / static_cast<double>(options.height));
+  const double aspect = static_cast<double>(options.width) / static_cast<double>(options.height);
+  if (!options.sensor_view)
+    frameObject(renderer, *normals.GetOutput(), options.azimuth, options.elevation, aspect);
+  else if (!frameFromSensor(renderer, *normals.GetOutput(), aspect)) {
+    error = "-view sensor: no vertex of " + options.mesh_path +
+            " lies in front of the sensor (z > 0)";
+    return false;
+  }
   window.SetOffScreenRendering(1);
   window.SetMultiSamples(8); // anti-aliasing; FXAA reads back black under Xvfb's Mesa
   window.SetSize(options.width, options.height);
@@ -522,7 +600,8 @@ main(int argc, char** argv)
   }
 
   const vtkSmartPointer<vtkPolyDataNormals> normals = smoothNormals(mesh);
-  const vtkSmartPointer<vtkRenderer> renderer = makeScene(*normals, options);
+  const bool has_colors = mesh->GetPointData()->GetScalars() != nullptr;
+  const vtkSmartPointer<vtkRenderer> renderer = makeScene(*normals, has_colors, options);
   vtkNew<vtkRenderWindow> window;
   if (!render(*normals, *renderer, options, *vtk_messages, *window, error) ||
       !writePng(*window, options.output_path, *vtk_messages, error))

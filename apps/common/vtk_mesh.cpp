@@ -4,9 +4,15 @@
  */
 #include "vtk_mesh.h"
 
+#include <pcl/common/io.h>
+
 #include <vtkCellArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cstring>
 
 namespace pcl {
 namespace sgc {
@@ -36,6 +42,36 @@ toPolyData(const TriangleMesh& mesh)
   poly_data->SetPoints(points);
   poly_data->SetPolys(triangles);
   return poly_data;
+}
+
+bool
+addVertexColors(const pcl::PCLPointCloud2& cloud, vtkPolyData& poly_data)
+{
+  const pcl::PCLPointField* color = nullptr;
+  for (const pcl::PCLPointField& field : cloud.fields)
+    if ((field.name == "rgba" || field.name == "rgb") && color == nullptr &&
+        pcl::getFieldSize(field.datatype) == 4)
+      color = &field;
+  const std::uint64_t count = std::uint64_t{cloud.width} * cloud.height;
+  if (color == nullptr || count != static_cast<std::uint64_t>(poly_data.GetNumberOfPoints()) ||
+      std::uint64_t{color->offset} + 4 > cloud.point_step ||
+      cloud.data.size() < count * cloud.point_step)
+    return false;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  for (std::uint64_t i = 0; i < count; ++i) {
+    // pcl::RGB packs the colour as 0xAARRGGBB in a 32-bit word (float or uint32).
+    std::uint32_t packed = 0;
+    std::memcpy(&packed, &cloud.data[i * cloud.point_step + color->offset], sizeof(packed));
+    const unsigned char rgb[3] = {static_cast<unsigned char>(packed >> 16),
+                                  static_cast<unsigned char>(packed >> 8),
+                                  static_cast<unsigned char>(packed)};
+    colors->SetTypedTuple(static_cast<vtkIdType>(i), rgb);
+  }
+  poly_data.GetPointData()->SetScalars(colors);
+  return true;
 }
 
 } // namespace apps

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgc/types.h>
+#include <pcl/PCLPointCloud2.h>
 
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -21,6 +22,13 @@ namespace apps {
  * whose vertex indices must be in range (as pcl::sgc::toTriangleMesh() guarantees). */
 vtkSmartPointer<vtkPolyData>
 toPolyData(const TriangleMesh& mesh);
+
+/** Sets the point scalars of poly_data ("Colors", three unsigned chars per point) from the
+ * rgba or rgb field of cloud (PCL's readers load PLY red/green/blue into these), one point
+ * per cloud point; false, poly_data unchanged, when the cloud has neither field or another
+ * number of points. */
+bool
+addVertexColors(const pcl::PCLPointCloud2& cloud, vtkPolyData& poly_data);
 
 } // namespace apps
 } // namespace sgc

@@ -115,6 +115,62 @@ d["topology"]["per_component"][0]["genus"] == 0' < stdout.txt ||
     fail "the mesh $1 is not a closed genus-0 sphere: $(cat stdout.txt)"
 }
 
+# A mesh PLY (ASCII) of two triangles on the square [X0,X1] x [Y0,Y1] at depth Z, its
+# vertices in colour R G B (0..255): png_stats below finds it in a rendered image.
+square_ply() {
+  local x0=$1 x1=$2 y0=$3 y1=$4 z=$5 r=$6 g=$7 b=$8
+  printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n'
+  printf 'property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n'
+  printf 'element face 2\nproperty list uchar int vertex_indices\nend_header\n'
+  printf '%s %s %s %s %s %s\n' "$x0" "$y0" "$z" "$r" "$g" "$b" "$x1" "$y0" "$z" "$r" "$g" "$b" \
+    "$x1" "$y1" "$z" "$r" "$g" "$b" "$x0" "$y1" "$z" "$r" "$g" "$b"
+  printf '3 0 1 2\n3 0 2 3\n'
+}
+
+# Decodes an 8-bit RGB(A) PNG (as vtkPNGWriter writes them) and prints, as JSON, the image
+# size and the pixels that are not the background: count, bounding box, mean colour.
+png_stats() {
+  python3 - "$1" <<'PY'
+import json, struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+pos, idat = 8, b""
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    pos += 12 + n
+    if kind == b"IHDR":
+        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+    elif kind == b"IDAT":
+        idat += body
+ch = {2: 3, 6: 4}[ctype]
+raw, stride, prev, i = zlib.decompress(idat), w * ch, bytearray(w * ch), 0
+count, box, total = 0, [w, h, -1, -1], [0, 0, 0]
+for y in range(h):
+    f, line = raw[i], bytearray(raw[i + 1:i + 1 + stride])
+    i += 1 + stride
+    for x in range(stride):
+        a = line[x - ch] if x >= ch else 0
+        b, c = prev[x], (prev[x - ch] if x >= ch else 0)
+        if f == 1: line[x] = (line[x] + a) & 255
+        elif f == 2: line[x] = (line[x] + b) & 255
+        elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    prev = line
+    for x in range(w):
+        px = line[x * ch:x * ch + 3]
+        if max(abs(px[0] - 242), abs(px[1] - 242), abs(px[2] - 245)) > 12:
+            count += 1
+            box = [min(box[0], x), min(box[1], y), max(box[2], x), max(box[3], y)]
+            total = [t + v for t, v in zip(total, px)]
+mean = [t / max(count, 1) for t in total]
+print(json.dumps({"width": w, "height": h, "count": count, "box": box, "mean": mean}))
+PY
+}
+
 # Skips the case (exit 77) when xvfb-run is not installed.
 require_xvfb() {
   if ! command -v xvfb-run > /dev/null 2>&1; then
@@ -340,6 +396,38 @@ render_fail_bad_face_index_formats)
     expect_clean_failure xvfb-run -a "$RENDER" "$mesh" out/bad.png
     [ "$RC" -eq 1 ] || fail "expected exit 1 on $mesh, got $RC"
   done
+  ;;
+render_vertex_colors)
+  require_xvfb
+  # A red square in front of the default camera: drawn red, or blue with -color.
+  square_ply -1 1 -1 1 0 230 20 20 > in/red.ply
+  expect_success xvfb-run -a "$RENDER" in/red.ply out/red.png -width 160 -height 120
+  png_stats out/red.png > stats.json
+  check_json 'd["count"] > 1000 and d["mean"][0] > d["mean"][1] + 60 and d["mean"][0] > d["mean"][2] + 60' \
+    < stats.json || fail "the vertex colours are not shown: $(cat stats.json)"
+  expect_success xvfb-run -a "$RENDER" in/red.ply out/blue.png -width 160 -height 120 -color 0,0,1
+  png_stats out/blue.png > stats.json
+  check_json 'd["count"] > 1000 and d["mean"][2] > d["mean"][0] + 60' < stats.json ||
+    fail "-color does not override the vertex colours: $(cat stats.json)"
+  ;;
+render_sensor_view)
+  require_xvfb
+  expect_success "$RENDER" -h
+  grep -q -- "-view" stdout.txt stderr.txt || fail "-h does not list -view"
+  # A square at depth 2 with x and y positive: seen from the sensor (x right, y down) it lies
+  # in the lower right quarter of the image, and the view angle frames it (the farther
+  # corner at 80 % of the half image from the centre: row 108 of 120).
+  square_ply 0.2 1 0.3 1 2 40 160 40 > in/square.ply
+  expect_success xvfb-run -a "$RENDER" in/square.ply out/sensor.png -width 160 -height 120 -view sensor
+  png_stats out/sensor.png > stats.json
+  check_json 'd["count"] > 500 and d["box"][0] >= 80 and d["box"][1] >= 60 and
+d["box"][3] >= 104' < stats.json ||
+    fail "the sensor view does not show the square in the lower right: $(cat stats.json)"
+  rm out/sensor.png
+  expect_clean_failure "$RENDER" in/square.ply out/x.png -view top
+  expect_clean_failure "$RENDER" in/square.ply out/x.png -view sensor -azimuth 10
+  square_ply 0 1 0 1 -2 40 160 40 > in/behind.ply
+  expect_clean_failure xvfb-run -a "$RENDER" in/behind.ply out/x.png -view sensor
   ;;
 *)
   fail "unknown case"

@@ -29,6 +29,8 @@ set(_pcl_sgc_tool_cases
   evaluate_fail_declared_size
   reconstruct_disk_full
   render_fail_bad_face_index_formats
+  render_vertex_colors
+  render_sensor_view
 )
 
 foreach(_case IN LISTS _pcl_sgc_tool_cases)
@@ -46,4 +48,5 @@ endforeach()
 set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index PROPERTIES
   SKIP_RETURN_CODE 77)
 
-set_tests_properties(tools_render_fail_bad_face_index_formats PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(tools_render_fail_bad_face_index_formats tools_render_vertex_colors
+  tools_render_sensor_view PROPERTIES SKIP_RETURN_CODE 77)
