@@ -46,6 +46,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -448,7 +449,15 @@ writePng(vtkRenderWindow& window,
   writer->SetInputConnection(grabber->GetOutputPort());
 
   vtk_messages.clear();
-  writer->Write();
+  try {
+    writer->Write();
+  }
+  catch (const std::bad_alloc&) { // reading back a very large image
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    error = "not enough memory to write " + output_path;
+    return false;
+  }
   std::error_code status;
   if (vtk_messages.failed() || writer->GetErrorCode() != 0 ||
       !std::filesystem::is_regular_file(temporary, status) ||
@@ -603,8 +612,15 @@ main(int argc, char** argv)
   const bool has_colors = mesh->GetPointData()->GetScalars() != nullptr;
   const vtkSmartPointer<vtkRenderer> renderer = makeScene(*normals, has_colors, options);
   vtkNew<vtkRenderWindow> window;
-  if (!render(*normals, *renderer, options, *vtk_messages, *window, error) ||
-      !writePng(*window, options.output_path, *vtk_messages, error))
+  bool rendered = false;
+  try {
+    rendered = render(*normals, *renderer, options, *vtk_messages, *window, error);
+  }
+  catch (const std::bad_alloc&) { // the window's buffers of a very large image
+    error = apps::format(
+        "not enough memory to render a %dx%d image", options.width, options.height);
+  }
+  if (!rendered || !writePng(*window, options.output_path, *vtk_messages, error))
     return fail(error);
   print_info("%s: wrote %s (%dx%d, %lld vertices, %lld faces)\n",
              kProgram,

@@ -429,6 +429,16 @@ d["box"][3] >= 104' < stats.json ||
   square_ply 0 1 0 1 -2 40 160 40 > in/behind.ply
   expect_clean_failure xvfb-run -a "$RENDER" in/behind.ply out/x.png -view sensor
   ;;
+render_fail_huge_image)
+  require_xvfb
+  # The largest image allowed (16384 x 16384, 805 MB of RGB) with a 3 GB address space:
+  # VTK's std::bad_alloc used to end the tool uncaught (exit 134).
+  square_ply -1 1 -1 1 0 230 20 20 > in/red.ply
+  expect_clean_failure xvfb-run -a bash -c 'ulimit -v 3000000 && exec "$@"' limited "$RENDER" \
+    in/red.ply out/huge.png -width 16384 -height 16384
+  [ "$RC" -eq 1 ] || fail "expected exit 1, got $RC"
+  grep -q "memory" stderr.txt || fail "the message does not say memory: $(cat stderr.txt)"
+  ;;
 *)
   fail "unknown case"
   ;;

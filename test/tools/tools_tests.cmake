@@ -31,6 +31,7 @@ set(_pcl_sgc_tool_cases
   render_fail_bad_face_index_formats
   render_vertex_colors
   render_sensor_view
+  render_fail_huge_image
 )
 
 foreach(_case IN LISTS _pcl_sgc_tool_cases)
@@ -49,4 +50,4 @@ set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index PROPERTI
   SKIP_RETURN_CODE 77)
 
 set_tests_properties(tools_render_fail_bad_face_index_formats tools_render_vertex_colors
-  tools_render_sensor_view PROPERTIES SKIP_RETURN_CODE 77)
+  tools_render_sensor_view tools_render_fail_huge_image PROPERTIES SKIP_RETURN_CODE 77)
