@@ -309,6 +309,10 @@ TEST_F(MeshIo, HeadersDeclaringMoreThanTheFileAreRejected)
   writeText("grid.ply",
             "ply\nformat ascii 1.0\nobj_info num_cols 300000000\nobj_info num_rows 1\n" +
                 triangle_ply_body);
+  // Found by fuzzing: after the vertex element, num_cols alone resizes the grid.
+  writeText("cols.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nobj_info num_cols 300000000\n" +
+                triangle_ply_body.substr(triangle_ply_body.find("property float x")));
   writeText("points.vtk",
             "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 1000000000 float\n"
             "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n");
@@ -319,7 +323,7 @@ TEST_F(MeshIo, HeadersDeclaringMoreThanTheFileAreRejected)
             "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
             "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\nPOINT_DATA 900000000\n"
             "NORMALS n float\n0 0 1 0 0 1 0 0 1\n");
-  for (const char* name : {"grid.ply", "points.vtk", "cells.vtk", "data.vtk"}) {
+  for (const char* name : {"grid.ply", "cols.ply", "points.vtk", "cells.vtk", "data.vtk"}) {
     pcl::PolygonMesh mesh;
     std::string error;
     EXPECT_FALSE(loadPolygonMesh(path(name), mesh, error)) << name;

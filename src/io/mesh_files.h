@@ -70,8 +70,9 @@ readVtkMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& reason
 bool
 checkVtkDeclaredSize(const std::string& path, std::string& reason);
 
-/** Before PCL's PLY reader, which sizes the vertex buffer by obj_info num_cols x num_rows
- * when both are given: that grid must not have more cells than the file has bytes. */
+/** Before PCL's PLY reader, which sizes the vertex buffer by the grid that the vertex
+ * element and obj_info num_cols / num_rows set (in header order): that grid must not have
+ * more cells than the file has bytes. */
 bool
 checkPlyGridSize(const std::string& path, std::string& reason);
 

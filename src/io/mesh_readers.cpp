@@ -22,11 +22,13 @@
 #include <cctype>
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -374,7 +376,10 @@ checkPlyGridSize(const std::string& path, std::string& reason)
   std::error_code ec;
   const std::uint64_t file_size = fs::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t columns = 0, rows = 0;
+  // PCL's reader, line by line: "element vertex N" sets the cloud to N x 1 unless both
+  // sides are set already, obj_info num_cols / num_rows set one side (with atoi(), i.e.
+  // strtol cut to int as glibc does it, into the uint32 width and height).
+  std::uint64_t width = 0, height = 0;
   std::string text;
   for (std::size_t lines = 0; lines < 10000 && std::getline(in, text); ++lines) {
     std::replace(text.begin(), text.end(), '\t', ' ');
@@ -383,17 +388,21 @@ checkPlyGridSize(const std::string& path, std::string& reason)
     words >> key >> name >> value;
     if (key == "end_header")
       break;
-    // PCL reads these with atoi() into the cloud's uint32 width and height.
-    const auto grid = static_cast<std::uint32_t>(std::atoi(value.c_str()));
-    if (key == "obj_info" && name == "num_cols")
-      columns = grid;
+    const auto number = static_cast<std::uint32_t>(
+        static_cast<int>(std::strtol(value.c_str(), nullptr, 10)));
+    if (key == "element" && name == "vertex" && (width == 0 || height == 0)) {
+      width = declaredCount(value);
+      height = 1;
+    }
+    else if (key == "obj_info" && name == "num_cols")
+      width = number;
     else if (key == "obj_info" && name == "num_rows")
-      rows = grid;
+      height = number;
   }
-  if (columns != 0 && rows != 0 && columns * rows > file_size) {
-    reason = "PLY header: obj_info declares a grid of " + std::to_string(columns) + " x " +
-             std::to_string(rows) + " points, more than the " + std::to_string(file_size) +
-             " bytes of the file";
+  if (product(width, height) > file_size) {
+    reason = "PLY header (obj_info, vertex element) declares a grid of " +
+             std::to_string(width) + " x " + std::to_string(height) + " points, more than the " +
+             std::to_string(file_size) + " bytes of the file";
     return false;
   }
   return true;
