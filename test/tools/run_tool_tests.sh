@@ -181,6 +181,69 @@ for _ in range(counts["face"]):
     z += (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
 print(z)
 ' "$1"
+
+# A mesh PLY (ASCII) of two triangles on the square [X0,X1] x [Y0,Y1] at depth Z, its
+# vertices in colour R G B (0..255): png_stats below finds it in a rendered image.
+square_ply() {
+  local x0=$1 x1=$2 y0=$3 y1=$4 z=$5 r=$6 g=$7 b=$8
+  printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n'
+  printf 'property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n'
+  printf 'element face 2\nproperty list uchar int vertex_indices\nend_header\n'
+  printf '%s %s %s %s %s %s\n' "$x0" "$y0" "$z" "$r" "$g" "$b" "$x1" "$y0" "$z" "$r" "$g" "$b" \
+    "$x1" "$y1" "$z" "$r" "$g" "$b" "$x0" "$y1" "$z" "$r" "$g" "$b"
+  printf '3 0 1 2\n3 0 2 3\n'
+}
+
+# Decodes an 8-bit RGB(A) PNG (as vtkPNGWriter writes them) and prints, as JSON, the image
+# size and the pixels that are not the background: count, bounding box, mean colour.
+png_stats() {
+  python3 - "$1" <<'PY'
+import json, struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+pos, idat = 8, b""
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    pos += 12 + n
+    if kind == b"IHDR":
+        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+    elif kind == b"IDAT":
+        idat += body
+ch = {2: 3, 6: 4}[ctype]
+raw, stride, prev, i = zlib.decompress(idat), w * ch, bytearray(w * ch), 0
+count, box, total = 0, [w, h, -1, -1], [0, 0, 0]
+for y in range(h):
+    f, line = raw[i], bytearray(raw[i + 1:i + 1 + stride])
+    i += 1 + stride
+    for x in range(stride):
+        a = line[x - ch] if x >= ch else 0
+        b, c = prev[x], (prev[x - ch] if x >= ch else 0)
+        if f == 1: line[x] = (line[x] + a) & 255
+        elif f == 2: line[x] = (line[x] + b) & 255
+        elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    prev = line
+    for x in range(w):
+        px = line[x * ch:x * ch + 3]
+        if max(abs(px[0] - 242), abs(px[1] - 242), abs(px[2] - 245)) > 12:
+            count += 1
+            box = [min(box[0], x), min(box[1], y), max(box[2], x), max(box[3], y)]
+            total = [t + v for t, v in zip(total, px)]
+mean = [t / max(count, 1) for t in total]
+print(json.dumps({"width": w, "height": h, "count": count, "box": box, "mean": mean}))
+PY
+}
+
+# Skips the case (exit 77) when xvfb-run is not installed.
+require_xvfb() {
+  if ! command -v xvfb-run > /dev/null 2>&1; then
+    echo "xvfb-run not installed: skipped"
+    exit 77
+  fi
 }
 
 case "$CASE" in
@@ -619,6 +682,116 @@ example_pipeline_files)
     expect_clean_failure "$TOOL_DIR/pcl_sgc_example_pipeline" "$input" out/junk.ply
   done
   expect_clean_failure "$TOOL_DIR/pcl_sgc_example_pipeline" in/sphere.xyz out/sphere.xyz
+
+evaluate_fail_nonfinite_mesh)
+  sphere_xyz 100 > in/sphere.xyz
+  # A NaN vertex (PLY), an infinite one (OBJ), and random bytes named .stl whose triangle
+  # count fits the file (random floats: NaN and Inf among them). PCL's kd-tree used to abort.
+  printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n' > in/nan.ply
+  printf 'property float z\nelement face 2\nproperty list uchar int vertex_indices\n' >> in/nan.ply
+  printf 'end_header\n0 0 0\n1 0 0\n0 1 0\nnan 0 1\n3 0 1 2\n3 0 2 3\n' >> in/nan.ply
+  printf 'v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n' > in/inf.obj
+  python3 -c '
+import random, struct, sys
+random.seed(1)
+b = bytearray(random.getrandbits(8) for _ in range(84 + 50 * 78))
+b[80:84] = struct.pack("<I", 78)
+sys.stdout.buffer.write(b)' > in/random.stl
+  for mesh in in/nan.ply in/inf.obj in/random.stl; do
+    expect_clean_failure "$EVALUATE" in/sphere.xyz "$mesh"
+    [ "$RC" -eq 1 ] || fail "expected exit 1 on $mesh, got $RC"
+    grep -q "non-finite" stderr.txt || fail "the message does not name the bad vertex: $(cat stderr.txt)"
+  done
+  ;;
+evaluate_fail_declared_size)
+  sphere_xyz 100 > in/sphere.xyz
+  # Headers that declare far more than the file holds: PCL sizes the vertex buffer by the
+  # obj_info grid (300,000,000 points, 3.6 GB), VTK allocates POINTS (1e9, 12 GB). Under a
+  # 2 GB address-space limit the allocation would fail; the message must name the header.
+  printf 'ply\nformat ascii 1.0\nobj_info num_cols 300000000\nobj_info num_rows 1\n' > in/grid.ply
+  printf 'element vertex 3\nproperty float x\nproperty float y\nproperty float z\n' >> in/grid.ply
+  printf 'element face 1\nproperty list uchar int vertex_indices\nend_header\n' >> in/grid.ply
+  printf '0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >> in/grid.ply
+  printf '# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 1000000000 float\n' > in/points.vtk
+  printf '0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n' >> in/points.vtk
+  for mesh in in/grid.ply in/points.vtk; do
+    expect_clean_failure bash -c 'ulimit -v 2000000 && exec "$@"' limited "$EVALUATE" in/sphere.xyz "$mesh"
+    grep -q "declares" stderr.txt || fail "the message does not name the header: $(cat stderr.txt)"
+  done
+  ;;
+reconstruct_disk_full)
+  sphere_xyz 600 > in/sphere.xyz
+  # A file-size limit of 8 KiB (SIGXFSZ ignored: write() fails with EFBIG, as on a full
+  # disk) while a mesh of about 15 KiB is saved over a good one: the tool must fail and the
+  # good mesh stay as it was, with no temporary file left.
+  for ext in ply obj vtk stl; do
+    expect_success "$RECONSTRUCT" in/sphere.xyz out/mesh.$ext -vertices 300 -q
+    cp out/mesh.$ext good.$ext
+    run bash -c 'trap "" XFSZ; ulimit -f 8 && exec "$@"' limited "$RECONSTRUCT" in/sphere.xyz \
+      out/mesh.$ext -vertices 300 -seed 2 -q
+    [ "$RC" -eq 1 ] || { show_output; fail "expected exit 1 on a full disk ($ext), got $RC"; }
+    grep -q "^Error: " stderr.txt || { show_output; fail "no error message ($ext)"; }
+    cmp -s good.$ext out/mesh.$ext || fail "the existing mesh.$ext was changed"
+    [ "$(ls -A out | wc -l)" -eq 1 ] || { ls -la out >&2; fail "a temporary file was left ($ext)"; }
+    rm out/mesh.$ext
+  done
+  ;;
+render_fail_bad_face_index_formats)
+  require_xvfb
+  # Face indices out of range in each mesh format (the old tool segfaulted in VTK).
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n' > in/bad.obj
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 100000000000000000000\n' > in/huge.obj
+  printf '# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n' > in/bad.vtk
+  printf '0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 7\n' >> in/bad.vtk
+  printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n' > in/neg.ply
+  printf 'property float z\nelement face 1\nproperty list uchar int vertex_indices\n' >> in/neg.ply
+  printf 'end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n' >> in/neg.ply
+  for mesh in in/bad.obj in/huge.obj in/bad.vtk in/neg.ply; do
+    expect_clean_failure xvfb-run -a "$RENDER" "$mesh" out/bad.png
+    [ "$RC" -eq 1 ] || fail "expected exit 1 on $mesh, got $RC"
+  done
+  ;;
+render_vertex_colors)
+  require_xvfb
+  # A red square in front of the default camera: drawn red, or blue with -color.
+  square_ply -1 1 -1 1 0 230 20 20 > in/red.ply
+  expect_success xvfb-run -a "$RENDER" in/red.ply out/red.png -width 160 -height 120
+  png_stats out/red.png > stats.json
+  check_json 'd["count"] > 1000 and d["mean"][0] > d["mean"][1] + 60 and d["mean"][0] > d["mean"][2] + 60' \
+    < stats.json || fail "the vertex colours are not shown: $(cat stats.json)"
+  expect_success xvfb-run -a "$RENDER" in/red.ply out/blue.png -width 160 -height 120 -color 0,0,1
+  png_stats out/blue.png > stats.json
+  check_json 'd["count"] > 1000 and d["mean"][2] > d["mean"][0] + 60' < stats.json ||
+    fail "-color does not override the vertex colours: $(cat stats.json)"
+  ;;
+render_sensor_view)
+  require_xvfb
+  expect_success "$RENDER" -h
+  grep -q -- "-view" stdout.txt stderr.txt || fail "-h does not list -view"
+  # A square at depth 2 with x and y positive: seen from the sensor (x right, y down) it lies
+  # in the lower right quarter of the image, and the view angle frames it (the farther
+  # corner at 80 % of the half image from the centre: row 108 of 120).
+  square_ply 0.2 1 0.3 1 2 40 160 40 > in/square.ply
+  expect_success xvfb-run -a "$RENDER" in/square.ply out/sensor.png -width 160 -height 120 -view sensor
+  png_stats out/sensor.png > stats.json
+  check_json 'd["count"] > 500 and d["box"][0] >= 80 and d["box"][1] >= 60 and
+d["box"][3] >= 104' < stats.json ||
+    fail "the sensor view does not show the square in the lower right: $(cat stats.json)"
+  rm out/sensor.png
+  expect_clean_failure "$RENDER" in/square.ply out/x.png -view top
+  expect_clean_failure "$RENDER" in/square.ply out/x.png -view sensor -azimuth 10
+  square_ply 0 1 0 1 -2 40 160 40 > in/behind.ply
+  expect_clean_failure xvfb-run -a "$RENDER" in/behind.ply out/x.png -view sensor
+  ;;
+render_fail_huge_image)
+  require_xvfb
+  # The largest image allowed (16384 x 16384, 805 MB of RGB) with a 3 GB address space:
+  # VTK's std::bad_alloc used to end the tool uncaught (exit 134).
+  square_ply -1 1 -1 1 0 230 20 20 > in/red.ply
+  expect_clean_failure xvfb-run -a bash -c 'ulimit -v 3000000 && exec "$@"' limited "$RENDER" \
+    in/red.ply out/huge.png -width 16384 -height 16384
+  [ "$RC" -eq 1 ] || fail "expected exit 1, got $RC"
+  grep -q "memory" stderr.txt || fail "the message does not say memory: $(cat stderr.txt)"
   ;;
 *)
   fail "unknown case"

@@ -41,6 +41,13 @@ set(_pcl_sgc_tool_cases
   example_pipeline_files
   reconstruct_fail_voxel_leaf_too_small
   readme_matches_help
+  evaluate_fail_nonfinite_mesh
+  evaluate_fail_declared_size
+  reconstruct_disk_full
+  render_fail_bad_face_index_formats
+  render_vertex_colors
+  render_sensor_view
+  render_fail_huge_image
 )
 
 foreach(_case IN LISTS _pcl_sgc_tool_cases)
@@ -54,6 +61,7 @@ foreach(_case IN LISTS _pcl_sgc_tool_cases)
       $<TARGET_FILE:pcl_sgc_render>)
   set_tests_properties(tools_${_case} PROPERTIES LABELS tools TIMEOUT 60)
 endforeach()
-# 77: xvfb-run is not installed; the mesh writer has no FLOAT64 coordinates (branch meshio).
+# 77: xvfb-run is not installed.
 set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index
-  tools_reconstruct_double_output PROPERTIES SKIP_RETURN_CODE 77)
+  tools_render_fail_bad_face_index_formats tools_render_vertex_colors
+  tools_render_sensor_view tools_render_fail_huge_image PROPERTIES SKIP_RETURN_CODE 77)
