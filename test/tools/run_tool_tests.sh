@@ -181,6 +181,7 @@ for _ in range(counts["face"]):
     z += (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
 print(z)
 ' "$1"
+}
 
 # A mesh PLY (ASCII) of two triangles on the square [X0,X1] x [Y0,Y1] at depth Z, its
 # vertices in colour R G B (0..255): png_stats below finds it in a rendered image.
@@ -682,7 +683,7 @@ example_pipeline_files)
     expect_clean_failure "$TOOL_DIR/pcl_sgc_example_pipeline" "$input" out/junk.ply
   done
   expect_clean_failure "$TOOL_DIR/pcl_sgc_example_pipeline" in/sphere.xyz out/sphere.xyz
-
+  ;;
 evaluate_fail_nonfinite_mesh)
   sphere_xyz 100 > in/sphere.xyz
   # A NaN vertex (PLY), an infinite one (OBJ), and random bytes named .stl whose triangle
