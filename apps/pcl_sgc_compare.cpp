@@ -3,10 +3,12 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file pcl_sgc_compare.cpp
- * Reconstructs one point cloud with three methods and compares the results:
+ * Reconstructs one point cloud with three methods (four on an organized cloud) and compares
+ * the results:
  *  (a) Smart Growing Cells (pcl::SmartGrowingCells, default parameters or -vertices N),
  *  (b) PCL's greedy projection triangulation (pcl::GreedyProjectionTriangulation, "GP3"),
- *  (c) PCL's Poisson reconstruction (pcl::Poisson).
+ *  (c) PCL's Poisson reconstruction (pcl::Poisson),
+ *  (d) on an organized PCD (a depth image), pcl::OrganizedFastMesh ("ofm").
  *
  * Each method gets its best standard set-up. GP3 and Poisson need normals; SGC does not.
  * They are PCA normals (pcl::NormalEstimation, k nearest neighbours) oriented consistently
@@ -36,7 +38,7 @@
  * from the mesh's faces to the samples (compare/surface_distance.h).
  *
  * Output: one table on stdout (or one JSON object with -json); progress and errors go to
- * stderr. Exit codes: 0 all three methods succeeded, 1 bad command line, unreadable input
+ * stderr. Exit codes: 0 every method succeeded, 1 bad command line, unreadable input
  * or output directory that cannot be created, 3 at least one method failed (its row says
  * why). */
 
@@ -48,7 +50,9 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/gp3.h>
+#include <pcl/surface/organized_fast_mesh.h>
 #include <pcl/surface/poisson.h>
+#include <pcl/surface/simplification_remove_unused_vertices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -296,6 +300,7 @@ struct Input {
   std::size_t points = 0;
   double spacing = 0.0; ///< mean nearest-neighbour distance
   bool single_view = false;
+  bool organized = false; ///< a PCD with height > 1: pcl::OrganizedFastMesh runs too
   Eigen::Vector3f sensor_origin = Eigen::Vector3f::Zero();
 };
 
@@ -341,7 +346,8 @@ readSensor(const std::string& path, Input& input)
   if (pcl::PCDReader().readHeader(path, header, origin, orientation, version, type, data_index) < 0)
     return;
   input.sensor_origin = origin.head<3>();
-  input.single_view = header.height > 1 || !input.sensor_origin.isZero();
+  input.organized = header.height > 1;
+  input.single_view = input.organized || !input.sensor_origin.isZero();
 }
 
 /** Loads the input once in the parent (for the evaluation and the derived parameters). */
@@ -724,6 +730,62 @@ runPoisson(const Options& options, const Input& input, const NormalSettings& nor
   return r;
 }
 
+/** The organized cloud of an organized file, any field type, invalid pixels kept as NaN
+ * (pcl::OrganizedFastMesh works on the image grid). */
+bool
+loadOrganized(const std::string& path, Cloud& cloud, std::string& error)
+{
+  pcl::PCLPointCloud2 blob;
+  pcl::sgc::Points points;
+  if (!pcl::sgc::loadPointCloud(path, blob, error))
+    return false;
+  if (blob.height < 2 || !pcl::sgc::getPoints(blob, points)) {
+    error = path + ": not an organized cloud with x, y and z";
+    return false;
+  }
+  cloud.resize(blob.width, blob.height);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    cloud[i] = pcl::PointXYZ(static_cast<float>(points[i].x()),
+                             static_cast<float>(points[i].y()),
+                             static_cast<float>(points[i].z()));
+  cloud.is_dense = false;
+  cloud.sensor_origin_.head<3>() = Eigen::Vector3f::Zero();
+  return true;
+}
+
+/** (d) On organized input only: pcl::OrganizedFastMesh, triangles between neighbouring
+ * pixels with PCL's adaptive cut, shadowed faces (seen edge-on from the sensor, PCL's
+ * default angle tolerance) left out; the vertices no triangle uses (invalid and shadowed
+ * pixels) are removed with pcl::surface::SimplificationRemoveUnusedVertices. Needs neither
+ * normals nor parameters. */
+MethodResult
+runOrganizedFastMesh(const Options& options)
+{
+  MethodResult r = namedResult("ofm", options.outdir);
+  r.parameters = "pixel size 1, adaptive cut, shadowed faces left out, unused vertices removed";
+  r.parameters_json = "{\"triangle_pixel_size\":1,\"triangulation\":\"adaptive_cut\","
+                      "\"store_shadowed_faces\":false}";
+  Cloud::Ptr cloud(new Cloud);
+  r.report = apps::runInChild(
+      r.mesh_path,
+      [&](std::string& error) { return loadOrganized(options.input_path, *cloud, error); },
+      [&](pcl::PolygonMesh& mesh, double&, std::string& error) {
+        pcl::OrganizedFastMesh<pcl::PointXYZ> ofm;
+        ofm.setTrianglePixelSize(1);
+        ofm.setTriangulationType(pcl::OrganizedFastMesh<pcl::PointXYZ>::TRIANGLE_ADAPTIVE_CUT);
+        ofm.storeShadowedFaces(false);
+        ofm.setInputCloud(cloud);
+        pcl::PolygonMesh grid;
+        ofm.reconstruct(grid);
+        pcl::surface::SimplificationRemoveUnusedVertices().simplify(grid, mesh);
+        if (!mesh.polygons.empty())
+          return true;
+        error = "the method made no mesh";
+        return false;
+      });
+  return r;
+}
+
 /** Evaluates every method's mesh, in the parent, after every child has finished; true when
  * all of them succeeded. */
 bool
@@ -762,6 +824,8 @@ main(int argc, char** argv)
   results.push_back(runSgc(options));
   results.push_back(runGp3(options, input, normals));
   results.push_back(runPoisson(options, input, normals));
+  if (input.organized)
+    results.push_back(runOrganizedFastMesh(options));
   const bool all_ok = evaluateAll(input, results);
   if (options.json)
     printJson(options.input_path, input, results);

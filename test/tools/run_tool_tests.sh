@@ -582,6 +582,13 @@ d["methods"][2]["parameters"]["orientation"] == "sensor"' < stdout.txt ||
     python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0 else 1)" \
       "$(area_vector_z out/$mesh.ply)" || fail "the $mesh mesh does not face the sensor"
   done
+  # An organized cloud gets PCL's OrganizedFastMesh as a fourth method: the 40 x 30 grid
+  # as one disc of 2 x 39 x 29 triangles.
+  check_json 'len(d["methods"]) == 4 and d["methods"][3]["method"] == "ofm" and
+d["methods"][3]["ok"] and d["methods"][3]["faces"] == 2262 and
+d["methods"][3]["evaluation"]["topology"]["components"] == 1 and
+d["methods"][3]["evaluation"]["topology"]["boundary_loops"] == 1' < stdout.txt ||
+    fail "no OrganizedFastMesh disc for the organized cloud: $(cat stdout.txt)"
   expect_success "$COMPARE" in/wall.pcd -outdir out -vertices 300 -json -orientation tree
   check_json 'd["methods"][2]["parameters"]["orientation"] == "tree"' < stdout.txt ||
     fail "-orientation tree was not used: $(cat stdout.txt)"
