@@ -65,6 +65,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/mesh/mesh_observer.cpp
   src/mesh/ring_cache.cpp
   src/mesh/delaunay_flips.cpp
+  src/mesh/self_intersections.cpp
   src/spatial/sample_index.cpp
   src/spatial/winner_index.cpp
   src/spatial/sample_set.cpp
@@ -102,6 +103,7 @@ pcl_sgc_add_library(pcl_sgc_eval eval
   src/eval/feature_distances.cpp
   src/eval/mesh_metrics.cpp
 )
+target_link_libraries(pcl_sgc_eval PUBLIC pcl_sgc) # evaluateMesh() counts self-intersections
 
 # ---------------------------------------------------------------------------
 if(PCL_SGC_BUILD_APPS)

@@ -6,6 +6,7 @@
 #include "learning/trainer.h"
 
 #include <pcl_sgc/engine.h>
+#include <pcl_sgc/self_intersections.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -335,6 +336,7 @@ Engine::run(TriangleMesh& out, std::string& error)
   statistics_.winner_error_rms /= frame_->scale;
   statistics_.vertices = out.vertices.size();
   statistics_.faces = out.triangles.size();
+  statistics_.self_intersecting_pairs = findSelfIntersections(out, 0).face_pairs;
   statistics_.seconds_total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return true;

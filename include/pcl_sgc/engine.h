@@ -50,6 +50,9 @@ struct Statistics {
   std::size_t target_vertices = 0; ///< the vertex target the run used
   std::size_t vertices = 0;       ///< vertices of the output mesh
   std::size_t faces = 0;          ///< triangles of the output mesh
+  /** \brief Pairs of output faces that share no vertex and intersect, decided
+   * exactly (findSelfIntersections()); a clean mesh has none. */
+  std::size_t self_intersecting_pairs = 0;
   double seconds_total = 0.0;     ///< whole run, including set-up and output
   double seconds_lookup = 0.0;    ///< winner lookup
   double seconds_adaption = 0.0;  ///< moving the winner and smoothing its neighbours

@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <pcl_sgc/self_intersections.h>
 #include <pcl_sgc/types.h>
 
 #include <Eigen/Core>
@@ -157,11 +158,17 @@ struct FeatureDistanceReport {
   double rms_mesh_to_truth = 0.0; ///< RMS of the same distances
 };
 
-/** \brief Everything evaluateMesh() measures. */
+/** \brief Everything evaluateMesh() measures. A mesh is clean when it has
+ * no non-manifold edge (topology) and no self-intersecting face pair
+ * (self_intersections). */
 struct MeshEvaluation {
   TopologyReport topology; ///< combinatorial topology
   QualityReport quality;   ///< triangle and valence quality
   DistanceReport distance; ///< two-sided distances to the samples
+  /** \brief Exact self-intersections (findSelfIntersections()), the first
+   * kListedSelfIntersections pairs listed. */
+  SelfIntersectionReport self_intersections;
+  static constexpr std::size_t kListedSelfIntersections = 10;
 };
 
 /** \brief Closest point of the (solid) triangle abc to p. A degenerate triangle is handled
@@ -189,7 +196,8 @@ computeQuality(const TriangleMesh& mesh);
 DistanceReport
 computeDistances(const Points& samples, const TriangleMesh& mesh);
 
-/** \brief computeTopology(), computeQuality() and computeDistances() together. */
+/** \brief computeTopology(), computeQuality(), computeDistances() and
+ * findSelfIntersections() together. */
 MeshEvaluation
 evaluateMesh(const Points& samples, const TriangleMesh& mesh);
 

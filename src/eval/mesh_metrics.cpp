@@ -97,12 +97,25 @@ writeDistanceJson(std::ostream& os, const DistanceReport& d)
   os << "}";
 }
 
+void
+writeSelfIntersectionsJson(std::ostream& os, const SelfIntersectionReport& r)
+{
+  os << "{\"face_pairs\":" << r.face_pairs << ",\"faces\":" << r.faces
+     << ",\"skipped_faces\":" << r.skipped_faces << ",\"pairs\":[";
+  for (std::size_t i = 0; i < r.pairs.size(); ++i)
+    os << (i ? "," : "") << "[" << r.pairs[i][0] << "," << r.pairs[i][1] << "]";
+  os << "]}";
+}
+
 } // namespace
 
 MeshEvaluation
 evaluateMesh(const Points& samples, const TriangleMesh& mesh)
 {
-  return {computeTopology(mesh), computeQuality(mesh), computeDistances(samples, mesh)};
+  return {computeTopology(mesh),
+          computeQuality(mesh),
+          computeDistances(samples, mesh),
+          findSelfIntersections(mesh, MeshEvaluation::kListedSelfIntersections)};
 }
 
 std::string
@@ -116,6 +129,8 @@ toJson(const MeshEvaluation& evaluation)
   writeQualityJson(os, evaluation.quality);
   os << ",\"distance\":";
   writeDistanceJson(os, evaluation.distance);
+  os << ",\"self_intersections\":";
+  writeSelfIntersectionsJson(os, evaluation.self_intersections);
   os << "}";
   return os.str();
 }
@@ -153,6 +168,12 @@ toText(const MeshEvaluation& evaluation)
   os << "  bbox longest edge " << d.bbox_longest_edge << ", mean sample spacing "
      << d.mean_sample_spacing << ", samples within 0.1 spacing "
      << d.samples_within_tenth_spacing_fraction << "\n";
+  const SelfIntersectionReport& s = evaluation.self_intersections;
+  os << "self-intersections: " << s.face_pairs << " face pair(s) over " << s.faces << " face(s), "
+     << s.skipped_faces << " degenerate or invalid face(s) not tested";
+  for (std::size_t i = 0; i < s.pairs.size(); ++i)
+    os << (i ? " " : "; first ") << s.pairs[i][0] << "/" << s.pairs[i][1];
+  os << "\n";
   return os.str();
 }
 
