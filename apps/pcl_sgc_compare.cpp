@@ -499,7 +499,7 @@ printTable(const std::string& input_path,
               input_path.c_str(),
               input.points,
               input.spacing);
-  std::printf("%-8s %7s %7s %7s %7s %8s %6s %6s %8s %8s %8s %8s %6s %6s %5s %6s %5s\n",
+  std::printf("%-8s %7s %7s %7s %7s %8s %6s %6s %8s %8s %8s %8s %6s %6s %5s %6s %6s %5s\n",
               "method",
               "total s",
               "meth s",
@@ -516,6 +516,7 @@ printTable(const std::string& input_path,
               "bloops",
               "comps",
               "nm e+v",
+              "self x",
               "genus");
   for (const MethodResult& r : results) {
     if (!r.evaluated) {
@@ -528,7 +529,7 @@ printTable(const std::string& input_path,
     const double size =
         d.bbox_longest_edge > 0.0 ? d.bbox_longest_edge : std::numeric_limits<double>::quiet_NaN();
     std::printf("%-8s %7.2f %7.2f %7.1f %7zu %8zu %6.1f %6.1f %8.2e %8.2e %8.2e %8.2e %6.2f %6zu "
-                "%5zu %6zu %5ld\n",
+                "%5zu %6zu %6zu %5ld\n",
                 r.name.c_str(),
                 r.report.total_seconds,
                 r.report.seconds,
@@ -545,6 +546,7 @@ printTable(const std::string& input_path,
                 t.boundary_loops,
                 t.components,
                 t.non_manifold_edges + t.non_manifold_vertices,
+                r.evaluation.self_intersections.face_pairs,
                 largestGenus(t));
   }
   std::string normal_times;
@@ -559,7 +561,8 @@ printTable(const std::string& input_path,
       "s>m: from each sample to the mesh surface; m>s: from points spread over the faces (at\n"
       "most s apart, area-weighted) to their nearest sample; both over the longest bounding-\n"
       "box edge; far: share of the mesh area farther than %g s from every sample; bloops:\n"
-      "boundary loops; comps: components; nm e+v: non-manifold edges + vertices; genus: of\n"
+      "boundary loops; comps: components; nm e+v: non-manifold edges + vertices; self x:\n"
+      "self-intersecting face pairs (exact; faces sharing a vertex not counted); genus: of\n"
       "the largest component.\n",
       normal_times.c_str(),
       kFarSpacings);

@@ -406,8 +406,14 @@ printSummary(double seconds,
   print_value("%ld", genus);
   print_info(", non-manifold edges ");
   print_value("%zu", topology.non_manifold_edges);
+  print_info(", self-intersecting face pairs ");
+  print_value("%zu", statistics.self_intersecting_pairs);
   print_info(", oriented ");
   print_value("%s", topology.oriented ? "yes" : "no");
+  // The project's "clean": no non-manifold edge and no self-intersection.
+  const bool clean = topology.non_manifold_edges == 0 && statistics.self_intersecting_pairs == 0;
+  print_info(", clean ");
+  print_value("%s", clean ? "yes" : "no");
   print_info("\nQuality: Delaunay ");
   print_value("%.1f%%", 100.0 * quality.delaunay_fraction);
   print_info(", angles >= 30 deg ");

@@ -4,6 +4,7 @@
  */
 #include <pcl_sgc/point_io.h>
 #include "io_detail.h"
+#include "mesh_files.h"
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
@@ -329,8 +330,11 @@ loadPcd(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 bool
 loadPly(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 {
+  std::string reason;
   if (!checkPlyDeclaredSize(path, error))
     return false;
+  if (!checkPlyGridSize(path, reason))
+    return fail(error, path, reason);
   pcl::PLYReader reader;
   if (!guardedRead([&] { return reader.read(path, cloud) >= 0; }))
     return fail(error, path, "PLY reader failed");

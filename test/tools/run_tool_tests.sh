@@ -727,6 +727,24 @@ evaluate_fail_declared_size)
     grep -q "declares" stderr.txt || fail "the message does not name the header: $(cat stderr.txt)"
   done
   ;;
+reconstruct_fail_declared_grid)
+  # The point loader had the mesh loader's hole: PCL's PLY reader sizes the cloud by the
+  # obj_info grid (300,000,000 points, 3.6 GB) before reading a vertex.
+  printf 'ply\nformat ascii 1.0\nobj_info num_cols 300000000\nobj_info num_rows 1\n' > in/grid.ply
+  printf 'element vertex 3\nproperty float x\nproperty float y\nproperty float z\n' >> in/grid.ply
+  printf 'end_header\n0 0 0\n1 0 0\n0 1 0\n' >> in/grid.ply
+  expect_clean_failure bash -c 'ulimit -v 2000000 && exec "$@"' limited "$RECONSTRUCT" in/grid.ply \
+    out/grid.ply
+  grep -q "declares" stderr.txt || fail "the message does not name the header: $(cat stderr.txt)"
+  ;;
+reconstruct_summary_clean)
+  # The summary counts self-intersecting face pairs and calls a mesh clean only with none
+  # and no non-manifold edge.
+  sphere_xyz 2000 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/s.ply -vertices 500
+  grep -q "self-intersecting face pairs 0" stdout.txt || fail "no count: $(cat stdout.txt)"
+  grep -q "clean yes" stdout.txt || fail "a clean sphere not called clean: $(cat stdout.txt)"
+  ;;
 reconstruct_disk_full)
   sphere_xyz 600 > in/sphere.xyz
   # A file-size limit of 8 KiB (SIGXFSZ ignored: write() fails with EFBIG, as on a full

@@ -41,6 +41,8 @@ set(_pcl_sgc_tool_cases
   example_pipeline_files
   reconstruct_fail_voxel_leaf_too_small
   readme_matches_help
+  reconstruct_fail_declared_grid
+  reconstruct_summary_clean
   evaluate_fail_nonfinite_mesh
   evaluate_fail_declared_size
   reconstruct_disk_full
