@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -186,6 +187,55 @@ expectedSteps(const Parameters& p, std::size_t target)
          (static_cast<double>(p.steps_per_split) + p.settle_steps_per_vertex);
 }
 
+/** Principal axis and mean of the points selected by take (in the frame). */
+template <typename Take>
+std::pair<Eigen::Vector3d, Eigen::Vector3d>
+principalLine(const Points& points, const Frame& frame, Take take)
+{
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (take(i)) {
+      mean += (points[i] - frame.center) * frame.scale;
+      ++n;
+    }
+  mean /= static_cast<double>(std::max<std::size_t>(n, 1));
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (take(i)) {
+      const Eigen::Vector3d d = (points[i] - frame.center) * frame.scale - mean;
+      covariance += d * d.transpose();
+    }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  return {mean, solver.eigenvectors().col(2)};
+}
+
+/** Samples on one line, to within kLineTolerance of the frame: the line is fitted to all
+ * samples, then again to the half nearest to it, so a few points off a line do not tilt it.
+ * A line with a point or a few beside it spans no surface either (issue 22: such inputs
+ * gave meshes of degenerate faces). */
+std::size_t
+samplesOnOneLine(const Points& points, const Frame& frame)
+{
+  constexpr double kLineTolerance = 1e-6;
+  const auto distances = [&](const std::pair<Eigen::Vector3d, Eigen::Vector3d>& line) {
+    std::vector<double> d(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3d q = (points[i] - frame.center) * frame.scale - line.first;
+      d[i] = (q - q.dot(line.second) * line.second).norm();
+    }
+    return d;
+  };
+  std::vector<double> d = distances(principalLine(points, frame, [](std::size_t) { return true; }));
+  std::vector<double> sorted = d;
+  const auto half = static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), sorted.begin() + half, sorted.end());
+  const double median = sorted[static_cast<std::size_t>(half)];
+  d = distances(principalLine(points, frame, [&](std::size_t i) { return d[i] <= median; }));
+  return static_cast<std::size_t>(
+      std::count_if(d.begin(), d.end(), [](double x) { return x <= kLineTolerance; }));
+}
+
 /** Sorts local-frame samples along the Morton curve (ties keep input order). */
 void
 sortSpatially(std::vector<Eigen::Vector3f>& samples)
@@ -296,6 +346,15 @@ Engine::run(TriangleMesh& out, std::string& error)
   if (isCollinear(samples_, frame)) {
     error = "the " + std::to_string(samples_.size()) +
             " valid samples lie on one line: they span no surface";
+    return false;
+  }
+  // Refused: a line with fewer than 4 points beside it, or with under 1 % of the samples.
+  const std::size_t on_line = samplesOnOneLine(samples_, frame);
+  const std::size_t off_line = samples_.size() - on_line;
+  if ((off_line < 4 && on_line > off_line) || off_line < samples_.size() / 100) {
+    error = std::to_string(on_line) + " of the " + std::to_string(samples_.size()) +
+            " valid samples lie on one line, and the other " + std::to_string(off_line) +
+            " are too few to span a surface";
     return false;
   }
   if (!trainer_) {

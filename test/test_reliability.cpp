@@ -802,6 +802,26 @@ TEST(Reliability, ThreeDistinctPointsRepeatedAreRefused)
   EXPECT_NE(r.error.find("4 distinct"), std::string::npos) << r.error;
 }
 
+// A line plus a point or two gave meshes of nearly all degenerate faces; it spans no surface.
+TEST(Reliability, ALineWithAFewPointsBesideItIsRefused)
+{
+  for (const std::size_t beside : {1u, 3u}) {
+    Points points;
+    for (int i = 0; i < 1000; ++i)
+      points.emplace_back(0.001 * i, 0.5 * 0.001 * i, 0.0);
+    for (std::size_t k = 0; k < beside; ++k)
+      points.emplace_back(0.3 + 0.1 * static_cast<double>(k), 0.9, 0.2);
+    const EngineResult r = runEngine(points, smallParameters(200));
+    EXPECT_FALSE(r.ok) << beside;
+    EXPECT_NE(r.error.find("lie on one line"), std::string::npos) << r.error;
+  }
+  // A sphere with a third of its samples on a line through it still spans a surface.
+  Points sphere = test::sampleSphere(2000, 1.0, Eigen::Vector3d::Zero(), 4);
+  for (int i = 0; i < 1000; ++i)
+    sphere.emplace_back(-1.0 + 0.002 * i, 0.0, 0.0);
+  EXPECT_TRUE(runEngine(sphere, smallParameters(200)).ok);
+}
+
 // -steps_per_split 4294967295 or -settle_steps 1e6 ran for hours: such runs are refused
 // before training starts.
 TEST(Reliability, PracticallyEndlessRunsAreRefused)
