@@ -14,7 +14,20 @@ install(FILES ${PROJECT_BINARY_DIR}/include/pcl_sgc/version.h
 file(RELATIVE_PATH PCL_SGC_PC_PREFIX_FROM_PCDIR
   ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" PCL_SGC_PC_PREFIX_FROM_PCDIR "${PCL_SGC_PC_PREFIX_FROM_PCDIR}")
-configure_file(${PROJECT_SOURCE_DIR}/cmake/pcl_sgc.pc.in ${PROJECT_BINARY_DIR}/pcl_sgc.pc @ONLY)
+# Relative to the prefix also when CMAKE_INSTALL_LIBDIR or _INCLUDEDIR were given absolute.
+file(RELATIVE_PATH PCL_SGC_PC_LIBDIR ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH PCL_SGC_PC_INCLUDEDIR ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_INCLUDEDIR})
+# A static pcl_sgc_io calls VTK's writers and readers itself, and PCL's .pc files do not
+# list VTK: a static build's Libs name the VTK libraries it uses (their files, as Debian
+# ships no VTK .pc files).
+set(PCL_SGC_PC_STATIC_LIBS "")
+if(NOT BUILD_SHARED_LIBS)
+  foreach(module IOLegacy IOGeometry IOCore CommonExecutionModel CommonDataModel CommonMisc CommonCore)
+    string(APPEND PCL_SGC_PC_STATIC_LIBS " $<TARGET_LINKER_FILE:VTK::${module}>")
+  endforeach()
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/pcl_sgc.pc.in ${PROJECT_BINARY_DIR}/pcl_sgc.pc.in @ONLY)
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/pcl_sgc.pc INPUT ${PROJECT_BINARY_DIR}/pcl_sgc.pc.in)
 install(FILES ${PROJECT_BINARY_DIR}/pcl_sgc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 set(PCL_SGC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_sgc)

@@ -323,7 +323,13 @@ TEST_F(MeshIo, HeadersDeclaringMoreThanTheFileAreRejected)
             "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
             "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\nPOINT_DATA 900000000\n"
             "NORMALS n float\n0 0 1 0 0 1 0 0 1\n");
-  for (const char* name : {"grid.ply", "cols.ply", "points.vtk", "cells.vtk", "data.vtk"}) {
+  // Found in review: PCL skips an obj_info line without a value, the guard read it as 0.
+  writeText("valueless.ply",
+            "ply\nformat ascii 1.0\nobj_info num_cols 30000\nobj_info num_cols\n"
+            "obj_info num_rows 30000\n" +
+                triangle_ply_body);
+  for (const char* name :
+       {"grid.ply", "cols.ply", "valueless.ply", "points.vtk", "cells.vtk", "data.vtk"}) {
     pcl::PolygonMesh mesh;
     std::string error;
     EXPECT_FALSE(loadPolygonMesh(path(name), mesh, error)) << name;
@@ -407,6 +413,23 @@ TEST_F(MeshIo, ObjCoordinatesStayFloatWhenAFloatHoldsThem)
   TriangleMesh triangles;
   ASSERT_TRUE(toTriangleMesh(mesh, triangles, error)) << error;
   EXPECT_EQ(triangles.vertices[0].x(), 4200000.25);
+}
+
+// Found in review: "f 1//3 2//1 3//2" gives each corner another vertex's normal; taking
+// vn i as the normal of v i permuted them. Per-corner normals are left out.
+TEST_F(MeshIo, ObjNormalsPerCornerAreNotTakenAsVertexNormals)
+{
+  const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 1 0 0\nvn 0 1 0\nvn 0 0 1\n";
+  writeText("per_vertex.obj", vertices + "f 1//1 2//2 3//3\n");
+  writeText("per_corner.obj", vertices + "f 1//3 2//1 3//2\n");
+  TriangleMesh mesh;
+  std::string error;
+  ASSERT_TRUE(loadTriangleMesh(path("per_vertex.obj"), mesh, error)) << error;
+  ASSERT_EQ(mesh.normals.size(), 3u);
+  EXPECT_EQ(mesh.normals[0], Eigen::Vector3d(1, 0, 0));
+  ASSERT_TRUE(loadTriangleMesh(path("per_corner.obj"), mesh, error)) << error;
+  EXPECT_TRUE(mesh.normals.empty());
+  EXPECT_EQ(mesh.triangles.size(), 1u);
 }
 
 TEST_F(MeshIo, WritingAnIndexOutOfRangeIsRefused)

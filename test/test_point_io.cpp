@@ -254,6 +254,17 @@ TEST_F(PointIo, TextHeaderLinesAreSkipped)
   EXPECT_NE(error.find("line 2"), std::string::npos) << error;
 }
 
+// A line of separators only (",,,") left the token list empty and was read at [0]
+// (out of bounds; found in review). It counts as blank.
+TEST_F(PointIo, SeparatorOnlyLinesAreBlank)
+{
+  writeText("commas.xyz", "1 2 3\n,,,\n4 5 6\n , \n");
+  Points points;
+  std::string error;
+  ASSERT_TRUE(loadPoints(path("commas.xyz"), points, error)) << error;
+  EXPECT_EQ(points.size(), 2u);
+}
+
 TEST_F(PointIo, TextCloudsLoadAsDoublesWithPtsIntensityAndColour)
 {
   writeText("scan.PTS", "2\n500000.125 4200000.5 10 -200 255 128 0\n1 2 3 7 0 0 255\n"

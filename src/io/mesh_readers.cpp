@@ -255,6 +255,20 @@ withCoordinates(const pcl::PCLPointCloud2& cloud,
   return result;
 }
 
+/** False when an OBJ face corner ("v/vt/vn" or "v//vn") names a normal other than the
+ * normal of its own vertex number: the normals are then per corner, not per vertex. */
+bool
+cornerNormalIsVertexNormal(const std::string& corner, std::int64_t vertex, std::size_t normals)
+{
+  const std::size_t first = corner.find('/');
+  const std::size_t second = first == std::string::npos ? first : corner.find('/', first + 1);
+  if (second == std::string::npos || second + 1 >= corner.size())
+    return true;
+  const std::int64_t n = std::strtoll(corner.c_str() + second + 1, nullptr, 10);
+  const std::int64_t normal = n > 0 ? n - 1 : static_cast<std::int64_t>(normals) + n;
+  return normal == vertex;
+}
+
 bool
 readObjMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& reason)
 {
@@ -266,6 +280,7 @@ readObjMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& reason
   Points vertices, normals;
   std::vector<pcl::Vertices> polygons;
   bool float_holds = true;
+  bool vertex_normals = true; // every face corner uses the normal of its vertex's number
   std::string text;
   std::vector<std::string> tokens;
   for (std::size_t number = 1; std::getline(in, text); ++number) {
@@ -284,6 +299,7 @@ readObjMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& reason
           return false;
         }
         polygon.vertices.push_back(static_cast<pcl::index_t>(index));
+        vertex_normals = vertex_normals && cornerNormalIsVertexNormal(corner, index, normals.size());
       }
       polygons.push_back(polygon);
       continue;
@@ -306,7 +322,9 @@ readObjMesh(const std::string& path, pcl::PolygonMesh& mesh, std::string& reason
     reason = "read error";
     return false;
   }
-  const bool with_normals = !normals.empty() && normals.size() == vertices.size();
+  // Normals per corner (f 1//3 ...) have no place in a per-vertex cloud: left out.
+  const bool with_normals =
+      !normals.empty() && normals.size() == vertices.size() && vertex_normals;
   mesh.cloud = objCloud(vertices,
                         with_normals ? &normals : nullptr,
                         float_holds ? pcl::PCLPointField::FLOAT32 : pcl::PCLPointField::FLOAT64);
@@ -379,7 +397,7 @@ checkPlyGridSize(const std::string& path, std::string& reason)
   // PCL's reader, line by line: "element vertex N" sets the cloud to N x 1 unless both
   // sides are set already, obj_info num_cols / num_rows set one side (with atoi(), i.e.
   // strtol cut to int as glibc does it, into the uint32 width and height).
-  std::uint64_t width = 0, height = 0;
+  std::uint64_t width = 0, height = 0, widest = 0, tallest = 0;
   std::string text;
   for (std::size_t lines = 0; lines < 10000 && std::getline(in, text); ++lines) {
     std::replace(text.begin(), text.end(), '\t', ' ');
@@ -394,12 +412,18 @@ checkPlyGridSize(const std::string& path, std::string& reason)
       width = declaredCount(value);
       height = 1;
     }
-    else if (key == "obj_info" && name == "num_cols")
+    else if (key == "obj_info" && name == "num_cols" && !value.empty())
       width = number;
-    else if (key == "obj_info" && name == "num_rows")
+    else if (key == "obj_info" && name == "num_rows" && !value.empty())
       height = number;
+    // PCL skips obj_info lines without a value, and a later line may set the other side:
+    // the largest grid any order of the lines could give must fit.
+    widest = std::max(widest, width);
+    tallest = std::max(tallest, height);
   }
-  if (product(width, height) > file_size) {
+  if (product(widest, tallest) > file_size) {
+    width = widest;
+    height = tallest;
     reason = "PLY header (obj_info, vertex element) declares a grid of " +
              std::to_string(width) + " x " + std::to_string(height) + " points, more than the " +
              std::to_string(file_size) + " bytes of the file";

@@ -174,10 +174,12 @@ isCoordinate(const std::string& name)
   return name == "x" || name == "y" || name == "z";
 }
 
+/** PCL's packed colour: rgb or rgba in a 32-bit word (any other size is written as a
+ * plain field). */
 bool
-isColor(const std::string& name)
+isColor(const pcl::PCLPointField& field)
 {
-  return name == "rgb" || name == "rgba";
+  return (field.name == "rgb" || field.name == "rgba") && pcl::getFieldSize(field.datatype) == 4;
 }
 
 /** One vertex property of the PLY file: a coordinate, a colour (3 or 4 uchar properties)
@@ -204,7 +206,7 @@ plyColumns(const pcl::PCLPointCloud2& cloud, std::uint8_t coordinates, std::stri
     const bool blank = name.empty() || name.find_first_of(" \t\r\n") != std::string::npos;
     if (name == "_" || blank || type == nullptr || field.count > 1 ||
         std::uint64_t{field.offset} + pcl::getFieldSize(field.datatype) > cloud.point_step ||
-        !declared.insert(isColor(name) ? std::string("red") : name).second) {
+        !declared.insert(isColor(field) ? std::string("red") : name).second) {
       PCL_WARN("[pcl::sgc::savePolygonMesh] field '%s' is not written to the PLY file\n",
                field.name.c_str());
       continue;
@@ -213,7 +215,7 @@ plyColumns(const pcl::PCLPointCloud2& cloud, std::uint8_t coordinates, std::stri
       columns.push_back({&field, name[0] - 'x'});
       header += std::string("property ") + coordinate_type + " " + name + "\n";
     }
-    else if (isColor(name)) {
+    else if (isColor(field)) {
       columns.push_back({&field, -1});
       header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
       if (name == "rgba")
@@ -241,7 +243,7 @@ writePlyColumn(CheckedFile& file,
     else
       file.writeValue(static_cast<float>(xyz[column.coordinate]));
   }
-  else if (isColor(field.name)) {
+  else if (isColor(field)) {
     // pcl::RGB packs the colour as 0xAARRGGBB in a 32-bit word (float or uint32).
     std::uint32_t packed = 0;
     std::memcpy(&packed, point + field.offset, sizeof(packed));

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -413,6 +414,8 @@ readTextCloud(const std::string& path, bool pts, TextCloud& cloud, std::string& 
     if (isBlankOrComment(line))
       continue;
     const std::vector<std::string> tokens = textTokens(line);
+    if (tokens.empty()) // only separators, e.g. ",,,"
+      continue;
     double value[7];
     const bool first_is_number = parseNumber(tokens[0], value[0]);
     if (header_possible && !first_is_number) {
@@ -448,6 +451,12 @@ readTextCloud(const std::string& path, bool pts, TextCloud& cloud, std::string& 
     return fail(error, path, "read error");
   if (cloud.xyz.empty())
     return fail(error, path, "no points");
+  // PCLPointCloud2 counts its bytes in 32 bits (row_step): at most 32 bytes per point here.
+  if (cloud.xyz.size() > std::numeric_limits<std::uint32_t>::max() / 32)
+    return fail(error,
+                path,
+                std::to_string(cloud.xyz.size()) +
+                    " points are more than a PCL point cloud can hold; split the file");
   return true;
 }
 
@@ -495,7 +504,7 @@ textToPclCloud(const TextCloud& text)
   cloud.row_step = step * cloud.width;
   cloud.is_bigendian = false;
   cloud.is_dense = true;
-  cloud.data.resize(std::size_t{cloud.row_step});
+  cloud.data.resize(std::size_t{step} * text.xyz.size());
   for (std::size_t i = 0; i < text.xyz.size(); ++i) {
     std::uint8_t* point = &cloud.data[i * step];
     std::memcpy(point, text.xyz[i].data(), 3 * sizeof(double));
@@ -661,7 +670,7 @@ floatCloud(const Points& points, const Points* normals)
   cloud.row_step = cloud.point_step * cloud.width;
   cloud.is_bigendian = false;
   cloud.is_dense = true;
-  cloud.data.resize(std::size_t{cloud.row_step});
+  cloud.data.resize(std::size_t{cloud.point_step} * points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     float values[6];
     for (int k = 0; k < 3; ++k) {

@@ -12,7 +12,7 @@
 #                          BUILD_SHARED_LIBS=ON, tests off and GoogleTest unfindable),
 #                          build it in <work>/library and install that instead of
 #                          PCL_SGC_BINARY_DIR; the consumer must then load libpcl_sgc.so,
-#                          and a second consumer is built with pkg-config alone.
+#                          (the pkg-config consumer below runs for both builds).
 # Steps: cmake --install into <work>/prefix; configure the consumer with
 # CMAKE_PREFIX_PATH=<work>/prefix; check that it found pcl_sgc in the prefix (not
 # the build tree); build it; run it. Any failure is a FATAL_ERROR (exit code 1).
@@ -117,27 +117,29 @@ if(DOWNSTREAM_LIBRARY_SOURCE_DIR)
   if(NOT rc EQUAL 0 OR NOT uses_shared)
     message(FATAL_ERROR "downstream: ${exe} does not load libpcl_sgc.so from ${real_prefix}:\n${linked}")
   endif()
-  # pkg-config alone, as a Makefile user would: pkg-config --cflags --libs pcl_sgc.
-  find_program(PKG_CONFIG_EXECUTABLE pkg-config)
-  if(NOT PKG_CONFIG_EXECUTABLE)
-    message(FATAL_ERROR "downstream: pkg-config is not installed")
-  endif()
-  file(GLOB_RECURSE pc_file ${prefix}/pcl_sgc.pc)
-  if(NOT pc_file)
-    message(FATAL_ERROR "downstream: no pcl_sgc.pc installed under ${prefix}")
-  endif()
-  get_filename_component(pc_dir "${pc_file}" DIRECTORY)
-  set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
-  execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --cflags --libs pcl_sgc
-    OUTPUT_VARIABLE pc_flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "downstream: pkg-config --cflags --libs pcl_sgc failed")
-  endif()
-  separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
-  get_filename_component(libdir "${pc_dir}" DIRECTORY)
-  run_step("compile with pkg-config"
-    ${DOWNSTREAM_CXX_COMPILER} -std=c++17 -O1 ${DOWNSTREAM_SOURCE_DIR}/main.cpp
-    -o ${build}/pcl_sgc_downstream_pkgconfig ${pc_flags} -Wl,-rpath,${libdir})
-  run_step("run the pkg-config build" ${build}/pcl_sgc_downstream_pkgconfig)
 endif()
+
+# pkg-config alone, as a Makefile user would: pkg-config --cflags --libs pcl_sgc (the
+# static build, and the shared one in the shared-library test).
+find_program(PKG_CONFIG_EXECUTABLE pkg-config)
+if(NOT PKG_CONFIG_EXECUTABLE)
+  message(FATAL_ERROR "downstream: pkg-config is not installed")
+endif()
+file(GLOB_RECURSE pc_file ${prefix}/pcl_sgc.pc)
+if(NOT pc_file)
+  message(FATAL_ERROR "downstream: no pcl_sgc.pc installed under ${prefix}")
+endif()
+get_filename_component(pc_dir "${pc_file}" DIRECTORY)
+set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
+execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --cflags --libs pcl_sgc
+  OUTPUT_VARIABLE pc_flags OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "downstream: pkg-config --cflags --libs pcl_sgc failed")
+endif()
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+get_filename_component(libdir "${pc_dir}" DIRECTORY)
+run_step("compile with pkg-config"
+  ${DOWNSTREAM_CXX_COMPILER} -std=c++17 -O1 ${DOWNSTREAM_SOURCE_DIR}/main.cpp
+  -o ${build}/pcl_sgc_downstream_pkgconfig ${pc_flags} -Wl,-rpath,${libdir})
+run_step("run the pkg-config build" ${build}/pcl_sgc_downstream_pkgconfig)
 message(STATUS "downstream: passed")
