@@ -145,6 +145,7 @@ struct Options {
   double voxel_leaf = 0.0; ///< 0: no voxel grid
   enum class Offset { automatic, none, given } offset = Offset::automatic;
   Eigen::Vector3d given_offset = Eigen::Vector3d::Zero(); ///< with Offset::given
+  Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero(); ///< a PCD's VIEWPOINT, input units
 };
 
 /** A text progress bar on stderr, redrawn when the percentage changes. */
@@ -283,9 +284,9 @@ xyzCloud(const pcl::sgc::Points& points)
   return cloud;
 }
 
-/** Loads the input: a point cloud with its fields as the file gives them, or the range scans
- * a .conf file lists. An organized cloud (a depth image) makes the automatic initial surface
- * a sheet. */
+/** Loads the input: a point cloud with its fields as the file gives them (and a PCD's
+ * VIEWPOINT as the sensor origin), or the range scans a .conf file lists. An organized cloud
+ * (a depth image) makes the automatic initial surface a sheet. */
 bool
 loadInput(Options& options, pcl::PCLPointCloud2& blob, std::string& error)
 {
@@ -298,7 +299,7 @@ loadInput(Options& options, pcl::PCLPointCloud2& blob, std::string& error)
     blob = xyzCloud(points);
     return true;
   }
-  if (!pcl::sgc::loadPointCloud(options.input_path, blob, error)) {
+  if (!pcl::sgc::loadPointCloud(options.input_path, blob, options.sensor_origin, error)) {
     error = "cannot load " + error;
     return false;
   }
@@ -469,6 +470,7 @@ main(int argc, char** argv)
   settings.sor_neighbours = options.sor_neighbours;
   settings.sor_stddev = options.sor_stddev;
   settings.voxel_leaf = options.voxel_leaf;
+  settings.sensor_origin = options.sensor_origin;
   ProgressBar bar;
   const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) == 1;
   if (show_progress)

@@ -87,6 +87,8 @@ reconstructAs(pcl::PCLPointCloud2&& blob,
   typename pcl::PointCloud<PointT>::Ptr cloud(new pcl::PointCloud<PointT>);
   if (!toPointCloud(blob, frame, *cloud, error))
     return false;
+  const Eigen::Vector3f sensor = frame.toLocal(settings.sensor_origin).cast<float>();
+  cloud->sensor_origin_ = Eigen::Vector4f(sensor.x(), sensor.y(), sensor.z(), 0.0f);
   blob = pcl::PCLPointCloud2(); // converted: not needed during the reconstruction
   if (!preFilter<PointT>(settings, frame, cloud, error))
     return false;

@@ -30,6 +30,7 @@ struct ReconstructionSettings {
   std::uint64_t sor_neighbours = 0; ///< 0: no outlier removal
   double sor_stddev = 0.0;
   double voxel_leaf = 0.0; ///< input units; 0: no voxel grid
+  Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero(); ///< input units: a sheet faces it
   ProgressCallback progress; ///< empty: none
   std::uint64_t progress_interval = 10000;
 };

@@ -48,6 +48,14 @@ lowerCaseExtension(const std::string& path);
 bool
 loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error);
 
+/** \brief loadPointCloud(), also giving the sensor's position: a PCD's VIEWPOINT
+ * translation (which PCLPointCloud2 cannot hold), the origin for the other formats. */
+bool
+loadPointCloud(const std::string& path,
+               pcl::PCLPointCloud2& cloud,
+               Eigen::Vector3d& sensor_origin,
+               std::string& error);
+
 /** \brief Load the x, y, z coordinates of a point cloud as doubles (see loadPointCloud()),
  * skipping points with a NaN or infinite coordinate. Fails also when the cloud has no x, y
  * or z field or no finite point. Text files are parsed directly in double precision. */

@@ -319,12 +319,20 @@ checkPcdBodySize(const std::string& path, std::string& error)
 }
 
 bool
-loadPcd(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
+loadPcd(const std::string& path,
+        pcl::PCLPointCloud2& cloud,
+        Eigen::Vector3d& sensor_origin,
+        std::string& error)
 {
   if (!checkPcdBodySize(path, error))
     return false;
-  if (!guardedRead([&] { return pcl::io::loadPCDFile(path, cloud) >= 0; }))
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+  if (!guardedRead([&] { return pcl::io::loadPCDFile(path, cloud, origin, orientation) >= 0; }))
     return fail(error, path, "PCD reader failed");
+  sensor_origin = origin.head<3>().cast<double>();
+  if (!sensor_origin.allFinite())
+    sensor_origin.setZero();
   return true;
 }
 
@@ -735,11 +743,22 @@ getFieldValues(const pcl::PCLPointCloud2& cloud,
 bool
 loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 {
+  Eigen::Vector3d sensor_origin;
+  return loadPointCloud(path, cloud, sensor_origin, error);
+}
+
+bool
+loadPointCloud(const std::string& path,
+               pcl::PCLPointCloud2& cloud,
+               Eigen::Vector3d& sensor_origin,
+               std::string& error)
+{
+  sensor_origin.setZero();
   if (!checkReadableFile(path, error))
     return false;
   const std::string extension = lowerCaseExtension(path);
   if (extension == ".pcd") {
-    if (!loadPcd(path, cloud, error))
+    if (!loadPcd(path, cloud, sensor_origin, error))
       return false;
   }
   else if (extension == ".ply") {

@@ -737,6 +737,25 @@ reconstruct_fail_declared_grid)
     out/grid.ply
   grep -q "declares" stderr.txt || fail "the message does not name the header: $(cat stderr.txt)"
   ;;
+reconstruct_sheet_faces_the_viewpoint)
+  # A depth frame of a wall at z = 2 (organized, so it starts as a sheet): the mesh faces a
+  # PCD's VIEWPOINT, at z = 4 here, not the origin (the loader used to drop VIEWPOINT).
+  for view in 0 4; do
+    {
+      printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 40\n'
+      printf 'HEIGHT 30\nVIEWPOINT 0 0 %s 1 0 0 0\nPOINTS 1200\nDATA ascii\n' "$view"
+      awk 'BEGIN { for (j = 0; j < 30; j++) for (i = 0; i < 40; i++) {
+        x = (i - 19.5) * 0.025; y = (j - 14.5) * 0.025;
+        printf "%.6f %.6f %.6f\n", x, y, 2 + 0.05 * sin(8 * x) * cos(6 * y);
+      } }'
+    } > in/wall$view.pcd
+    expect_success "$RECONSTRUCT" in/wall$view.pcd out/wall$view.ply -vertices 200 -q
+  done
+  python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0 else 1)" \
+    "$(area_vector_z out/wall0.ply)" || fail "the wall does not face the origin"
+  python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) > 0 else 1)" \
+    "$(area_vector_z out/wall4.ply)" || fail "the wall does not face its VIEWPOINT at z = 4"
+  ;;
 reconstruct_summary_clean)
   # The summary counts self-intersecting face pairs and calls a mesh clean only with none
   # and no non-manifold edge.

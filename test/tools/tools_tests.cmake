@@ -43,6 +43,7 @@ set(_pcl_sgc_tool_cases
   readme_matches_help
   reconstruct_fail_declared_grid
   reconstruct_summary_clean
+  reconstruct_sheet_faces_the_viewpoint
   evaluate_fail_nonfinite_mesh
   evaluate_fail_declared_size
   reconstruct_disk_full
