@@ -20,11 +20,21 @@ file(RELATIVE_PATH PCL_SGC_PC_INCLUDEDIR ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL
 # A static pcl_sgc_io calls VTK's writers and readers itself, and PCL's .pc files do not
 # list VTK: a static build's Libs name the VTK libraries it uses (their files, as Debian
 # ships no VTK .pc files).
-set(PCL_SGC_PC_STATIC_LIBS "")
+set(PCL_SGC_PC_LIBS "")
 if(NOT BUILD_SHARED_LIBS)
   foreach(module IOLegacy IOGeometry IOCore CommonExecutionModel CommonDataModel CommonMisc CommonCore)
-    string(APPEND PCL_SGC_PC_STATIC_LIBS " $<TARGET_LINKER_FILE:VTK::${module}>")
+    string(APPEND PCL_SGC_PC_LIBS " $<TARGET_LINKER_FILE:VTK::${module}>")
   endforeach()
+endif()
+# The targets' public compile and link options (pcl_sgc_apply_sanitizers(), the expensive
+# checks' definition) belong to a pkg-config consumer as much as to a CMake one.
+set(PCL_SGC_PC_CFLAGS "")
+if(PCL_SGC_SANITIZE)
+  string(APPEND PCL_SGC_PC_CFLAGS " -fsanitize=address,undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1")
+  string(APPEND PCL_SGC_PC_LIBS " -fsanitize=address,undefined")
+endif()
+if(PCL_SGC_EXPENSIVE_CHECKS)
+  string(APPEND PCL_SGC_PC_CFLAGS " -DPCL_SGC_EXPENSIVE_CHECKS=1")
 endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/pcl_sgc.pc.in ${PROJECT_BINARY_DIR}/pcl_sgc.pc.in @ONLY)
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/pcl_sgc.pc INPUT ${PROJECT_BINARY_DIR}/pcl_sgc.pc.in)
