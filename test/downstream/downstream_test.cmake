@@ -27,7 +27,8 @@ set_tests_properties(pcl_sgc_downstream_install PROPERTIES
 
 # The same consumer against a shared-library build of this source tree, configured
 # without tests (and with GoogleTest made unfindable), and once more with pkg-config.
-# It compiles the library a second time: label slow as well, so quick runs can skip it.
+# It compiles the library a second time: label shared, which CI's sanitizer job leaves out
+# (the release job runs it; the invariants job's "-L slow" does not pick it).
 add_test(NAME pcl_sgc_downstream_shared
   COMMAND ${CMAKE_COMMAND}
     -DPCL_SGC_BINARY_DIR=${PROJECT_BINARY_DIR}
@@ -41,7 +42,7 @@ add_test(NAME pcl_sgc_downstream_shared
     -DDOWNSTREAM_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_LIST_DIR}/run_downstream.cmake)
 set_tests_properties(pcl_sgc_downstream_shared PROPERTIES
-  LABELS "install;slow"
+  LABELS "install;shared"
   TIMEOUT 1800)
 
 unset(_pcl_sgc_downstream_work_dir)
