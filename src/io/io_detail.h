@@ -58,6 +58,10 @@ checkCloudSize(const std::string& path, const pcl::PCLPointCloud2& cloud, std::s
 bool
 checkPlyDeclaredSize(const std::string& path, std::string& error);
 
+/** A field of one value of datatype at offset. */
+pcl::PCLPointField
+scalarField(const std::string& name, std::uint32_t offset, std::uint8_t datatype);
+
 /** An unorganized FLOAT32 cloud with x, y, z (and the three normal fields when given). */
 pcl::PCLPointCloud2
 floatCloud(const Points& points, const Points* normals);

@@ -42,17 +42,6 @@ namespace fs = std::filesystem;
 
 constexpr std::uint64_t kHuge = std::uint64_t{1} << 62;
 
-pcl::PCLPointField
-makeField(const std::string& name, std::uint32_t offset, std::uint8_t datatype)
-{
-  pcl::PCLPointField field;
-  field.name = name;
-  field.offset = offset;
-  field.datatype = datatype;
-  field.count = 1;
-  return field;
-}
-
 /** The words of line (separated by blanks, tabs and carriage returns) into words. */
 void
 splitWords(const std::string& line, std::vector<std::string>& words)
@@ -216,7 +205,7 @@ withCoordinates(const pcl::PCLPointCloud2& cloud,
   const std::uint32_t size = pcl::getFieldSize(datatype);
   for (const char* name : {"x", "y", "z"})
     result.fields.push_back(
-        makeField(name, static_cast<std::uint32_t>(result.fields.size()) * size, datatype));
+        scalarField(name, static_cast<std::uint32_t>(result.fields.size()) * size, datatype));
   std::uint32_t step = 3 * size;
   std::vector<const pcl::PCLPointField*> kept;
   for (const pcl::PCLPointField& field : cloud.fields) {

@@ -474,17 +474,6 @@ isTextExtension(const std::string& extension)
   return extension == ".xyz" || extension == ".txt" || extension == ".pts";
 }
 
-pcl::PCLPointField
-scalarField(const std::string& name, std::uint32_t offset, std::uint8_t datatype)
-{
-  pcl::PCLPointField field;
-  field.name = name;
-  field.offset = offset;
-  field.datatype = datatype;
-  field.count = 1;
-  return field;
-}
-
 /** A text cloud as an unorganized cloud: FLOAT64 x, y, z (the precision of the file), then
  * FLOAT32 intensity and rgb (PCL's packed colour) when the file has them. */
 pcl::PCLPointCloud2
@@ -605,6 +594,17 @@ removeNonFinite(Points& points)
 } // namespace
 
 namespace detail {
+
+pcl::PCLPointField
+scalarField(const std::string& name, std::uint32_t offset, std::uint8_t datatype)
+{
+  pcl::PCLPointField field;
+  field.name = name;
+  field.offset = offset;
+  field.datatype = datatype;
+  field.count = 1;
+  return field;
+}
 
 bool
 checkPlyDeclaredSize(const std::string& path, std::string& error)
