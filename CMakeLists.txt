@@ -88,6 +88,12 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/refinement/granularity.cpp
   src/refinement/least_squares_fit.cpp
   src/engine.cpp
+  src/depth/camera_model.cpp
+  src/depth/depth_field.cpp
+  src/depth/depth_regions.cpp
+  src/depth/depth_fit.cpp
+  src/depth/image_mesh.cpp
+  src/depth/depth_mesher.cpp
   src/output_attributes.cpp
   src/smart_growing_cells.cpp
 )

@@ -38,7 +38,9 @@ const apps::OptionTable&
 optionTable()
 {
   static const apps::OptionTable table{
-      {"-points", 1, "FILE", "samples from a .pcd/.ply/.xyz file"},
+      {"-points", 1, "FILE",
+       "samples from a .pcd/.ply/.xyz file; an organized one is meshed as\n"
+       "a depth image (pcl::sgc::meshDepthImage)"},
       {"-conf", 1, "FILE",
        "Stanford range scans: 'bmesh FILE tx ty tz qi qj qk qr' lines,\n"
        "each scan mapped by p' = R(q)^T p + t"},
@@ -54,6 +56,8 @@ optionTable()
        "resolution independent of sample density (default: the library's)"},
       {"-sharp_features", 1, "0|1", "creases and corners kept sharp (default: the library's)"},
       {"-granularity_strength", 1, "X", "its strength (default: the library's)"},
+      {"-depth_image", 1, "0|1",
+       "mesh an organized -points file as a depth image (default: the library's)"},
       {"-label", 1, "TEXT", "name of the input in the report"},
       {"-report", 1, "FILE", "append a Markdown table row to FILE"},
       {"-truth", 1, "MESH",
@@ -153,10 +157,21 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
 /** The samples of -points or, when given, of the scans listed in -conf; also written to
  * -save_samples (binary .pcd) when asked for. */
 bool
-loadSamples(const Options& options, pcl::sgc::Points& samples, std::string& error)
+loadSamples(const Options& options,
+            pcl::sgc::Points& samples,
+            pcl::sgc::DepthImage& depth,
+            std::string& error)
 {
-  if (!(options.conf_file.empty() ? pcl::sgc::loadPoints(options.points_file, samples, error)
-                                  : apps::loadRangeScans(options.conf_file, samples, error)))
+  bool organized = false;
+  if (options.conf_file.empty() && options.parameters.depth_image &&
+      pcl::sgc::loadDepthImage(options.points_file, depth, organized, error)) {
+    for (const Eigen::Vector3d& p : depth.points)
+      if (p.allFinite())
+        samples.push_back(p);
+  }
+  else if (organized ||
+           !(options.conf_file.empty() ? pcl::sgc::loadPoints(options.points_file, samples, error)
+                                       : apps::loadRangeScans(options.conf_file, samples, error)))
     return false;
   if (options.parameters.target_vertices < 4) {
     error = "invalid -vertices or -check";
@@ -181,11 +196,18 @@ loadSamples(const Options& options, pcl::sgc::Points& samples, std::string& erro
 bool
 timedRuns(const Options& options,
           const pcl::sgc::Points& samples,
+          const pcl::sgc::DepthImage& depth,
           pcl::sgc::TriangleMesh& mesh,
           std::vector<pcl::sgc::Statistics>& timed,
           std::string& error)
 {
   for (std::uint32_t r = 0; r < std::max<std::uint32_t>(options.repeat, 1); ++r) {
+    if (depth.width > 0) {
+      timed.emplace_back();
+      if (!pcl::sgc::meshDepthImage(depth, options.parameters, mesh, timed.back(), error))
+        return false;
+      continue;
+    }
     pcl::sgc::Engine engine;
     engine.setParameters(options.parameters);
     engine.setSamples(samples);
@@ -305,11 +327,12 @@ main(int argc, char** argv)
   }
   Options options;
   pcl::sgc::Points samples;
+  pcl::sgc::DepthImage depth; // an organized input, meshed as a depth image
   pcl::sgc::TriangleMesh mesh;
   Measurements m;
   std::string error;
-  if (!parseOptions(argc, argv, options, error) || !loadSamples(options, samples, error) ||
-      !timedRuns(options, samples, mesh, m.timed, error)) {
+  if (!parseOptions(argc, argv, options, error) || !loadSamples(options, samples, depth, error) ||
+      !timedRuns(options, samples, depth, mesh, m.timed, error)) {
     pcl::console::print_error("%s\n", error.c_str());
     return 1;
   }
@@ -323,7 +346,8 @@ main(int argc, char** argv)
     pcl::console::print_error("%s\n", error.c_str());
     return 1;
   }
-  m.checked = checkedRun(options, samples);
+  if (depth.width == 0) // a depth image's networks train over the image: nothing to check in space
+    m.checked = checkedRun(options, samples);
   m.eval = pcl::sgc::evaluateMesh(samples, mesh);
   m.exact = m.checked.winner_checks > 0 ? static_cast<double>(m.checked.winner_exact) /
                                               static_cast<double>(m.checked.winner_checks)

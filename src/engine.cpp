@@ -250,14 +250,6 @@ sortSpatially(std::vector<Eigen::Vector3f>& samples)
   samples.swap(sorted);
 }
 
-std::size_t
-defaultTarget(std::size_t n)
-{
-  const double a = 0.8 * static_cast<double>(n);
-  const double b = std::max(30000.0, 0.1 * static_cast<double>(n));
-  return static_cast<std::size_t>(std::max(4.0, std::min(a, b)));
-}
-
 void
 exportMesh(const NeuralMesh& mesh, const Frame& frame, bool keep_orientation, TriangleMesh& out)
 {
@@ -327,6 +319,14 @@ Engine::reset()
   frame_.reset();
 }
 
+std::size_t
+defaultVertexTarget(std::size_t n)
+{
+  const double a = 0.8 * static_cast<double>(n);
+  const double b = std::max(30000.0, 0.1 * static_cast<double>(n));
+  return static_cast<std::size_t>(std::max(4.0, std::min(a, b)));
+}
+
 bool
 Engine::run(TriangleMesh& out, std::string& error)
 {
@@ -375,7 +375,7 @@ Engine::run(TriangleMesh& out, std::string& error)
   }
   statistics_.requested_vertices = parameters_.target_vertices != 0
                                        ? parameters_.target_vertices
-                                       : defaultTarget(samples_.size());
+                                       : defaultVertexTarget(samples_.size());
   // More vertices than distinct samples have nothing to learn from: they pile up into
   // degenerate, self-intersecting faces.
   const std::size_t target = std::min(statistics_.requested_vertices, distinct);
@@ -395,7 +395,8 @@ Engine::run(TriangleMesh& out, std::string& error)
   statistics_.winner_error_rms /= frame_->scale;
   statistics_.vertices = out.vertices.size();
   statistics_.faces = out.triangles.size();
-  statistics_.self_intersecting_pairs = findSelfIntersections(out, 0).face_pairs;
+  if (count_self_intersections_)
+    statistics_.self_intersecting_pairs = findSelfIntersections(out, 0).face_pairs;
   statistics_.seconds_total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return true;

@@ -70,6 +70,8 @@ Parameters::validate() const
     return rangeError("nasty_valence", nasty_valence, ">= 2");
   if (!inRange(feature_angle, 0.0, 180.0, true, true))
     return rangeError("feature_angle", feature_angle, "(0, 180)");
+  if (!inRange(depth_noise, 0.0, 1e6, false, false))
+    return rangeError("depth_noise", depth_noise, "[0, 1e6]");
   if (fit_iterations > 100)
     return rangeError("fit_iterations", fit_iterations, "[0, 100]");
   return {};

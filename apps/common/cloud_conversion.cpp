@@ -209,7 +209,8 @@ bool
 toPointCloud(const pcl::PCLPointCloud2& blob,
              const LocalFrame& frame,
              pcl::PointCloud<PointT>& cloud,
-             std::string& error)
+             std::string& error,
+             bool keep_organized)
 {
   Points xyz;
   if (!getPoints(blob, xyz)) {
@@ -233,9 +234,16 @@ toPointCloud(const pcl::PCLPointCloud2& blob,
   }
   cloud.clear();
   cloud.reserve(xyz.size());
+  const bool organized = keep_organized && blob.height > 1;
   for (std::size_t i = 0; i < xyz.size(); ++i) {
-    if (!xyz[i].allFinite())
+    if (!xyz[i].allFinite()) {
+      if (organized) {
+        PointT hole;
+        hole.x = hole.y = hole.z = std::numeric_limits<float>::quiet_NaN();
+        cloud.push_back(hole);
+      }
       continue;
+    }
     PointT point;
     const Eigen::Vector3f local = frame.toLocal(xyz[i]).cast<float>();
     point.x = local.x();
@@ -251,9 +259,10 @@ toPointCloud(const pcl::PCLPointCloud2& blob,
     cloud.push_back(point);
   }
   cloud.header = blob.header;
-  cloud.width = static_cast<std::uint32_t>(cloud.size());
-  cloud.height = 1;
-  cloud.is_dense = true;
+  cloud.width = organized ? blob.width : static_cast<std::uint32_t>(cloud.size());
+  cloud.height = organized ? blob.height : 1;
+  cloud.is_dense = !organized || cloud.size() == static_cast<std::size_t>(std::count_if(
+                                                    xyz.begin(), xyz.end(), [](const Eigen::Vector3d& p) { return p.allFinite(); }));
   const Eigen::Vector3f origin = frame.toLocal(Eigen::Vector3d::Zero()).cast<float>();
   cloud.sensor_origin_ = Eigen::Vector4f(origin.x(), origin.y(), origin.z(), 0.0f);
   return true;
@@ -261,7 +270,7 @@ toPointCloud(const pcl::PCLPointCloud2& blob,
 
 #define PCL_SGC_INSTANTIATE_TO_POINT_CLOUD(T)                                                      \
   template bool toPointCloud<T>(                                                                   \
-      const pcl::PCLPointCloud2&, const LocalFrame&, pcl::PointCloud<T>&, std::string&);
+      const pcl::PCLPointCloud2&, const LocalFrame&, pcl::PointCloud<T>&, std::string&, bool);
 PCL_SGC_INSTANTIATE_TO_POINT_CLOUD(pcl::PointXYZ)
 PCL_SGC_INSTANTIATE_TO_POINT_CLOUD(pcl::PointXYZI)
 PCL_SGC_INSTANTIATE_TO_POINT_CLOUD(pcl::PointXYZRGB)

@@ -96,7 +96,8 @@ carriedFields(PointKind kind);
 /** Converts blob (any scalar types, see pcl::sgc::loadPointCloud) to PointT: x, y, z read in
  * double and moved into frame before they are rounded to float; the points with a
  * non-finite coordinate left out (the others keep their order; the result is unorganized and
- * dense); normal_x/y/z, curvature and intensity converted to float (0 when absent); colour
+ * dense), or, with keep_organized and an organized blob, kept as NaN points in the blob's
+ * width x height grid; normal_x/y/z, curvature and intensity converted to float (0 when absent); colour
  * from a packed rgb/rgba field (its bits) or from red, green, blue [alpha] fields (integer
  * values clamped to 0-255, floating values in [0, 1] scaled by 255; alpha 255 when absent).
  * The sensor origin is the input origin in the local frame. pcl::fromPCLPointCloud2 does
@@ -107,7 +108,8 @@ bool
 toPointCloud(const pcl::PCLPointCloud2& blob,
              const LocalFrame& frame,
              pcl::PointCloud<PointT>& cloud,
-             std::string& error);
+             std::string& error,
+             bool keep_organized = false);
 
 } // namespace apps
 } // namespace sgc

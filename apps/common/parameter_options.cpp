@@ -4,28 +4,37 @@
  */
 #include "parameter_options.h"
 
+#include <initializer_list>
+#include <string>
+#include <utility>
+
 namespace pcl {
 namespace sgc {
 namespace apps {
 namespace {
 
+/** The value of flag, one of the names in choices (all listed in the error otherwise). */
+template <typename T>
 bool
-readSurface(const CommandLine& line, pcl::sgc::InitialSurface& surface, std::string& error)
+readChoice(const CommandLine& line,
+           const char* flag,
+           std::initializer_list<std::pair<const char*, T>> choices,
+           T& value,
+           std::string& error)
 {
-  if (!line.has("-surface"))
+  if (!line.has(flag))
     return true;
-  const std::string& text = line.values("-surface").front();
-  if (text == "auto")
-    surface = pcl::sgc::InitialSurface::automatic;
-  else if (text == "closed")
-    surface = pcl::sgc::InitialSurface::closed;
-  else if (text == "sheet")
-    surface = pcl::sgc::InitialSurface::sheet;
-  else {
-    error = "invalid value '" + text + "' for -surface (use auto, closed or sheet)";
-    return false;
+  const std::string& text = line.values(flag).front();
+  std::string names;
+  for (const auto& [name, choice] : choices) {
+    if (text == name) {
+      value = choice;
+      return true;
+    }
+    names += names.empty() ? name : std::string(", ") + name;
   }
-  return true;
+  error = "invalid value '" + text + "' for " + flag + " (use " + names + ")";
+  return false;
 }
 
 } // namespace
@@ -59,7 +68,18 @@ readParameters(const CommandLine& line, pcl::sgc::Parameters& p, std::string& er
          line.readNumber("-degenerate_neighbours", p.degenerate_neighbours, error) &&
          line.readNumber("-nasty_acute", p.nasty_acute, error) &&
          line.readNumber("-nasty_valence", p.nasty_valence, error) &&
-         readSurface(line, p.initial_surface, error);
+         line.readNumber("-depth_image", p.depth_image, error) &&
+         line.readNumber("-depth_noise", p.depth_noise, error) &&
+         readChoice<pcl::sgc::DepthNoiseModel>(line, "-depth_noise_model",
+                                               {{"structured_light", pcl::sgc::DepthNoiseModel::structured_light},
+                                                {"stereo", pcl::sgc::DepthNoiseModel::stereo},
+                                                {"time_of_flight", pcl::sgc::DepthNoiseModel::time_of_flight}},
+                                               p.depth_noise_model, error) &&
+         readChoice<pcl::sgc::InitialSurface>(line, "-surface",
+                                              {{"auto", pcl::sgc::InitialSurface::automatic},
+                                               {"closed", pcl::sgc::InitialSurface::closed},
+                                               {"sheet", pcl::sgc::InitialSurface::sheet}},
+                                              p.initial_surface, error);
 }
 
 } // namespace apps

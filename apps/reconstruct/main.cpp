@@ -91,6 +91,18 @@ optionTable()
       {"-surface", 1, "auto|closed|sheet",
        "initial surface; auto = a sheet for depth images and\n"
        "one-layer clouds, else closed (default auto)"},
+      {"-depth_image", 1, "0|1",
+       format("mesh an organized cloud as a depth image: vertices on the\n"
+              "pixel rays, cut at depth jumps, never self-intersecting\n"
+              "(default %d; -sor and -voxel make the cloud unorganized)",
+              d.depth_image ? 1 : 0)},
+      {"-depth_noise_model", 1, "structured_light|stereo|time_of_flight",
+       "how a depth image's noise grows with depth z: sigma = A z^2\n"
+       "(structured light, stereo) or A (time of flight)\n"
+       "(default structured_light)"},
+      {"-depth_noise", 1, "A",
+       "its coefficient in input units, e.g. 1.4e-3 for a Kinect v1 in\n"
+       "metres; 0 = estimated from the frame (default 0)"},
       {"-equalize_density", 1, "0|1",
        format("resolution independent of the sample density (default %d)",
               d.equalize_density ? 1 : 0)},

@@ -76,6 +76,18 @@ preFilter(const ReconstructionSettings& settings,
   return true;
 }
 
+/** The parameters in the local frame: a depth noise coefficient given in input units scales
+ * with it (sigma = a z^2 in 1 / unit, or a in units). */
+Parameters
+localParameters(Parameters parameters, const LocalFrame& frame)
+{
+  if (parameters.depth_noise_model == DepthNoiseModel::time_of_flight)
+    parameters.depth_noise *= frame.scale;
+  else
+    parameters.depth_noise /= frame.scale;
+  return parameters;
+}
+
 template <typename PointT>
 bool
 reconstructAs(pcl::PCLPointCloud2&& blob,
@@ -85,7 +97,10 @@ reconstructAs(pcl::PCLPointCloud2&& blob,
               std::string& error)
 {
   typename pcl::PointCloud<PointT>::Ptr cloud(new pcl::PointCloud<PointT>);
-  if (!toPointCloud(blob, frame, *cloud, error))
+  // A depth frame stays a frame unless a filter is asked for (filters unorganize it).
+  const bool depth_frame = settings.parameters.depth_image && settings.sor_neighbours == 0 &&
+                           settings.voxel_leaf == 0.0;
+  if (!toPointCloud(blob, frame, *cloud, error, depth_frame))
     return false;
   const Eigen::Vector3f sensor = frame.toLocal(settings.sensor_origin).cast<float>();
   cloud->sensor_origin_ = Eigen::Vector4f(sensor.x(), sensor.y(), sensor.z(), 0.0f);
@@ -97,7 +112,7 @@ reconstructAs(pcl::PCLPointCloud2&& blob,
     return false;
   }
   pcl::SmartGrowingCells<PointT> sgc;
-  sgc.setParameters(settings.parameters);
+  sgc.setParameters(localParameters(settings.parameters, frame));
   sgc.setInputCloud(cloud);
   if (settings.progress)
     sgc.setProgressCallback(settings.progress, settings.progress_interval);
@@ -115,7 +130,9 @@ reconstructAs(pcl::PCLPointCloud2&& blob,
   for (Eigen::Vector3d& v : result.triangle_mesh.vertices)
     v = frame.toInput(v);
   result.statistics = sgc.getStatistics();
-  result.samples = cloud->size();
+  result.samples = static_cast<std::size_t>(std::count_if(cloud->begin(), cloud->end(), [](const PointT& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  }));
   return true;
 }
 

@@ -68,6 +68,16 @@ struct Statistics {
   /** \brief Growth ended before the target vertex count because collapses
    * kept pace with splits (degenerate input) for 20 k_ins steps per target vertex. */
   bool growth_stalled = false;
+  /** \brief The input was meshed as a depth image (meshDepthImage()). */
+  bool depth_image = false;
+  /** \brief Depth image: the noise coefficient used (Parameters::depth_noise,
+   * or its estimate from the frame). */
+  double depth_noise = 0.0;
+  std::size_t depth_regions = 0;        ///< depth image: pieces of surface meshed
+  std::size_t depth_dropped_pixels = 0; ///< depth image: valid pixels in pieces too small to mesh
+  /** \brief Depth image: faces dropped because a corner could not be fitted
+   * or the face turned away from the sensor. */
+  std::size_t depth_dropped_faces = 0;
 };
 
 /** \brief Passed to the progress callback. */
@@ -143,6 +153,14 @@ public:
   {
     return statistics_;
   }
+  /** \brief Whether run() counts the output's self-intersecting face pairs
+   * (Statistics::self_intersecting_pairs; default true). The count costs
+   * about as much as a final-fit round. */
+  void
+  setCountSelfIntersections(bool on)
+  {
+    count_self_intersections_ = on;
+  }
   /** \brief Check the winner lookup against brute force on one step in
    * `every` (0 = never). Costs O(vertices) per checked step. */
   void
@@ -160,8 +178,14 @@ private:
   ProgressCallback callback_;
   std::uint64_t callback_interval_ = 100000;
   std::uint64_t winner_check_interval_ = 0;
+  bool count_self_intersections_ = true;
   Statistics statistics_;
 };
+
+/** \brief The vertex target used when Parameters::target_vertices is 0, for
+ * n valid samples: min(0.8 n, max(30000, 0.1 n)), at least 4. */
+std::size_t
+defaultVertexTarget(std::size_t n);
 
 /** \brief PCL's curvature of each vertex: the surface variation
  * lambda_0 / (lambda_0 + lambda_1 + lambda_2) of the covariance of the vertex

@@ -24,6 +24,14 @@ enum class InitialSurface {
   sheet
 };
 
+/** \brief The law by which a depth sensor's noise grows with depth; see
+ * Parameters::depth_noise_model. */
+enum class DepthNoiseModel {
+  structured_light, ///< sigma = a z^2 (projected pattern, triangulated)
+  stereo,           ///< sigma = a z^2 (two cameras, triangulated)
+  time_of_flight    ///< sigma = a (phase or pulse timing)
+};
+
 /** \brief Every knob of the Smart Growing Cells engine, with working defaults.
  *
  * All lengths are relative to the size of the input (the longest edge of its
@@ -154,6 +162,32 @@ struct Parameters {
    * real boundary. pcl::SmartGrowingCells also starts organized clouds
    * (depth images) as a sheet. See InitialSurface. */
   InitialSurface initial_surface = InitialSurface::automatic;
+
+  /** \brief Organized clouds (depth images) are meshed as the height field
+   * they are: the network is trained over the image, every vertex stays on
+   * its pixel ray at the depth fitted to the pixels around it, so every
+   * triangle faces the sensor and no two intersect, and the network is cut
+   * where neighbouring pixels jump in depth by more than the sensor's noise
+   * allows (see depth_noise_model, depth_noise; meshDepthImage()).
+   * Default on; used by pcl::SmartGrowingCells for clouds with height > 1.
+   * Off = an organized cloud is meshed as any cloud, starting as a sheet. */
+  bool depth_image = true;
+
+  /** \brief How the depth noise sigma grows with the depth z of a depth
+   * image: structured light (Kinect, PrimeSense, RealSense SR300) and stereo
+   * triangulate, so sigma = depth_noise x z^2; time of flight (Kinect v2,
+   * Azure Kinect, PMD) measures the path, so sigma = depth_noise. Default
+   * structured light. */
+  DepthNoiseModel depth_noise_model = DepthNoiseModel::structured_light;
+
+  /** \brief The coefficient of depth_noise_model, in input units (1/unit for
+   * structured light and stereo, units for time of flight): e.g. 1.4e-3 for a
+   * Kinect v1 in metres (Khoshelham and Elberink 2012 report sigma of about
+   * 1.4 mm at 1 m and 3.5 cm at 5 m). Range [0, 1e6], default 0 = estimated
+   * from the frame (the scatter of the inverse depth about local planes, at
+   * least the depth quantization step). Larger = more averaging: flatter,
+   * smoother surfaces, and the network cut only at larger depth jumps. */
+  double depth_noise = 0.0;
 
   /** \brief ε_acute: a triangle whose area is below this fraction of the
    * area of the equilateral triangle on its longest edge is acute-angled.

@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <pcl_sgc/depth_image.h>
 #include <pcl_sgc/types.h>
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/PolygonMesh.h>
@@ -61,6 +62,14 @@ loadPointCloud(const std::string& path,
  * or z field or no finite point. Text files are parsed directly in double precision. */
 bool
 loadPoints(const std::string& path, Points& points, std::string& error);
+
+/** \brief An organized point cloud file (a PCD or PLY whose height is above 1) as a
+ * depth image, non-finite points kept in place, with the sensor origin of a PCD's
+ * VIEWPOINT (its rotation is not read: the image is taken as seen along +z).
+ * \return false with the reason in error when the file cannot be loaded or is not
+ * organized (then organized is false). */
+bool
+loadDepthImage(const std::string& path, DepthImage& image, bool& organized, std::string& error);
 
 /** \brief The x, y, z of every point of cloud (as loadPointCloud() gives it) as doubles,
  * whatever the scalar type of each field, non-finite points included. \return false when x,

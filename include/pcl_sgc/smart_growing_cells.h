@@ -85,6 +85,7 @@
  * (it needs x, y, z) define PCL_NO_PRECOMPILE before including this header, or
  * include pcl_sgc/impl/smart_growing_cells.hpp yourself. */
 
+#include <pcl_sgc/depth_image.h>
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/parameters.h>
 #include <pcl_sgc/types.h>
@@ -425,6 +426,48 @@ public:
     return parameters_.initial_surface;
   }
 
+  /** \brief Mesh organized clouds (depth images) as the height field they
+   * are (default on; see sgc::Parameters::depth_image and
+   * sgc::meshDepthImage()): every vertex on its pixel's ray, every triangle
+   * facing the sensor, none intersecting, cut at depth jumps. Uses the
+   * cloud's sensor_origin_ and sensor_orientation_; not incremental. */
+  void
+  setDepthImage(bool on)
+  {
+    parameters_.depth_image = on;
+  }
+  bool
+  getDepthImage() const
+  {
+    return parameters_.depth_image;
+  }
+
+  /** \brief How a depth image's noise grows with depth (default structured
+   * light: sigma = a z^2). */
+  void
+  setDepthNoiseModel(sgc::DepthNoiseModel model)
+  {
+    parameters_.depth_noise_model = model;
+  }
+  sgc::DepthNoiseModel
+  getDepthNoiseModel() const
+  {
+    return parameters_.depth_noise_model;
+  }
+
+  /** \brief The depth noise coefficient a, input units (e.g. 1.4e-3 for a
+   * Kinect v1 in metres); 0 = estimated from each frame (default). */
+  void
+  setDepthNoise(double a)
+  {
+    parameters_.depth_noise = a;
+  }
+  double
+  getDepthNoise() const
+  {
+    return parameters_.depth_noise;
+  }
+
   /** \brief epsilon_acute of the acute-triangle test, (0, 1). */
   void
   setEpsilonAcute(double value)
@@ -527,6 +570,7 @@ public:
   void
   setProgressCallback(sgc::ProgressCallback callback, std::uint64_t interval = 100000)
   {
+    progress_callback_ = callback;
     engine_.setProgressCallback(std::move(callback), interval);
   }
 
@@ -534,7 +578,7 @@ public:
   const sgc::Statistics&
   getStatistics() const
   {
-    return engine_.getStatistics();
+    return depth_statistics_.depth_image ? depth_statistics_ : engine_.getStatistics();
   }
 
   /** \brief The last neural mesh in double precision, input units (empty
@@ -598,6 +642,16 @@ private:
   bool
   grow(sgc::Points& samples, pcl::Indices& sample_indices);
 
+  /** \brief The organized input_ as a depth image; pixels outside indices_
+   * count as invalid. */
+  sgc::DepthImage
+  depthImage() const;
+
+  /** \brief Meshes image with sgc::meshDepthImage() into mesh_. \return
+   * false (error logged) on failure. */
+  bool
+  growDepthImage(const sgc::DepthImage& image);
+
   /** \brief PCL_WARN about far outliers left out and a capped vertex target. */
   void
   warnAboutInput(const sgc::Statistics& statistics) const;
@@ -614,6 +668,8 @@ private:
   sgc::Parameters parameters_;
   bool incremental_ = false;
   sgc::Engine engine_;
+  sgc::ProgressCallback progress_callback_;
+  sgc::Statistics depth_statistics_; ///< of the last run, when it meshed a depth image
   sgc::TriangleMesh mesh_;
 };
 

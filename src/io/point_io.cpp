@@ -741,6 +741,28 @@ getFieldValues(const pcl::PCLPointCloud2& cloud,
 }
 
 bool
+loadDepthImage(const std::string& path, DepthImage& image, bool& organized, std::string& error)
+{
+  organized = false;
+  image = DepthImage();
+  pcl::PCLPointCloud2 cloud;
+  if (!loadPointCloud(path, cloud, image.sensor_origin, error))
+    return false;
+  if (cloud.height <= 1 || cloud.width <= 1) {
+    error = path + " is not organized (height " + std::to_string(cloud.height) + ")";
+    return false;
+  }
+  if (!getPoints(cloud, image.points)) {
+    error = path + " has no x, y and z fields";
+    return false;
+  }
+  organized = true;
+  image.width = cloud.width;
+  image.height = cloud.height;
+  return true;
+}
+
+bool
 loadPointCloud(const std::string& path, pcl::PCLPointCloud2& cloud, std::string& error)
 {
   Eigen::Vector3d sensor_origin;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgc/smart_growing_cells.h>
+#include <pcl_sgc/depth_image.h>
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -55,6 +56,7 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     PCL_ERROR("[pcl::%s::performReconstruction] No input cloud.\n", getClassName().c_str());
     return false;
   }
+  depth_statistics_ = sgc::Statistics();
   samples.reserve(indices_->size());
   sample_indices.reserve(indices_->size());
   const auto n = static_cast<pcl::index_t>(input_->size());
@@ -66,6 +68,20 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
       continue;
     samples.emplace_back(p.x, p.y, p.z);
     sample_indices.push_back(i);
+  }
+  if (parameters_.depth_image && input_->isOrganized() && input_->width > 1) {
+    sgc::DepthImage image = depthImage();
+    std::string why;
+    if (sgc::isPinholeDepthImage(image, why)) {
+      if (!growDepthImage(image))
+        return false;
+      orientLikeInputNormals(samples, sample_indices);
+      return true;
+    }
+    PCL_DEBUG("[pcl::%s::performReconstruction] The organized cloud is meshed as an unorganized "
+              "one, not as a depth image: %s.\n",
+              getClassName().c_str(),
+              why.c_str());
   }
   // An organized cloud is a depth image: one sheet seen from the sensor.
   sgc::Parameters parameters = parameters_;
@@ -93,6 +109,39 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth and was "
              "switched off: holes, handles and separate parts were not learnt.\n",
              getClassName().c_str());
+  return true;
+}
+
+template <typename PointInT>
+sgc::DepthImage
+SmartGrowingCells<PointInT>::depthImage() const
+{
+  sgc::DepthImage image;
+  image.width = input_->width;
+  image.height = input_->height;
+  image.points.assign(input_->size(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  const auto n = static_cast<pcl::index_t>(input_->size());
+  for (const pcl::index_t i : *indices_) {
+    if (i < 0 || i >= n)
+      continue;
+    const PointInT& p = (*input_)[i];
+    image.points[i] = Eigen::Vector3d(p.x, p.y, p.z);
+  }
+  image.sensor_origin = input_->sensor_origin_.template head<3>().template cast<double>();
+  image.sensor_orientation = input_->sensor_orientation_.template cast<double>();
+  return image;
+}
+
+template <typename PointInT>
+bool
+SmartGrowingCells<PointInT>::growDepthImage(const sgc::DepthImage& image)
+{
+  std::string error;
+  if (!sgc::meshDepthImage(image, parameters_, mesh_, depth_statistics_, error, progress_callback_)) {
+    PCL_ERROR("[pcl::%s::performReconstruction] %s.\n", getClassName().c_str(), error.c_str());
+    mesh_ = sgc::TriangleMesh();
+    return false;
+  }
   return true;
 }
 
