@@ -87,6 +87,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/refinement/sharp_features.cpp
   src/refinement/granularity.cpp
   src/refinement/least_squares_fit.cpp
+  src/refinement/untangle.cpp
   src/engine.cpp
   src/output_attributes.cpp
   src/smart_growing_cells.cpp

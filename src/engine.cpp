@@ -6,7 +6,6 @@
 #include "learning/trainer.h"
 
 #include <pcl_sgc/engine.h>
-#include <pcl_sgc/self_intersections.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -363,6 +362,7 @@ Engine::run(TriangleMesh& out, std::string& error)
   }
   trainer_->setParameters(parameters_);
   trainer_->setViewpoint(frame_->toLocal(viewpoint_));
+  trainer_->setOutputPlacement([frame = *frame_](const Eigen::Vector3f& p) { return frame.toInput(p); });
   std::vector<Eigen::Vector3f> local;
   local.reserve(samples_.size());
   for (const auto& p : samples_)
@@ -395,7 +395,6 @@ Engine::run(TriangleMesh& out, std::string& error)
   statistics_.winner_error_rms /= frame_->scale;
   statistics_.vertices = out.vertices.size();
   statistics_.faces = out.triangles.size();
-  statistics_.self_intersecting_pairs = findSelfIntersections(out, 0).face_pairs;
   statistics_.seconds_total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return true;

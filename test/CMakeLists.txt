@@ -24,6 +24,7 @@ add_executable(pcl_sgc_tests
   test_density_and_features.cpp
   test_phases.cpp
   test_self_intersections.cpp
+  test_untangle.cpp
 )
 target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval GTest::gtest GTest::gtest_main)
 target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -53,6 +53,12 @@ struct Statistics {
   /** \brief Pairs of output faces that share no vertex and intersect, decided
    * exactly (findSelfIntersections()); a clean mesh has none. */
   std::size_t self_intersecting_pairs = 0;
+  /** \brief Self-intersecting face pairs the final untangling phase found and
+   * repaired (docs/algorithm.md, "Untangling"): by pushing the faces apart or
+   * relaxing the vertices around them, else by deleting the larger face of a
+   * pair (untangle_deleted_faces). */
+  std::size_t untangled_pairs = 0;
+  std::size_t untangle_deleted_faces = 0; ///< faces the untangling deleted
   double seconds_total = 0.0;     ///< whole run, including set-up and output
   double seconds_lookup = 0.0;    ///< winner lookup
   double seconds_adaption = 0.0;  ///< moving the winner and smoothing its neighbours
@@ -61,6 +67,7 @@ struct Statistics {
   double seconds_split = 0.0;     ///< vertex splits
   double seconds_collapse = 0.0;  ///< edge collapses
   double seconds_fit = 0.0;       ///< final fit of the vertices to the samples
+  double seconds_untangle = 0.0;  ///< final untangling, its detection included
   double winner_error_rms = 0.0;  ///< running RMS winner-to-sample distance at the end, input units
   std::uint64_t winner_checks = 0; ///< steps whose winner was checked against brute force
   std::uint64_t winner_exact = 0;  ///< of which the winner was the exact nearest vertex

@@ -17,6 +17,8 @@
 #include "util/huge_pages.h"
 #include "util/morton.h"
 
+#include <pcl/console/print.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -108,6 +110,7 @@ Trainer::train(std::size_t target_vertices,
     }
     refine(stats);
   }
+  untangleMesh(stats);
   stats.steps += steps_ - steps_before;
   stats.sheet_seed = seeded_sheet_;
   stats.cancelled = cancelled_;
@@ -337,6 +340,25 @@ Trainer::refine(Statistics& s)
   // The fit settles the faces next to the features: they may show more.
   if (!features.empty())
     sharpenFeatures(net_, samples_, params_, s, features);
+}
+
+void
+Trainer::untangleMesh(Statistics& s)
+{
+  const auto t0 = Clock::now();
+  std::vector<VertexId> removed;
+  const UntangleReport report = untangle(net_.mesh, UntangleOptions(), output_placement_, removed);
+  s.untangled_pairs += report.pairs_before;
+  s.self_intersecting_pairs = report.pairs_after;
+  s.untangle_deleted_faces += report.deleted_faces;
+  if (report.pairs_before != 0)
+    PCL_DEBUG("[pcl::sgc::untangle] %zu self-intersecting face pairs: %zu vertex moves pushing "
+              "faces apart, %zu vertices relaxed, %zu faces deleted\n",
+              report.pairs_before, report.pushed_vertices, report.relaxed_vertices,
+              report.deleted_faces);
+  if (!removed.empty())
+    net_.forget(removed, s);
+  s.seconds_untangle += seconds(t0, Clock::now());
 }
 
 void

@@ -6,12 +6,14 @@
 
 #include "learning/network.h"
 #include "refinement/granularity.h"
+#include "refinement/untangle.h"
 #include "spatial/sample_set.h"
 #include "util/random.h"
 
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/parameters.h>
 
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -47,6 +49,7 @@ namespace sgc {
  *       LeastSquaresFit::run() [+]               refinement/least_squares_fit
  *       restoreDelaunay() [+]                    mesh/delaunay_flips
  *       sharpenFeatures() again near the features
+ *     untangle() [+]: on every mesh, last         refinement/untangle
  */
 class Trainer {
 public:
@@ -75,6 +78,13 @@ public:
   setParameters(const Parameters& parameters)
   {
     params_ = parameters;
+  }
+  /** \brief Where the output puts a vertex: the untangling checks the mesh
+   * there (default: the normalised frame as it is). */
+  void
+  setOutputPlacement(Placement place)
+  {
+    output_placement_ = std::move(place);
   }
   /** \brief Where a sheet-shaped seed faces (normalised frame): a depth
    * camera's position. Ignored when farther than 100 units; the seed then
@@ -108,6 +118,9 @@ private:
   /** \brief Discontinuity vertices, the final fit and Delaunay flips. */
   void
   refine(Statistics& s);
+  /** \brief Repairs every self-intersection (refinement/untangle). */
+  void
+  untangleMesh(Statistics& s);
   void
   flipAround(VertexId v, Statistics& s);
   void
@@ -132,6 +145,7 @@ private:
   std::uint32_t sample_after_next_ = 0; // drawn ahead, for prefetching
   unsigned stall_restarts_ = 0;         // restarts after a stall, since setSamples()
   Vec3 viewpoint_ = Vec3::Zero();       // a sheet seed faces this point
+  Placement output_placement_;          // where the output puts a vertex (untangle())
   bool seeded_sheet_ = false;           // the network started as a flat sheet
   std::uint64_t collapse_rounds_ = 0;
   std::size_t unsupported_cut_vertices_ = 0; // no support cut-outs below this size

@@ -28,6 +28,19 @@ meetsDegenerateCondition(const NeuralMesh& mesh, VertexId v, const Parameters& p
          acuteTriangleCount(mesh, v, static_cast<float>(p.epsilon_acute)) >= p.degenerate_acute;
 }
 
+bool
+isSpike(const NeuralMesh& mesh, VertexId v)
+{
+  return mesh.isBoundary(v) && mesh.valence(v) <= 2;
+}
+
+bool
+isNasty(const NeuralMesh& mesh, VertexId v, const Parameters& p)
+{
+  return mesh.isBoundary(v) && mesh.valence(v) > p.nasty_valence &&
+         acuteTriangleCount(mesh, v, static_cast<float>(p.epsilon_acute)) >= p.nasty_acute;
+}
+
 /** The faces of every fan of a needle eye except the largest. */
 std::vector<FaceId>
 facesOfSmallerFans(const NeuralMesh& mesh, VertexId v)
@@ -56,20 +69,9 @@ facesOfSmallerFans(const NeuralMesh& mesh, VertexId v)
   return faces;
 }
 
-bool
-isSpike(const NeuralMesh& mesh, VertexId v)
-{
-  return mesh.isBoundary(v) && mesh.valence(v) <= 2;
-}
-
-bool
-isNasty(const NeuralMesh& mesh, VertexId v, const Parameters& p)
-{
-  return mesh.isBoundary(v) && mesh.valence(v) > p.nasty_valence &&
-         acuteTriangleCount(mesh, v, static_cast<float>(p.epsilon_acute)) >= p.nasty_acute;
-}
-
 } // namespace
+
+
 
 bool
 isAcuteTriangle(const NeuralMesh& mesh, FaceId f, float epsilon_acute)
@@ -118,6 +120,21 @@ aggressiveCutOut(NeuralMesh& mesh, VertexId v, const Parameters& p, std::vector<
 }
 
 void
+deleteSmallerFans(NeuralMesh& mesh,
+                  VertexId v,
+                  std::vector<VertexId>& corners,
+                  std::vector<VertexId>& removed)
+{
+  for (const FaceId f : facesOfSmallerFans(mesh, v)) {
+    if (mesh.isDeleted(f))
+      continue;
+    for (const VertexId w : mesh.faceVertices(f))
+      corners.push_back(w);
+    mesh.deleteFace(f, &removed);
+  }
+}
+
+void
 cureBoundaries(NeuralMesh& mesh,
                std::vector<VertexId> candidates,
                const Parameters& p,
@@ -130,13 +147,7 @@ cureBoundaries(NeuralMesh& mesh,
     if (mesh.isDeleted(u))
       continue;
     if (mesh.fanCount(u) > 1) {
-      for (const FaceId f : facesOfSmallerFans(mesh, u)) {
-        if (mesh.isDeleted(f))
-          continue;
-        for (const VertexId w : mesh.faceVertices(f))
-          candidates.push_back(w);
-        mesh.deleteFace(f, &removed);
-      }
+      deleteSmallerFans(mesh, u, candidates, removed);
       candidates.push_back(u);
       continue;
     }

@@ -43,6 +43,15 @@ aggressiveCutOut(NeuralMesh& mesh, VertexId v, const Parameters& p, std::vector<
  * on a second boundary) is a needle eye at the corner those two edges share,
  * whose smallest fan is the bridge face alone: it is deleted here, and
  * coalescing closes the merged hole. */
+/** \brief Deletes the faces of every fan of needle eye v (fanCount(v) > 1)
+ * except the largest, appending their corners to corners and the vertices
+ * left without faces to removed. */
+void
+deleteSmallerFans(NeuralMesh& mesh,
+                  VertexId v,
+                  std::vector<VertexId>& corners,
+                  std::vector<VertexId>& removed);
+
 void
 cureBoundaries(NeuralMesh& mesh,
                std::vector<VertexId> candidates,

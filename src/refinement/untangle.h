@@ -1,0 +1,68 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include "mesh/neural_mesh.h"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+/** \file untangle.h
+ * The last phase of every run (this project's addition, docs/algorithm.md):
+ * faces that intersect each other are found with the exact detector and
+ * repaired where they are, first by pushing them apart, then by relaxing the
+ * vertices around them, and as a last resort by deleting the larger face of
+ * each pair. */
+
+namespace pcl {
+namespace sgc {
+
+/** \brief How hard untangle() tries before it falls back to the next remedy. */
+struct UntangleOptions {
+  /** \brief Push-and-check rounds first: the faces of each pair are moved
+   * apart along each other's normals, each onto the side of the other where
+   * its own neighbourhood lies. A round that leaves as many pairs as before
+   * is undone and ends the pushing. */
+  unsigned push_rounds = 6;
+  /** \brief Relax-and-check rounds; round r relaxes the corners of the faces
+   * of the intersecting pairs and min(r, max_rings) rings of vertices around
+   * them. A round that leaves more pairs than before is undone and ends the
+   * relaxing. */
+  unsigned relax_rounds = 6;
+  unsigned max_rings = 2;
+  /** \brief Jacobi sweeps per round, each moving a vertex relax_weight of the
+   * way to the mean of its neighbours (along its boundary on a boundary). */
+  unsigned relax_sweeps = 2;
+  float relax_weight = 0.5f;
+};
+
+/** \brief Where the output puts a vertex of the mesh (e.g. the engine's
+ * input frame); empty: where it is. */
+using Placement = std::function<Eigen::Vector3d(const NeuralMesh::Position&)>;
+
+/** \brief What untangle() did. */
+struct UntangleReport {
+  std::size_t pairs_before = 0; ///< intersecting face pairs found at the start
+  std::size_t pairs_after = 0;  ///< left at the end: always 0
+  std::size_t pushed_vertices = 0;  ///< vertex moves pushing faces apart
+  std::size_t relaxed_vertices = 0; ///< distinct vertices moved by relaxing
+  std::size_t deleted_faces = 0;    ///< faces deleted as the last resort (needle eyes' included)
+};
+
+/** \brief Removes every self-intersection of mesh (pairs of faces that share
+ * no vertex and intersect, decided exactly by findSelfIntersections() with the
+ * vertices where place() puts them, and again with those positions rounded to
+ * float), keeping it a valid manifold mesh. Where nothing intersects the mesh
+ * is left untouched and the cost is the detector's. Vertices left without
+ * faces by deleted faces are appended to removed. */
+UntangleReport
+untangle(NeuralMesh& mesh,
+         const UntangleOptions& options,
+         const Placement& place,
+         std::vector<VertexId>& removed);
+
+} // namespace sgc
+} // namespace pcl

@@ -1,0 +1,119 @@
+/*
+ * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "refinement/untangle.h"
+
+#include <pcl_sgc/engine.h>
+#include <pcl_sgc/mesh_metrics.h>
+#include <pcl_sgc/self_intersections.h>
+
+#include <gtest/gtest.h>
+
+#include "neural_mesh_io.h"
+#include "procedural_shapes.h"
+#include "run_engine.h"
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace pcl {
+namespace sgc {
+namespace test {
+namespace {
+
+std::size_t
+pairsOf(const NeuralMesh& mesh)
+{
+  return findSelfIntersections(toTriangleMesh(mesh), 0).face_pairs;
+}
+
+/** Untangles mesh with the default options; checks that it ends valid and
+ * without intersections and that it had some. */
+UntangleReport
+untangleIntersecting(NeuralMesh& mesh)
+{
+  EXPECT_GT(pairsOf(mesh), 0u);
+  std::vector<VertexId> removed;
+  const UntangleReport report = untangle(mesh, UntangleOptions(), {}, removed);
+  EXPECT_GT(report.pairs_before, 0u);
+  EXPECT_EQ(report.pairs_after, 0u);
+  EXPECT_EQ(pairsOf(mesh), 0u);
+  EXPECT_EQ(mesh.validate(), "");
+  return report;
+}
+
+TEST(Untangle, LeavesAMeshWithoutIntersectionsUntouched)
+{
+  const TriangleMesh sphere = icosphere(3);
+  NeuralMesh mesh = toNeuralMesh(sphere);
+  std::vector<VertexId> removed;
+  const UntangleReport report = untangle(mesh, UntangleOptions(), {}, removed);
+  EXPECT_EQ(report.pairs_before, 0u);
+  EXPECT_EQ(report.relaxed_vertices, 0u);
+  EXPECT_TRUE(removed.empty());
+  const TriangleMesh after = toTriangleMesh(mesh);
+  ASSERT_EQ(after.vertices.size(), sphere.vertices.size());
+  for (std::size_t i = 0; i < after.vertices.size(); ++i)
+    EXPECT_EQ(after.vertices[i], sphere.vertices[i].cast<float>().cast<double>());
+}
+
+TEST(Untangle, RelaxingUnfoldsAFoldedFan)
+{
+  // An interior vertex of a flat grid pulled across its neighbours: its fan
+  // folds over the faces beyond (a coplanar overlap counts as intersecting).
+  TriangleMesh grid = gridPatch(6);
+  const std::size_t center = 3 * 7 + 3;
+  grid.vertices[center] += Eigen::Vector3d(2.5 / 6.0, 0.3 / 6.0, 0.0);
+  NeuralMesh mesh = toNeuralMesh(grid);
+  EXPECT_EQ(untangleIntersecting(mesh).deleted_faces, 0u);
+  EXPECT_EQ(mesh.numFaces(), grid.triangles.size());
+}
+
+TEST(Untangle, CutsTwoFlatSheetsThroughEachOtherApart)
+{
+  // Two flat 8 x 8 grids crossing at right angles: relaxing moves no vertex of
+  // a flat grid, and pushing one grid's faces off the other's plane bends it
+  // through the next faces, so faces are deleted along the crossing.
+  const TriangleMesh grid = gridPatch(8);
+  TriangleMesh crossing = grid;
+  const auto offset = static_cast<std::uint32_t>(grid.vertices.size());
+  for (const Eigen::Vector3d& p : grid.vertices)
+    crossing.vertices.emplace_back(0.53, p.x(), p.y() - 0.47);
+  for (const Triangle& t : grid.triangles)
+    crossing.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  NeuralMesh mesh = toNeuralMesh(crossing);
+  EXPECT_GT(untangleIntersecting(mesh).deleted_faces, 0u);
+  EXPECT_GE(mesh.numFaces(), crossing.triangles.size() * 8 / 10);
+}
+
+TEST(Untangle, NoisySphereAtOneVertexPerSampleComesOutClean)
+{
+  // 1,500 samples with noise of 8-10 % of the radius, one vertex per sample:
+  // each of these meshes intersected itself in 2 pairs before the untangling.
+  for (const auto& [seed, sigma] : {std::pair<int, double>{1, 0.08}, {2, 0.1}, {3, 0.1}}) {
+    SCOPED_TRACE(seed);
+    const Points samples =
+        withNoise(sampleSphere(1500, 1.0, Eigen::Vector3d::Zero(), seed), sigma, seed + 100);
+    Parameters p;
+    p.target_vertices = 1500;
+    Statistics stats;
+    const TriangleMesh mesh = runEngine(samples, p, &stats);
+    EXPECT_GT(stats.untangled_pairs, 0u);
+    EXPECT_EQ(stats.self_intersecting_pairs, 0u);
+    EXPECT_EQ(findSelfIntersections(mesh, 0).face_pairs, 0u);
+    const TopologyReport topology = computeTopology(mesh);
+    EXPECT_EQ(topology.components, 1u);
+    EXPECT_EQ(topology.boundary_loops, 0u);
+    EXPECT_EQ(topology.euler_characteristic, 2);
+    EXPECT_EQ(topology.non_manifold_edges, 0u);
+    EXPECT_EQ(topology.non_manifold_vertices, 0u);
+    EXPECT_TRUE(topology.oriented);
+  }
+}
+
+} // namespace
+} // namespace test
+} // namespace sgc
+} // namespace pcl
