@@ -107,6 +107,7 @@ Trainer::train(std::size_t target_vertices,
       pruneUnsupported(net_, samples_, params_, stats);
       closeRemainingHoles(net_, samples_, stats);
       removeShadowComponents(net_, stats);
+      removeClosedFragments(net_, stats);
     }
     refine(stats);
   }
@@ -351,14 +352,15 @@ Trainer::untangleMesh(Statistics& s)
   s.untangled_pairs += report.pairs_before;
   s.self_intersecting_pairs = report.pairs_after;
   s.untangle_deleted_faces += report.deleted_faces;
-  if (report.pairs_before != 0)
-    PCL_DEBUG("[pcl::sgc::untangle] %zu self-intersecting face pairs: %zu vertex moves pushing "
-              "faces apart, %zu vertices relaxed, %zu faces deleted\n",
-              report.pairs_before, report.pushed_vertices, report.relaxed_vertices,
-              report.deleted_faces);
   if (!removed.empty())
     net_.forget(removed, s);
-  s.seconds_untangle += seconds(t0, Clock::now());
+  const double spent = seconds(t0, Clock::now());
+  s.seconds_untangle += spent;
+  if (report.pairs_before != 0)
+    PCL_DEBUG("[pcl::sgc::untangle] %zu self-intersecting face pairs: %zu vertex moves pushing "
+              "faces apart, %zu vertices relaxed, %zu faces deleted, in %.2f s\n",
+              report.pairs_before, report.pushed_vertices, report.relaxed_vertices,
+              report.deleted_faces, spent);
 }
 
 void

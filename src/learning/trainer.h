@@ -44,7 +44,7 @@ namespace sgc {
  *       a stalled window: reactToStall() [+]     restart, or topology learning off
  *     settle() [+]: steps with decaying rates at a fixed mesh size
  *     [+] pruneUnsupported(), closeRemainingHoles(),
- *     removeShadowComponents()                   topology/cleanup
+ *     removeShadowComponents(), removeClosedFragments()  topology/cleanup
  *     refine(): sharpenFeatures()                refinement/sharp_features
  *       LeastSquaresFit::run() [+]               refinement/least_squares_fit
  *       restoreDelaunay() [+]                    mesh/delaunay_flips

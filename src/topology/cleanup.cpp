@@ -36,6 +36,7 @@ constexpr std::size_t kFinalHoleEdges = 12; // largest sampled hole filled at th
 constexpr std::size_t kUnresolvedHoleEdges = 4;
 constexpr double kShadowComponentShare = 0.1; // components below this share of the vertices are "small"
 constexpr float kShadowEdges = 2.0f;          // "hugging": within this many mean edge lengths
+constexpr double kFragmentShare = 0.01; // closed components below this share of the faces are fragments
 
 bool
 pruneUnsupportedOnce(Network& net, const SampleSet& samples, const Parameters& parameters, Statistics& s)
@@ -212,6 +213,38 @@ removeShadowComponents(Network& net, Statistics& s)
   for (std::uint32_t i = 0; i < label.size(); ++i) {
     const VertexId v(i);
     if (live(i) && !large(i) && 2 * hugging[label[i]] >= size[label[i]])
+      mesh.deleteVertex(v, &removed);
+  }
+  if (!removed.empty())
+    net.forget(removed, s);
+}
+
+void
+removeClosedFragments(Network& net, Statistics& s)
+{
+  // One sensor (or a sweep of one) sees a surface from one side: its real
+  // parts come out open. A small closed bubble beside them wraps a cluster of
+  // noise or of scattered returns (foliage), not a part that was seen all round.
+  NeuralMesh& mesh = net.mesh;
+  const std::vector<std::uint32_t> label = componentLabels(mesh);
+  std::vector<std::size_t> faces(label.size(), 0);
+  std::vector<char> open(label.size(), 0);
+  for (std::uint32_t f = 0; f < mesh.faceCapacity(); ++f)
+    if (!mesh.isDeleted(FaceId(f)))
+      ++faces[label[mesh.faceVertices(FaceId(f))[0].idx]];
+  for (std::uint32_t i = 0; i < label.size(); ++i)
+    if (!mesh.isDeleted(VertexId(i)) && !mesh.isIsolated(VertexId(i)) && mesh.isBoundary(VertexId(i)))
+      open[label[i]] = 1;
+  const auto largest = static_cast<std::size_t>(
+      std::max_element(faces.begin(), faces.end()) - faces.begin());
+  if (!open[largest])
+    return;
+  const double small = kFragmentShare * static_cast<double>(mesh.numFaces());
+  std::vector<VertexId> removed;
+  for (std::uint32_t i = 0; i < label.size(); ++i) {
+    const VertexId v(i);
+    if (!mesh.isDeleted(v) && !mesh.isIsolated(v) && !open[label[i]] &&
+        static_cast<double>(faces[label[i]]) < small)
       mesh.deleteVertex(v, &removed);
   }
   if (!removed.empty())

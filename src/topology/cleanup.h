@@ -41,5 +41,11 @@ componentLabels(const NeuralMesh& mesh);
 void
 removeShadowComponents(Network& net, Statistics& s);
 
+/** \brief Where the largest component is open (a one-sided scan), removes the
+ * closed components with fewer than 1 % of the faces: fragments wrapped
+ * around noise, not parts of the scanned surface. */
+void
+removeClosedFragments(Network& net, Statistics& s);
+
 } // namespace sgc
 } // namespace pcl
