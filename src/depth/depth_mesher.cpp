@@ -154,7 +154,7 @@ meshRegion(const depth::DepthField& field, const depth::Regions& regions, const 
            std::size_t target, const ProgressCallback& callback, RegionMesh& out)
 {
   Engine engine;
-  engine.setCountSelfIntersections(false); // the image mesh is flat: its count means nothing
+  engine.setUntangle(false); // the image mesh is flat; unfoldImageMesh() keeps it an embedding
   const Parameters image_parameters = imageParameters(parameters, target, region);
   engine.setParameters(image_parameters);
   const Points samples = regionSamples(field, regions, region, target, image_parameters.seed);

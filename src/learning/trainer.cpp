@@ -17,6 +17,8 @@
 #include "util/huge_pages.h"
 #include "util/morton.h"
 
+#include <pcl/console/print.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -105,9 +107,12 @@ Trainer::train(std::size_t target_vertices,
       pruneUnsupported(net_, samples_, params_, stats);
       closeRemainingHoles(net_, samples_, stats);
       removeShadowComponents(net_, stats);
+      removeClosedFragments(net_, stats);
     }
     refine(stats);
   }
+  if (untangle_)
+    untangleMesh(stats);
   stats.steps += steps_ - steps_before;
   stats.sheet_seed = seeded_sheet_;
   stats.cancelled = cancelled_;
@@ -337,6 +342,26 @@ Trainer::refine(Statistics& s)
   // The fit settles the faces next to the features: they may show more.
   if (!features.empty())
     sharpenFeatures(net_, samples_, params_, s, features);
+}
+
+void
+Trainer::untangleMesh(Statistics& s)
+{
+  const auto t0 = Clock::now();
+  std::vector<VertexId> removed;
+  const UntangleReport report = untangle(net_.mesh, UntangleOptions(), output_placement_, removed);
+  s.untangled_pairs += report.pairs_before;
+  s.self_intersecting_pairs = report.pairs_after;
+  s.untangle_deleted_faces += report.deleted_faces;
+  if (!removed.empty())
+    net_.forget(removed, s);
+  const double spent = seconds(t0, Clock::now());
+  s.seconds_untangle += spent;
+  if (report.pairs_before != 0)
+    PCL_DEBUG("[pcl::sgc::untangle] %zu self-intersecting face pairs: %zu vertex moves pushing "
+              "faces apart, %zu vertices relaxed, %zu faces deleted, in %.2f s\n",
+              report.pairs_before, report.pushed_vertices, report.relaxed_vertices,
+              report.deleted_faces, spent);
 }
 
 void

@@ -6,12 +6,14 @@
 
 #include "learning/network.h"
 #include "refinement/granularity.h"
+#include "refinement/untangle.h"
 #include "spatial/sample_set.h"
 #include "util/random.h"
 
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/parameters.h>
 
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -42,11 +44,12 @@ namespace sgc {
  *       a stalled window: reactToStall() [+]     restart, or topology learning off
  *     settle() [+]: steps with decaying rates at a fixed mesh size
  *     [+] pruneUnsupported(), closeRemainingHoles(),
- *     removeShadowComponents()                   topology/cleanup
+ *     removeShadowComponents(), removeClosedFragments()  topology/cleanup
  *     refine(): sharpenFeatures()                refinement/sharp_features
  *       LeastSquaresFit::run() [+]               refinement/least_squares_fit
  *       restoreDelaunay() [+]                    mesh/delaunay_flips
  *       sharpenFeatures() again near the features
+ *     untangle() [+]: on every mesh, last         refinement/untangle
  */
 class Trainer {
 public:
@@ -76,9 +79,22 @@ public:
   {
     params_ = parameters;
   }
+  /** \brief Where the output puts a vertex: the untangling checks the mesh
+   * there (default: the normalised frame as it is). */
+  void
+  setOutputPlacement(Placement place)
+  {
+    output_placement_ = std::move(place);
+  }
   /** \brief Where a sheet-shaped seed faces (normalised frame): a depth
    * camera's position. Ignored when farther than 100 units; the seed then
    * faces +z. */
+  /** \brief Whether train() ends with untangle() (default true). */
+  void
+  setUntangle(bool on)
+  {
+    untangle_ = on;
+  }
   void
   setViewpoint(const Vec3& viewpoint)
   {
@@ -108,6 +124,9 @@ private:
   /** \brief Discontinuity vertices, the final fit and Delaunay flips. */
   void
   refine(Statistics& s);
+  /** \brief Repairs every self-intersection (refinement/untangle). */
+  void
+  untangleMesh(Statistics& s);
   void
   flipAround(VertexId v, Statistics& s);
   void
@@ -132,6 +151,8 @@ private:
   std::uint32_t sample_after_next_ = 0; // drawn ahead, for prefetching
   unsigned stall_restarts_ = 0;         // restarts after a stall, since setSamples()
   Vec3 viewpoint_ = Vec3::Zero();       // a sheet seed faces this point
+  bool untangle_ = true;
+  Placement output_placement_;          // where the output puts a vertex (untangle())
   bool seeded_sheet_ = false;           // the network started as a flat sheet
   std::uint64_t collapse_rounds_ = 0;
   std::size_t unsupported_cut_vertices_ = 0; // no support cut-outs below this size
