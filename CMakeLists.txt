@@ -102,6 +102,7 @@ pcl_sgc_add_library(pcl_sgc_eval eval
   src/eval/granularity.cpp
   src/eval/distance_metrics.cpp
   src/eval/feature_distances.cpp
+  src/eval/view_metrics.cpp
   src/eval/mesh_metrics.cpp
 )
 target_link_libraries(pcl_sgc_eval PUBLIC pcl_sgc) # evaluateMesh() counts self-intersections

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/statistics.h"
 #include "procedural_shapes.h"
 
 #include <algorithm>
@@ -725,6 +726,166 @@ TEST(ProceduralShapes, EllipsoidDistanceMatchesDenseSearch)
     EXPECT_LE(d, nearest + 1e-9);
     EXPECT_GE(d, nearest - 0.02);
   }
+}
+
+// ---------------------------------------------------------------------------
+// Dihedral angles, small components, genus, the view from the sensor.
+
+TEST(DihedralAngles, FlatGridHasNoBend)
+{
+  const TriangleMesh grid = gridPatch(5);
+  const std::vector<double> angles = dihedralAngles(grid);
+  // 5 x 5 cells: 60 horizontal and vertical edges and 25 diagonals, 20 on the boundary
+  EXPECT_EQ(angles.size(), 65u);
+  for (const double a : angles)
+    EXPECT_EQ(a, 0.0);
+  const QualityReport q = computeQuality(grid);
+  EXPECT_EQ(q.dihedral_median_degrees, 0.0);
+  EXPECT_EQ(q.dihedral_p90_degrees, 0.0);
+}
+
+TEST(DihedralAngles, CubeGridBendsNinetyDegreesAlongItsEdges)
+{
+  for (const int n : {4, 10}) {
+    const std::vector<double> angles = dihedralAngles(griddedCube(1.0, n));
+    // 3n^2 - 2n interior edges in each face, n along each of the 12 cube edges
+    ASSERT_EQ(angles.size(), static_cast<std::size_t>(18 * n * n));
+    const auto bent =
+        std::count_if(angles.begin(), angles.end(), [](double a) { return a > 1e-9; });
+    EXPECT_EQ(bent, 12 * n);
+    for (const double a : angles)
+      EXPECT_TRUE(std::abs(a) < 1e-9 || std::abs(a - 90.0) < 1e-9) << a;
+  }
+  // n = 4: 48 of 288 angles (1/6) are 90 degrees, so the 90th percentile is 90;
+  // n = 10: 120 of 1800 (1/15), so it is 0
+  const QualityReport q4 = computeQuality(griddedCube(1.0, 4));
+  EXPECT_NEAR(q4.dihedral_median_degrees, 0.0, 1e-9);
+  EXPECT_NEAR(q4.dihedral_p90_degrees, 90.0, 1e-9);
+  EXPECT_NEAR(computeQuality(griddedCube(1.0, 10)).dihedral_p90_degrees, 0.0, 1e-9);
+}
+
+TEST(DihedralAngles, FoldedPairWhateverItsOrientation)
+{
+  // faces 0-1-2 (normal +z) and 0-3-1 with corner 3 lifted 60 degrees off the
+  // plane of the first towards it: the normals are 120 degrees apart
+  const Points v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, std::cos(kPi / 3.0), std::sin(kPi / 3.0)}};
+  TriangleMesh pair = fromTriangles(v, {{0, 1, 2}, {0, 3, 1}});
+  std::vector<double> angles = dihedralAngles(pair);
+  ASSERT_EQ(angles.size(), 1u);
+  EXPECT_NEAR(angles[0], 120.0, 1e-9);
+  pair.triangles[1] = {0, 1, 3}; // the second face flipped: the same bend
+  angles = dihedralAngles(pair);
+  ASSERT_EQ(angles.size(), 1u);
+  EXPECT_NEAR(angles[0], 120.0, 1e-9);
+}
+
+TEST(DihedralAngles, PercentilesInterpolateBetweenOrderStatistics)
+{
+  EXPECT_DOUBLE_EQ(eval::percentile({90.0, 0.0}, 0.5), 45.0);
+  EXPECT_DOUBLE_EQ(eval::percentile({90.0, 0.0}, 0.9), 81.0);
+  EXPECT_DOUBLE_EQ(eval::percentile({3.0, 1.0, 2.0}, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(eval::percentile({3.0, 1.0, 2.0}, 1.0), 3.0);
+  EXPECT_TRUE(std::isnan(eval::percentile({}, 0.5)));
+}
+
+TEST(DihedralAngles, NoInteriorEdgeIsNaN)
+{
+  const Points v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const QualityReport q = computeQuality(fromTriangles(v, {{0, 1, 2}}));
+  EXPECT_TRUE(std::isnan(q.dihedral_median_degrees));
+  EXPECT_TRUE(std::isnan(q.dihedral_p90_degrees));
+}
+
+TEST(MeshTopology, SmallComponentsAndLargestGenus)
+{
+  // two spheres (80 faces each) and a torus (16 x 8 x 2 = 256 faces): none under 1 %
+  const TriangleMesh spheres = merged(icosphere(1), icosphere(1), Eigen::Vector3d(3.0, 0.0, 0.0));
+  const TopologyReport two = computeTopology(spheres);
+  EXPECT_EQ(two.components, 2u);
+  EXPECT_EQ(two.small_components, 0u);
+  EXPECT_EQ(two.largest_genus, 0);
+  TriangleMesh mesh = merged(spheres, torusMesh(16, 8), Eigen::Vector3d(0.0, 5.0, 0.0));
+  TopologyReport t = computeTopology(mesh);
+  EXPECT_EQ(t.components, 3u);
+  EXPECT_EQ(t.small_components, 0u);
+  EXPECT_EQ(t.largest_genus, 1);
+  // a lone triangle is 1 face of 417 (under 1 %); an icosahedron, 20 of 437, is not
+  const Points v = {{9, 9, 9}, {10, 9, 9}, {9, 10, 9}};
+  mesh = merged(mesh, fromTriangles(v, {{0, 1, 2}}), Eigen::Vector3d::Zero());
+  t = computeTopology(mesh);
+  EXPECT_EQ(t.small_components, 1u);
+  mesh = merged(mesh, icosphere(0), Eigen::Vector3d(0.0, -5.0, 0.0));
+  t = computeTopology(mesh);
+  EXPECT_EQ(t.components, 5u);
+  EXPECT_EQ(t.small_components, 1u);
+  EXPECT_EQ(t.largest_genus, 1);
+}
+
+TEST(MeshTopology, GenusCountsBoundaries)
+{
+  // a torus with one face removed: euler -1, one boundary loop, genus 1 (chi = 2 - 2g - b)
+  TriangleMesh torus = torusMesh(16, 8);
+  torus.triangles.pop_back();
+  const TopologyReport t = computeTopology(torus);
+  ASSERT_EQ(t.per_component.size(), 1u);
+  EXPECT_EQ(t.per_component[0].euler, -1);
+  EXPECT_EQ(t.per_component[0].boundary_loops, 1u);
+  EXPECT_EQ(t.largest_genus, 1);
+  // an open grid: genus 0 with its boundary
+  EXPECT_EQ(computeTopology(gridPatch(4)).largest_genus, 0);
+}
+
+TEST(ViewMetrics, TriangleSeenEdgeOnOrFaceOn)
+{
+  const Points v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const TriangleMesh triangle = fromTriangles(v, {{0, 1, 2}});
+  const Eigen::Vector3d centroid(1.0 / 3.0, 1.0 / 3.0, 0.0);
+  const auto seenAt = [&](double degrees) {
+    const double a = degrees * kPi / 180.0;
+    return computeView(triangle, centroid - 5.0 * Eigen::Vector3d(std::sin(a), 0.0, std::cos(a)));
+  };
+  EXPECT_EQ(seenAt(0.0).edge_on_area_fraction, 0.0);
+  EXPECT_EQ(seenAt(75.0).edge_on_area_fraction, 0.0);
+  EXPECT_EQ(seenAt(79.9).edge_on_faces, 0u);
+  EXPECT_EQ(seenAt(80.1).edge_on_faces, 1u);
+  EXPECT_EQ(seenAt(85.0).edge_on_area_fraction, 1.0);
+  EXPECT_EQ(seenAt(90.0).edge_on_area_fraction, 1.0);
+  // from behind: the normal's line counts, not its direction
+  EXPECT_EQ(seenAt(180.0 - 85.0).edge_on_area_fraction, 1.0);
+  EXPECT_EQ(seenAt(180.0).edge_on_area_fraction, 0.0);
+  const ViewReport r = seenAt(85.0);
+  EXPECT_EQ(r.sensor_origin,
+            centroid - 5.0 * Eigen::Vector3d(
+                                 std::sin(85.0 * kPi / 180.0), 0.0, std::cos(85.0 * kPi / 180.0)));
+}
+
+TEST(ViewMetrics, AreaFractionOfACubeSeenAlongItsAxis)
+{
+  // from far along +z the four side faces are edge-on: 4 of 6 equal faces
+  const ViewReport r = computeView(griddedCube(1.0, 3), Eigen::Vector3d(0.0, 0.0, 1e6));
+  EXPECT_NEAR(r.edge_on_area_fraction, 4.0 / 6.0, 1e-12);
+  EXPECT_EQ(r.edge_on_faces, 4u * 18u);
+  EXPECT_TRUE(
+      std::isnan(computeView(TriangleMesh{}, Eigen::Vector3d::Zero()).edge_on_area_fraction));
+}
+
+TEST(MeshEvaluation, ViewOnlyWithASensor)
+{
+  const Points samples = sampleSphere(500, 1.0, Eigen::Vector3d::Zero(), 3);
+  const MeshEvaluation without = evaluateMesh(samples, icosphere(2));
+  EXPECT_FALSE(without.view.has_value());
+  EXPECT_EQ(toJson(without).find("\"view\""), std::string::npos);
+  const MeshEvaluation with = evaluateMesh(samples, icosphere(2), Eigen::Vector3d(0, 0, 10));
+  ASSERT_TRUE(with.view.has_value());
+  const std::string json = toJson(with);
+  for (const char* key : {"\"view\":{\"sensor_origin\":[0,0,10]",
+                          "\"edge_on_area_fraction\"",
+                          "\"dihedral_median_degrees\"",
+                          "\"dihedral_p90_degrees\"",
+                          "\"small_components\":0",
+                          "\"largest_genus\":0"})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_NE(toText(with).find("view from 0,0,10"), std::string::npos);
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@
  * Evaluation of a reconstructed triangle mesh: topology (components, boundary
  * loops, manifoldness, orientation, genus), triangle quality (Delaunay
  * criterion, angles, valences) and geometric fidelity to the input samples
- * (exact point-to-triangle distances in both directions).
+ * (exact point-to-triangle distances in both directions), and how the mesh
+ * looks from the sensor that scanned it (faces seen edge-on).
  *
  * Conventions shared by all functions:
  *  - A face whose index is out of range (>= vertices.size()) is ignored and
@@ -59,6 +61,10 @@ struct TopologyReport {
   long euler_characteristic = 0;
   /** \brief One entry per component, sorted by decreasing face count. */
   std::vector<ComponentTopology> per_component;
+  /** \brief Components holding under 1 % of the (valid) faces: fragments and lace. */
+  std::size_t small_components = 0;
+  /** \brief The largest ComponentTopology::genus over the components; 0 without faces. */
+  long largest_genus = 0;
   /** \brief True when every interior edge is traversed in opposite directions by its two
    * faces (boundary and non-manifold edges are not considered). */
   bool oriented = true;
@@ -107,6 +113,24 @@ struct QualityReport {
   std::size_t degenerate_faces = 0;
   /** \brief Faces using the same three vertices as an earlier face (any order or orientation). */
   std::size_t duplicate_faces = 0;
+  /** \brief Median of dihedralAngles(), degrees: 0 on a smooth fine mesh, tens of
+   * degrees on a crumpled one; NaN without interior edge. */
+  double dihedral_median_degrees = 0.0;
+  /** \brief 90th percentile of dihedralAngles(), degrees (linear interpolation
+   * between order statistics, as the median); NaN without interior edge. */
+  double dihedral_p90_degrees = 0.0;
+};
+
+/** \brief How the mesh looks from the sensor that scanned it (computeView()). */
+struct ViewReport {
+  Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero(); ///< where the sensor stands
+  /** \brief Faces seen within 10 degrees of edge-on: the angle between the face's
+   * normal line and the ray from the sensor to its centroid exceeds 80 degrees.
+   * On a depth frame these are the shards spanning depth jumps. Degenerate
+   * faces are not counted. */
+  std::size_t edge_on_faces = 0;
+  /** \brief Fraction (0..1) of the mesh area in those faces; NaN for zero area. */
+  double edge_on_area_fraction = 0.0;
 };
 
 /** \brief Geometric fidelity between the input samples and the mesh. */
@@ -168,6 +192,8 @@ struct MeshEvaluation {
   /** \brief Exact self-intersections (findSelfIntersections()), the first
    * kListedSelfIntersections pairs listed. */
   SelfIntersectionReport self_intersections;
+  /** \brief Set when a sensor origin is given to evaluateMesh(). */
+  std::optional<ViewReport> view;
   static constexpr std::size_t kListedSelfIntersections = 10;
 };
 
@@ -188,9 +214,22 @@ distancesToMesh(const Points& queries, const TriangleMesh& mesh);
 TopologyReport
 computeTopology(const TriangleMesh& mesh);
 
-/** \brief Delaunay and angle criteria, valences, edge length, degenerate and duplicate faces. */
+/** \brief Delaunay and angle criteria, valences, edge length, degenerate and duplicate
+ * faces, dihedral angle percentiles. */
 QualityReport
 computeQuality(const TriangleMesh& mesh);
+
+/** \brief The angle between the normals of the two faces of each interior edge,
+ * degrees in [0, 180], one per edge in edge order. Only edges with exactly two
+ * faces, neither degenerate, count; the angle is taken with the two faces
+ * oriented alike across the edge (so an inconsistently oriented pair gives the
+ * same angle as a consistent one): 0 on a plane, 90 across a cube's edge. */
+std::vector<double>
+dihedralAngles(const TriangleMesh& mesh);
+
+/** \brief Faces seen (nearly) edge-on from the sensor at sensor_origin. */
+ViewReport
+computeView(const TriangleMesh& mesh, const Eigen::Vector3d& sensor_origin);
 
 /** \brief Two-sided distances between samples and mesh, and sample-spacing statistics. */
 DistanceReport
@@ -200,6 +239,10 @@ computeDistances(const Points& samples, const TriangleMesh& mesh);
  * findSelfIntersections() together. */
 MeshEvaluation
 evaluateMesh(const Points& samples, const TriangleMesh& mesh);
+
+/** \brief evaluateMesh() and computeView() from sensor_origin. */
+MeshEvaluation
+evaluateMesh(const Points& samples, const TriangleMesh& mesh, const Eigen::Vector3d& sensor_origin);
 
 /** \brief Distances between the mesh and a ground-truth surface along the
  * truth's sharp edges and corners, where the scan saw them, and everywhere: a

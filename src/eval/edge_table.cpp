@@ -7,6 +7,8 @@
 
 #include <pcl/console/print.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 
 namespace pcl {
@@ -26,6 +28,19 @@ validFaces(const TriangleMesh& mesh)
     PCL_WARN("[pcl::sgc::mesh_metrics] ignoring %zu face(s) with out-of-range vertex indices\n",
              mesh.triangles.size() - faces.size());
   return faces;
+}
+
+bool
+isDegenerate(const Points& vertices, const Triangle& t)
+{
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    return true;
+  const Eigen::Vector3d& a = vertices[t[0]];
+  const Eigen::Vector3d& b = vertices[t[1]];
+  const Eigen::Vector3d& c = vertices[t[2]];
+  const double longest =
+      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return !((b - a).cross(c - a).norm() > 1e-12 * longest);
 }
 
 std::size_t

@@ -27,6 +27,11 @@ constexpr double kPi = 3.14159265358979323846;
 std::vector<Triangle>
 validFaces(const TriangleMesh& mesh);
 
+/** Faces with a repeated index or (numerically) collinear corners:
+ * |cross| <= 1e-12 * longest_edge^2 (QualityReport::degenerate_faces). */
+bool
+isDegenerate(const Points& vertices, const Triangle& t);
+
 /** One half-edge: slot k of face f runs from corner k to corner (k+1)%3. */
 struct HalfEdge {
   std::uint64_t key;  ///< (min index << 32) | max index

@@ -34,7 +34,9 @@ writeTopologyJson(std::ostream& os, const TopologyReport& t)
      << ",\"non_manifold_vertices\":" << t.non_manifold_vertices
      << ",\"unreferenced_vertices\":" << t.unreferenced_vertices
      << ",\"euler_characteristic\":" << t.euler_characteristic
-     << ",\"oriented\":" << (t.oriented ? "true" : "false") << ",\"per_component\":[";
+     << ",\"oriented\":" << (t.oriented ? "true" : "false")
+     << ",\"small_components\":" << t.small_components
+     << ",\"largest_genus\":" << t.largest_genus << ",\"per_component\":[";
   for (std::size_t i = 0; i < t.per_component.size(); ++i) {
     const ComponentTopology& c = t.per_component[i];
     os << (i ? "," : "") << "{\"faces\":" << c.faces << ",\"vertices\":" << c.vertices
@@ -77,7 +79,12 @@ writeQualityJson(std::ostream& os, const QualityReport& q)
                      {"flat_to_curved_edge_ratio", q.flat_to_curved_edge_ratio}},
                     false);
   os << ",\"degenerate_faces\":" << q.degenerate_faces
-     << ",\"duplicate_faces\":" << q.duplicate_faces << "}";
+     << ",\"duplicate_faces\":" << q.duplicate_faces;
+  writeNumberFields(os,
+                    {{"dihedral_median_degrees", q.dihedral_median_degrees},
+                     {"dihedral_p90_degrees", q.dihedral_p90_degrees}},
+                    false);
+  os << "}";
 }
 
 void
@@ -107,6 +114,20 @@ writeSelfIntersectionsJson(std::ostream& os, const SelfIntersectionReport& r)
   os << "]}";
 }
 
+void
+writeViewJson(std::ostream& os, const ViewReport& v)
+{
+  os << "{\"sensor_origin\":[";
+  writeNumber(os, v.sensor_origin.x());
+  os << ",";
+  writeNumber(os, v.sensor_origin.y());
+  os << ",";
+  writeNumber(os, v.sensor_origin.z());
+  os << "],\"edge_on_faces\":" << v.edge_on_faces;
+  writeNumberFields(os, {{"edge_on_area_fraction", v.edge_on_area_fraction}}, false);
+  os << "}";
+}
+
 } // namespace
 
 MeshEvaluation
@@ -115,7 +136,18 @@ evaluateMesh(const Points& samples, const TriangleMesh& mesh)
   return {computeTopology(mesh),
           computeQuality(mesh),
           computeDistances(samples, mesh),
-          findSelfIntersections(mesh, MeshEvaluation::kListedSelfIntersections)};
+          findSelfIntersections(mesh, MeshEvaluation::kListedSelfIntersections),
+          std::nullopt};
+}
+
+MeshEvaluation
+evaluateMesh(const Points& samples,
+             const TriangleMesh& mesh,
+             const Eigen::Vector3d& sensor_origin)
+{
+  MeshEvaluation evaluation = evaluateMesh(samples, mesh);
+  evaluation.view = computeView(mesh, sensor_origin);
+  return evaluation;
 }
 
 std::string
@@ -131,6 +163,10 @@ toJson(const MeshEvaluation& evaluation)
   writeDistanceJson(os, evaluation.distance);
   os << ",\"self_intersections\":";
   writeSelfIntersectionsJson(os, evaluation.self_intersections);
+  if (evaluation.view) {
+    os << ",\"view\":";
+    writeViewJson(os, *evaluation.view);
+  }
   os << "}";
   return os.str();
 }
@@ -148,7 +184,8 @@ toText(const MeshEvaluation& evaluation)
      << t.boundary_loops << " boundary loop(s), " << t.non_manifold_edges
      << " non-manifold edge(s), " << t.non_manifold_vertices << " non-manifold vertex(es), "
      << t.unreferenced_vertices << " unreferenced vertex(es), "
-     << (t.oriented ? "oriented" : "NOT oriented") << "\n";
+     << (t.oriented ? "oriented" : "NOT oriented") << ", " << t.small_components
+     << " component(s) under 1 % of the faces, largest genus " << t.largest_genus << "\n";
   for (std::size_t i = 0; i < std::min(t.per_component.size(), kListedComponents); ++i) {
     const ComponentTopology& c = t.per_component[i];
     os << "  component " << i << ": " << c.faces << " faces, " << c.vertices << " vertices, "
@@ -162,7 +199,8 @@ toText(const MeshEvaluation& evaluation)
      << ", valence outside [5,7] " << q.valence_outside_5_7_fraction << ", mean edge "
      << q.mean_edge_length << ", flat/curved edge " << q.flat_to_curved_edge_ratio
      << ", degenerate " << q.degenerate_faces << ", duplicate "
-     << q.duplicate_faces << "\n";
+     << q.duplicate_faces << ", dihedral median " << q.dihedral_median_degrees << "deg p90 "
+     << q.dihedral_p90_degrees << "deg\n";
   os << "distance: samples->mesh rms " << d.rms_samples_to_mesh << " max " << d.max_samples_to_mesh
      << "; mesh->samples rms " << d.rms_mesh_to_samples << " max " << d.max_mesh_to_samples << "\n";
   os << "  bbox longest edge " << d.bbox_longest_edge << ", mean sample spacing "
@@ -174,6 +212,13 @@ toText(const MeshEvaluation& evaluation)
   for (std::size_t i = 0; i < s.pairs.size(); ++i)
     os << (i ? " " : "; first ") << s.pairs[i][0] << "/" << s.pairs[i][1];
   os << "\n";
+  if (evaluation.view) {
+    const ViewReport& v = *evaluation.view;
+    os << "view from " << v.sensor_origin.x() << "," << v.sensor_origin.y() << ","
+       << v.sensor_origin.z() << ": " << v.edge_on_faces
+       << " face(s) seen within 10deg of edge-on, area fraction " << v.edge_on_area_fraction
+       << "\n";
+  }
   return os.str();
 }
 

@@ -7,6 +7,7 @@
 
 #include "eval/edge_table.h"
 #include "eval/granularity.h"
+#include "eval/statistics.h"
 
 #include <Eigen/Geometry>
 
@@ -40,19 +41,6 @@ faceAngles(const Points& vertices, const Triangle& t)
   const Eigen::Vector3d& b = vertices[t[1]];
   const Eigen::Vector3d& c = vertices[t[2]];
   return {angleAt(a, b, c), angleAt(b, c, a), angleAt(c, a, b)};
-}
-
-bool
-isDegenerate(const Points& vertices, const Triangle& t)
-{
-  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-    return true;
-  const Eigen::Vector3d& a = vertices[t[0]];
-  const Eigen::Vector3d& b = vertices[t[1]];
-  const Eigen::Vector3d& c = vertices[t[2]];
-  const double longest =
-      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-  return !((b - a).cross(c - a).norm() > 1e-12 * longest);
 }
 
 std::size_t
@@ -159,6 +147,9 @@ computeQuality(const TriangleMesh& mesh)
   report.degenerate_faces =
       static_cast<std::size_t>(std::count(degenerate.begin(), degenerate.end(), true));
   report.duplicate_faces = countDuplicateFaces(faces);
+  const std::vector<double> dihedral = dihedralAngles(mesh);
+  report.dihedral_median_degrees = percentile(dihedral, 0.5);
+  report.dihedral_p90_degrees = percentile(dihedral, 0.9);
   return report;
 }
 

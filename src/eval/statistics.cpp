@@ -55,6 +55,21 @@ fractionAtMost(const std::vector<double>& values, double threshold)
   return static_cast<double>(within) / static_cast<double>(values.size());
 }
 
+double
+percentile(std::vector<double> values, double p)
+{
+  if (values.empty() || std::isnan(p))
+    return kNaN;
+  const double rank = p * static_cast<double>(values.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  std::nth_element(values.begin(), values.begin() + below, values.end());
+  const double low = values[below];
+  const double high =
+      above == below ? low : *std::min_element(values.begin() + above, values.end());
+  return low + (rank - static_cast<double>(below)) * (high - low);
+}
+
 } // namespace eval
 } // namespace sgc
 } // namespace pcl

@@ -27,6 +27,11 @@ mean(const std::vector<double>& values);
 double
 fractionAtMost(const std::vector<double>& values, double threshold);
 
+/** The p-quantile (p in [0, 1]) by linear interpolation between the order
+ * statistics: rank p * (n - 1) of the sorted values (0.5: the median). */
+double
+percentile(std::vector<double> values, double p);
+
 } // namespace eval
 } // namespace sgc
 } // namespace pcl

@@ -154,6 +154,10 @@ computeTopology(const TriangleMesh& mesh)
     component.genus = (2 - component.euler - static_cast<long>(component.boundary_loops)) / 2;
     report.boundary_loops += component.boundary_loops;
     report.euler_characteristic += component.euler;
+    report.largest_genus =
+        c == 0 ? component.genus : std::max(report.largest_genus, component.genus);
+    // under 1 % of the faces, in integers: 100 * faces < all faces
+    report.small_components += 100 * component.faces < faces.size() ? 1 : 0;
   }
   std::stable_sort(
       report.per_component.begin(),

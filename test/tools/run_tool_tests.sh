@@ -468,6 +468,41 @@ evaluate_happy)
   expect_success "$EVALUATE" in/sphere.xyz out/sphere.ply -truth out/sphere.ply -feature_angle 40
   grep -q "^truth: 0 sharp edge(s)" stdout.txt || fail "no feature report: $(cat stdout.txt)"
   ;;
+evaluate_sensor)
+  # The share of the area seen edge-on, from the sensor -sensor names: by default an
+  # organized PCD's VIEWPOINT (z = 4 here, facing the square at z = 2), none for other clouds.
+  {
+    printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\n'
+    printf 'HEIGHT 3\nVIEWPOINT 0 0 4 1 0 0 0\nPOINTS 12\nDATA ascii\n'
+    awk 'BEGIN { for (j = 0; j < 3; j++) for (i = 0; i < 4; i++)
+      printf "%.6f %.6f 2\n", (i - 1.5) / 3, (j - 1) / 2 }'
+  } > in/frame.pcd
+  awk 'NR > 11' in/frame.pcd > in/frame.xyz
+  printf 'v %s\n' "-.5 -.5 2" ".5 -.5 2" ".5 .5 2" "-.5 .5 2" > in/square.obj
+  printf 'f 1 2 3\nf 1 3 4\n' >> in/square.obj
+  expect_success "$EVALUATE" in/frame.pcd in/square.obj -json
+  check_json 'd["view"]["sensor_origin"] == [0, 0, 4] and d["view"]["edge_on_area_fraction"] == 0
+and d["view"]["edge_on_faces"] == 0 and d["quality"]["dihedral_median_degrees"] == 0
+and d["topology"]["small_components"] == 0 and d["topology"]["largest_genus"] == 0' < stdout.txt ||
+    fail "organized PCD: not seen face-on from its VIEWPOINT: $(cat stdout.txt)"
+  expect_success "$EVALUATE" in/frame.pcd in/square.obj
+  grep -q "^view from 0,0,4: 0 face(s) seen within 10deg of edge-on" stdout.txt ||
+    fail "no view line in the text report: $(cat stdout.txt)"
+  expect_success "$EVALUATE" in/frame.pcd in/square.obj -json -sensor 100,0,2.1
+  check_json 'd["view"]["sensor_origin"] == [100, 0, 2.1] and d["view"]["edge_on_faces"] == 2
+and d["view"]["edge_on_area_fraction"] == 1' < stdout.txt ||
+    fail "-sensor X,Y,Z in the square's plane: not edge-on: $(cat stdout.txt)"
+  expect_success "$EVALUATE" in/frame.pcd in/square.obj -json -sensor none
+  check_json '"view" not in d' < stdout.txt || fail "a view with -sensor none"
+  expect_success "$EVALUATE" in/frame.xyz in/square.obj -json
+  check_json '"view" not in d' < stdout.txt || fail "a view by default on a text cloud"
+  expect_success "$EVALUATE" in/frame.xyz in/square.obj -json -sensor auto
+  check_json 'd["view"]["sensor_origin"] == [0, 0, 0]' < stdout.txt ||
+    fail "-sensor auto on a text cloud is not the origin: $(cat stdout.txt)"
+  for bad in 1,2 1,2,3,4 1,,3 1,2,3, abc 1,2,nan; do
+    expect_clean_failure "$EVALUATE" in/frame.pcd in/square.obj -sensor "$bad"
+  done
+  ;;
 evaluate_fail_missing_mesh)
   sphere_xyz 100 > in/sphere.xyz
   expect_clean_failure "$EVALUATE" in/sphere.xyz out/no_such_mesh.ply
