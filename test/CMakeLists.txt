@@ -2,6 +2,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The procedural depth frame with exact truth (procedural_depth_scene.h), for the
+# tests and for bench/depth_frames.sh's helpers (built here, not installed).
+add_library(pcl_sgc_depth_scene STATIC procedural_depth_scene.cpp)
+target_link_libraries(pcl_sgc_depth_scene PUBLIC pcl_sgc::pcl_sgc) # and through it PCL
+target_include_directories(pcl_sgc_depth_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+pcl_sgc_set_warnings(pcl_sgc_depth_scene)
+add_executable(pcl_sgc_make_depth_scene make_depth_scene.cpp)
+target_link_libraries(pcl_sgc_make_depth_scene PRIVATE pcl_sgc_depth_scene)
+pcl_sgc_set_warnings(pcl_sgc_make_depth_scene)
+add_executable(pcl_sgc_depth_scene_truth depth_scene_truth.cpp)
+target_link_libraries(pcl_sgc_depth_scene_truth PRIVATE pcl_sgc_depth_scene pcl_sgc::io)
+pcl_sgc_set_warnings(pcl_sgc_depth_scene_truth)
+
 add_executable(pcl_sgc_tests
   procedural_shapes.cpp
   neural_mesh_io.cpp
@@ -24,8 +37,9 @@ add_executable(pcl_sgc_tests
   test_density_and_features.cpp
   test_phases.cpp
   test_self_intersections.cpp
+  test_procedural_depth_scene.cpp
 )
-target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval GTest::gtest GTest::gtest_main)
+target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval pcl_sgc_depth_scene GTest::gtest GTest::gtest_main)
 target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 pcl_sgc_set_warnings(pcl_sgc_tests)
 gtest_discover_tests(pcl_sgc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
