@@ -29,19 +29,26 @@ frames=(
 
 # Seconds after "Time: " in pcl_sgc_reconstruct's summary (colour codes removed).
 reconstruct_seconds() {
-  sed 's/\x1b\[[0-9;]*m//g' "$1" | sed -n 's/.*Time: \([0-9.]*\) s.*/\1/p' | head -n 1
+  local seconds
+  seconds=$(sed 's/\x1b\[[0-9;]*m//g' "$1" | sed -n 's/.*Time: \([0-9.]*\) s.*/\1/p' | head -n 1)
+  echo "${seconds:-n/a}"
 }
 
 # Median engine wall time of pcl_sgc_benchmark.
 benchmark_seconds() {
-  sed -n 's/^wall time *\([0-9.]*\) s.*/\1/p' "$1" | head -n 1
+  local seconds
+  seconds=$(sed -n 's/^wall time *\([0-9.]*\) s.*/\1/p' "$1" | head -n 1)
+  echo "${seconds:-n/a}"
 }
 
-# The OrganizedFastMesh method's time from pcl_sgc_compare -json.
+# The OrganizedFastMesh method's time from pcl_sgc_compare -json ("n/a" if it has none).
 ofm_seconds() {
   python3 -c 'import json, sys
-d = json.load(open(sys.argv[1]))
-print(next(m["seconds"] for m in d["methods"] if m["method"] == "ofm"))' "$1"
+try:
+    d = json.load(open(sys.argv[1]))
+    print("%.3f" % next(m["seconds"] for m in d["methods"] if m["method"] == "ofm"))
+except Exception:
+    print("n/a")' "$1"
 }
 
 rows="${work}/rows.txt"
@@ -53,12 +60,17 @@ for frame in "${frames[@]}"; do
   dir="${work}/${name}"
   mkdir -p "${dir}"
   echo "== ${name}: ${input}" >&2
-  "${apps}/pcl_sgc_reconstruct" "${input}" "${dir}/default.ply" > "${dir}/default.log" 2>&1
-  "${apps}/pcl_sgc_reconstruct" "${input}" "${dir}/20k.ply" -vertices 20000 > "${dir}/20k.log" 2>&1
+  # A failing run leaves its row out (or its time n/a) and the others go on.
+  "${apps}/pcl_sgc_reconstruct" "${input}" "${dir}/default.ply" > "${dir}/default.log" 2>&1 ||
+    echo "${name}: pcl_sgc_reconstruct failed: $(tail -n 1 "${dir}/default.log")" >&2
+  "${apps}/pcl_sgc_reconstruct" "${input}" "${dir}/20k.ply" -vertices 20000 > "${dir}/20k.log" \
+    2>&1 || echo "${name}: pcl_sgc_reconstruct -vertices 20000 failed" >&2
   "${apps}/pcl_sgc_benchmark" -points "${input}" -vertices 20000 -repeat "${repeat}" -check 0 \
-    -label "${name}" > "${dir}/benchmark.log" 2>/dev/null
+    -label "${name}" > "${dir}/benchmark.log" 2>/dev/null ||
+    echo "${name}: pcl_sgc_benchmark failed" >&2
+  # GP3 and Poisson run too (pcl_sgc_compare has no method choice); exit 3 = one failed
   "${apps}/pcl_sgc_compare" "${input}" -outdir "${dir}/compare" -json > "${dir}/compare.json" \
-    2>/dev/null || true
+    2>/dev/null || echo "${name}: pcl_sgc_compare exit $?" >&2
   methods=(
     "sgc defaults|${dir}/default.ply|$(reconstruct_seconds "${dir}/default.log") (tool)"
     "sgc -vertices 20000|${dir}/20k.ply|$(benchmark_seconds "${dir}/benchmark.log") (engine)"
@@ -66,8 +78,11 @@ for frame in "${frames[@]}"; do
   )
   for method in "${methods[@]}"; do
     IFS='|' read -r label mesh seconds <<< "${method}"
-    "${apps}/pcl_sgc_evaluate" "${input}" "${mesh}" -json -sensor auto > "${dir}/eval.json" \
-      2>/dev/null
+    if ! "${apps}/pcl_sgc_evaluate" "${input}" "${mesh}" -json -sensor auto \
+      > "${dir}/eval.json" 2>/dev/null; then
+      echo "${name}: no mesh from ${label} to evaluate" >&2
+      continue
+    fi
     truth="{}"
     if [ "${name}" = procedural ]; then
       truth="$("${tests}/pcl_sgc_depth_scene_truth" "${mesh}")"
@@ -101,4 +116,9 @@ for line in open(sys.argv[1]):
           f" | {top['non_manifold_edges']} | {t.get('faces_joining_objects', '')}"
           f" | {', '.join(str(per_object[k]) for k in ('floor', 'wall', 'box', 'sphere')) if per_object else ''}"
           f" | {number(t.get('rms_distance_over_sigma'), 2) if t else ''} |")
+print()
+print("Time: sgc defaults, pcl_sgc_reconstruct's reconstruction time; sgc -vertices 20000,"
+      " pcl_sgc_benchmark's engine time (median of its runs; the mesh scored is"
+      " pcl_sgc_reconstruct's); OrganizedFastMesh, pcl_sgc_compare's method time."
+      " Edge-on: faces seen within 10° of edge-on from the frame's VIEWPOINT.")
 EOF
