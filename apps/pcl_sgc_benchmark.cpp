@@ -8,6 +8,7 @@
  * lookup's agreement with brute force, and the quality figures of the mesh.
  */
 #include "common/command_line.h"
+#include "common/organized_fast_mesh.h"
 #include "common/parameter_options.h"
 #include "common/range_scans.h"
 
@@ -67,7 +68,9 @@ optionTable()
       {"-save_samples", 1, "F",
        "also write the loaded samples to F (binary .pcd), e.g. the merged scans"},
       {"-save_mesh", 1, "F",
-       "also write the mesh of the timed run to F (.ply, .vtk, .obj or .stl)"}};
+       "also write the mesh of the timed run to F (.ply, .vtk, .obj or .stl)"},
+      {"-save_ofm", 1, "F",
+       "with a depth image: also write pcl::OrganizedFastMesh's mesh of it to F"}};
   return table;
 }
 
@@ -82,7 +85,7 @@ printUsage(const char* program)
 /** What the command line asks for. */
 struct Options {
   std::string points_file, conf_file, label, report, save_samples, save_mesh, truth_file,
-      feature_report;
+      feature_report, save_ofm;
   std::uint32_t repeat = 3;
   std::uint64_t check = 997;
   pcl::sgc::Parameters parameters;
@@ -103,6 +106,7 @@ parseOptions(int argc, char** argv, Options& options, std::string& error)
         {"-report", &options.report},
         {"-save_samples", &options.save_samples},
         {"-save_mesh", &options.save_mesh},
+        {"-save_ofm", &options.save_ofm},
         {"-truth", &options.truth_file},
         {"-feature_report", &options.feature_report}})
     line.readText(name, *target);
@@ -238,6 +242,26 @@ checkedRun(const Options& options, const pcl::sgc::Points& samples)
   return engine.getStatistics();
 }
 
+/** The median wall time of pcl::OrganizedFastMesh on the depth image, run as
+ * pcl_sgc_compare runs it, repeat times in this process: the peer of the depth-image mode
+ * measured beside it. */
+double
+organizedFastMeshSeconds(const pcl::sgc::DepthImage& depth, std::uint32_t repeat, pcl::PolygonMesh& mesh)
+{
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>(depth.width, depth.height));
+  for (std::size_t i = 0; i < depth.points.size(); ++i)
+    (*cloud)[i].getVector3fMap() = depth.points[i].cast<float>();
+  cloud->is_dense = false;
+  std::vector<double> seconds;
+  for (std::uint32_t r = 0; r < std::max<std::uint32_t>(repeat, 1); ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    mesh = apps::organizedFastMesh(cloud);
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
+
 /** The measurements behind a report. */
 struct Measurements {
   std::string label;
@@ -354,6 +378,18 @@ main(int argc, char** argv)
                                         : 0.0;
   m.rel_rms = m.eval.distance.rms_samples_to_mesh / m.eval.distance.bbox_longest_edge;
   printMeasurements(m);
+  if (depth.width > 0) {
+    pcl::PolygonMesh ofm_mesh;
+    const double ofm = organizedFastMeshSeconds(depth, options.repeat, ofm_mesh);
+    std::printf("OrganizedFastMesh %.3f s (median of %u runs in this process, %zu vertices); "
+                "depth image / OrganizedFastMesh %.1f\n",
+                ofm, std::max<std::uint32_t>(options.repeat, 1),
+                std::size_t(ofm_mesh.cloud.width) * ofm_mesh.cloud.height, m.stats.seconds_total / ofm);
+    if (!options.save_ofm.empty() && !pcl::sgc::savePolygonMesh(options.save_ofm, ofm_mesh, error)) {
+      pcl::console::print_error("%s\n", error.c_str());
+      return 1;
+    }
+  }
   if (!options.truth_file.empty() &&
       !scoreAgainstTruth(mesh, samples, options.truth_file, m.label, m.stats,
                          options.feature_report))

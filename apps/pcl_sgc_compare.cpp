@@ -50,13 +50,12 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/gp3.h>
-#include <pcl/surface/organized_fast_mesh.h>
 #include <pcl/surface/poisson.h>
-#include <pcl/surface/simplification_remove_unused_vertices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include "common/command_line.h"
+#include "common/organized_fast_mesh.h"
 #include "compare/child_process.h"
 #include "compare/normals.h"
 #include "compare/surface_distance.h"
@@ -756,16 +755,12 @@ loadOrganized(const std::string& path, Cloud& cloud, std::string& error)
   return true;
 }
 
-/** (d) On organized input only: pcl::OrganizedFastMesh, triangles between neighbouring
- * pixels with PCL's adaptive cut, shadowed faces (seen edge-on from the sensor, PCL's
- * default angle tolerance) left out; the vertices no triangle uses (invalid and shadowed
- * pixels) are removed with pcl::surface::SimplificationRemoveUnusedVertices. Needs neither
- * normals nor parameters. */
+/** (d) On organized input only: pcl::OrganizedFastMesh (apps::organizedFastMesh()). */
 MethodResult
 runOrganizedFastMesh(const Options& options)
 {
   MethodResult r = namedResult("ofm", options.outdir);
-  r.parameters = "pixel size 1, adaptive cut, shadowed faces left out, unused vertices removed";
+  r.parameters = apps::kOrganizedFastMeshSetup;
   r.parameters_json = "{\"triangle_pixel_size\":1,\"triangulation\":\"adaptive_cut\","
                       "\"store_shadowed_faces\":false}";
   Cloud::Ptr cloud(new Cloud);
@@ -773,14 +768,7 @@ runOrganizedFastMesh(const Options& options)
       r.mesh_path,
       [&](std::string& error) { return loadOrganized(options.input_path, *cloud, error); },
       [&](pcl::PolygonMesh& mesh, double&, std::string& error) {
-        pcl::OrganizedFastMesh<pcl::PointXYZ> ofm;
-        ofm.setTrianglePixelSize(1);
-        ofm.setTriangulationType(pcl::OrganizedFastMesh<pcl::PointXYZ>::TRIANGLE_ADAPTIVE_CUT);
-        ofm.storeShadowedFaces(false);
-        ofm.setInputCloud(cloud);
-        pcl::PolygonMesh grid;
-        ofm.reconstruct(grid);
-        pcl::surface::SimplificationRemoveUnusedVertices().simplify(grid, mesh);
+        mesh = apps::organizedFastMesh(cloud);
         if (!mesh.polygons.empty())
           return true;
         error = "the method made no mesh";

@@ -2,7 +2,8 @@
 # The depth-frame benchmark of issue 17: the Kinect office and milk-carton frames, the
 # stereo table frame and the procedural frame (test/procedural_depth_scene.h, written here
 # by pcl_sgc_make_depth_scene), each meshed by pcl_sgc_reconstruct with its defaults and
-# with -vertices 20000 and by pcl::OrganizedFastMesh (through pcl_sgc_compare), every mesh
+# with -vertices 20000 and by pcl::OrganizedFastMesh (timed by pcl_sgc_benchmark beside the
+# engine, in the same process), every mesh
 # scored by pcl_sgc_evaluate from the frame's sensor and, for the procedural frame, against
 # the scene's exact truth (pcl_sgc_depth_scene_truth). Prints one Markdown table.
 #   bash bench/depth_frames.sh [DATA_DIR] [BUILD_DIR]
@@ -41,14 +42,11 @@ benchmark_seconds() {
   echo "${seconds:-n/a}"
 }
 
-# The OrganizedFastMesh method's time from pcl_sgc_compare -json ("n/a" if it has none).
+# pcl::OrganizedFastMesh's median time, as pcl_sgc_benchmark measured it beside the engine.
 ofm_seconds() {
-  python3 -c 'import json, sys
-try:
-    d = json.load(open(sys.argv[1]))
-    print("%.3f" % next(m["seconds"] for m in d["methods"] if m["method"] == "ofm"))
-except Exception:
-    print("n/a")' "$1"
+  local seconds
+  seconds=$(sed -n 's/^OrganizedFastMesh \([0-9.]*\) s.*/\1/p' "$1" | head -n 1)
+  echo "${seconds:-n/a}"
 }
 
 rows="${work}/rows.txt"
@@ -65,16 +63,14 @@ for frame in "${frames[@]}"; do
     echo "${name}: pcl_sgc_reconstruct failed: $(tail -n 1 "${dir}/default.log")" >&2
   "${apps}/pcl_sgc_reconstruct" "${input}" "${dir}/20k.ply" -vertices 20000 > "${dir}/20k.log" \
     2>&1 || echo "${name}: pcl_sgc_reconstruct -vertices 20000 failed" >&2
+  # The depth-image mode and pcl::OrganizedFastMesh on the same frame, in one process.
   "${apps}/pcl_sgc_benchmark" -points "${input}" -vertices 20000 -repeat "${repeat}" -check 0 \
-    -label "${name}" > "${dir}/benchmark.log" 2>/dev/null ||
+    -label "${name}" -save_ofm "${dir}/ofm.ply" > "${dir}/benchmark.log" 2>/dev/null ||
     echo "${name}: pcl_sgc_benchmark failed" >&2
-  # GP3 and Poisson run too (pcl_sgc_compare has no method choice); exit 3 = one failed
-  "${apps}/pcl_sgc_compare" "${input}" -outdir "${dir}/compare" -json > "${dir}/compare.json" \
-    2>/dev/null || echo "${name}: pcl_sgc_compare exit $?" >&2
   methods=(
     "sgc defaults|${dir}/default.ply|$(reconstruct_seconds "${dir}/default.log") (tool)"
     "sgc -vertices 20000|${dir}/20k.ply|$(benchmark_seconds "${dir}/benchmark.log") (engine)"
-    "OrganizedFastMesh|${dir}/compare/ofm.ply|$(ofm_seconds "${dir}/compare.json") (method)"
+    "OrganizedFastMesh|${dir}/ofm.ply|$(ofm_seconds "${dir}/benchmark.log") (same process)"
   )
   for method in "${methods[@]}"; do
     IFS='|' read -r label mesh seconds <<< "${method}"
@@ -119,6 +115,6 @@ for line in open(sys.argv[1]):
 print()
 print("Time: sgc defaults, pcl_sgc_reconstruct's reconstruction time; sgc -vertices 20000,"
       " pcl_sgc_benchmark's engine time (median of its runs; the mesh scored is"
-      " pcl_sgc_reconstruct's); OrganizedFastMesh, pcl_sgc_compare's method time."
+      " pcl_sgc_reconstruct's); OrganizedFastMesh, its median time in the same pcl_sgc_benchmark process."
       " Edge-on: faces seen within 10° of edge-on from the frame's VIEWPOINT.")
 EOF

@@ -12,6 +12,9 @@
 #include <pcl_sgc/self_intersections.h>
 #include <pcl_sgc/smart_growing_cells.h>
 
+#include "procedural_depth_scene.h"
+#include "util/assert.h"
+
 #include <pcl/point_types.h>
 
 #include <gtest/gtest.h>
@@ -260,10 +263,11 @@ TEST(DepthImage, ABallBeforeAWallStaysSeparateAndRound)
   const double rms = std::sqrt(sum / double(on_ball));
   std::printf("ball: %zu vertices, RMS distance %.3f sigma, mean %.3f sigma\n", on_ball, rms,
               bias / double(on_ball));
-  // Plane fits flatten a curved patch a little: 1.53 sigma RMS (of which a
-  // mean of -1.41 sigma inwards) at 230 vertices when this was written, where
-  // the plane above is within 0.03 sigma (docs/algorithm.md, Depth images).
-  EXPECT_LE(rms, 2.0);
+  // Plane fits and the smoothing flatten a curved patch a little: 2.23 sigma
+  // RMS (of which a mean of 2.16 sigma inwards) at 230 vertices when this was
+  // written, where the plane above is within 0.07 sigma (docs/algorithm.md,
+  // Depth images).
+  EXPECT_LE(rms, 2.5);
 }
 
 TEST(DepthImage, AnOrthographicGridIsNoDepthImage)
@@ -344,4 +348,45 @@ TEST(DepthImage, TheClassMeshesAnOrganizedFrameAsADepthImage)
   sgc.reconstruct(out);
   ASSERT_FALSE(out.polygons.empty());
   EXPECT_FALSE(sgc.getStatistics().depth_image);
+}
+
+TEST(DepthImage, TheProceduralSceneMeetsIssue17)
+{
+  // Floor, wall, box and ball, 640 x 480, Kinect noise and quantization
+  // (test/procedural_depth_scene.h), meshed as pcl_sgc_reconstruct would at
+  // 20,000 vertices; the expensive-checks build (Debug, every mesh operation
+  // checked) takes a 320 x 240 frame at 5,000 vertices and checks the truths,
+  // not the figures.
+  pcl::sgc::test::DepthSceneSettings settings;
+  if (PCL_SGC_EXPENSIVE_CHECKS_ENABLED) {
+    settings.width = 320;
+    settings.height = 240;
+  }
+  const pcl::sgc::test::ProceduralDepthScene scene(settings);
+  const pcl::sgc::test::DepthFrame frame = scene.render(1);
+  DepthImage image;
+  image.width = frame.cloud.width;
+  image.height = frame.cloud.height;
+  for (const pcl::PointXYZ& p : frame.cloud)
+    image.points.emplace_back(p.x, p.y, p.z);
+  TriangleMesh m;
+  pcl::sgc::Statistics s;
+  ASSERT_TRUE(mesh(image, m, s, PCL_SGC_EXPENSIVE_CHECKS_ENABLED ? 5000 : 20000));
+  expectClean(m);
+  const pcl::sgc::test::DepthSceneScore score = scene.score(m);
+  EXPECT_EQ(score.faces_joining_objects, 0u);
+  for (int object = 1; object < pcl::sgc::test::kSceneObjects; ++object)
+    EXPECT_EQ(score.components_per_object[object], 1u) << "object " << object;
+  if (PCL_SGC_EXPENSIVE_CHECKS_ENABLED)
+    return;
+  EXPECT_LE(score.rms_distance_over_sigma, 0.5);
+  const pcl::sgc::QualityReport quality = pcl::sgc::computeQuality(m);
+  const pcl::sgc::ViewReport view = pcl::sgc::computeView(m, Eigen::Vector3d::Zero());
+  std::printf("scene: RMS %.3f sigma, dihedral median %.2f p90 %.2f deg, edge-on %.2f %%\n",
+              score.rms_distance_over_sigma, quality.dihedral_median_degrees, quality.dihedral_p90_degrees,
+              100.0 * view.edge_on_area_fraction);
+  EXPECT_LE(quality.dihedral_median_degrees, 2.0);
+  EXPECT_LE(quality.dihedral_p90_degrees, 12.0);
+  EXPECT_LE(view.edge_on_area_fraction, 0.02);
+  EXPECT_EQ(pcl::sgc::computeTopology(m).small_components, 0u);
 }

@@ -67,8 +67,22 @@
  *              closest point on the faces around its winner), then fitSweep
  *              Gauss-Seidel sweeps minimising the squared sample-to-mesh
  *              distances (along the normal, and half the step across it)
+ * untangle:    findSelfIntersections, then push apart, relax, or delete the
+ *              faces of each intersecting pair (refinement/untangle)
  * export:      the neural mesh mapped back to input units, outward-oriented, with
  *              area-weighted vertex normals
+ * \endcode
+ *
+ * An organized cloud whose points lie on one pinhole camera's pixel rays is a
+ * depth image, meshed by pcl::sgc::meshDepthImage (setDepthImage):
+ *
+ * \code
+ * fitCamera -> makeDepthField (w = 1/z) -> estimateNoise -> findRegions (cut
+ * where JumpRule sets neighbours apart) -> per region, in parallel:
+ *   the engine above on the region's pixels as flat samples (u, v, 0)
+ *   unfoldImageMesh -> DepthFitter::fit (a plane in w per vertex, window grown
+ *   while the noise allows) -> cutAtJumps -> smoothDepths -> splitFans ->
+ *   removeSmallComponents -> lift onto the pixel rays -> flipToDelaunay
  * \endcode
  *
  * Usage, like any PCL surface method:

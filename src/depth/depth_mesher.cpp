@@ -171,15 +171,7 @@ meshRegion(const depth::DepthField& field, const depth::Regions& regions, const 
   const depth::DepthFitter fitter(field, regions, region, noise, kFitSigmas, kGrowSigmas, rule);
   const std::vector<double> pixels = fitDepths(fitter, r0, image_mesh);
   out.dropped_faces += depth::cutAtJumps(field, rule, image_mesh);
-  std::vector<double> sigma(pixels.size(), 0.0);
-  for (std::size_t v = 0; v < pixels.size(); ++v) {
-    const Eigen::Vector3d& q = image_mesh.vertices[v];
-    const std::size_t i = field.index(std::uint32_t(std::clamp(std::lround(q.x()), 0l, long(field.width) - 1)),
-                                      std::uint32_t(std::clamp(std::lround(q.y()), 0l, long(field.height) - 1)));
-    const double unit = field.unit[i] > 0 ? field.unit[i] : 1.0;
-    sigma[v] = noise * unit / std::sqrt(std::max(pixels[v], 1.0));
-  }
-  depth::smoothDepths(image_mesh, pixels, sigma, kPriorVertices * 4.0 * r0 * r0);
+  depth::smoothDepths(image_mesh, pixels, kPriorVertices * 4.0 * r0 * r0);
   out.dropped_faces += orientAndDropFolds(camera, image_mesh);
   std::vector<char> moved;
   depth::splitFans(image_mesh, moved);

@@ -120,14 +120,19 @@ cutAtJumps(const DepthField& field, const JumpRule& rule, TriangleMesh& mesh)
 }
 
 void
-smoothDepths(TriangleMesh& mesh, const std::vector<double>& pixels, const std::vector<double>& sigma,
-             double prior_pixels)
+smoothDepths(TriangleMesh& mesh, const std::vector<double>& pixels, double prior_pixels)
 {
   // Cotangent weight of each edge (half the sum of the cotangents of the
-  // angles opposite it in the image), clamped at 0 for non-Delaunay edges.
+  // angles opposite it in the image; not clamped, which would lose the exact
+  // plane). A boundary vertex is smoothed along the boundary only, towards
+  // the mean of its two boundary neighbours: its one-sided ring would pull it
+  // inwards, off a plane.
   std::vector<std::vector<std::pair<std::uint32_t, double>>> ring(mesh.vertices.size());
+  std::unordered_map<std::uint64_t, int> uses;
+  uses.reserve(2 * mesh.triangles.size());
   for (const Triangle& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) {
+      ++uses[edgeKey(t[k], t[(k + 1) % 3])];
       const Eigen::Vector2d o = mesh.vertices[t[k]].head<2>();
       const Eigen::Vector2d a = mesh.vertices[t[(k + 1) % 3]].head<2>() - o;
       const Eigen::Vector2d b = mesh.vertices[t[(k + 2) % 3]].head<2>() - o;
@@ -138,6 +143,16 @@ smoothDepths(TriangleMesh& mesh, const std::vector<double>& pixels, const std::v
       ring[t[(k + 1) % 3]].emplace_back(t[(k + 2) % 3], cot);
       ring[t[(k + 2) % 3]].emplace_back(t[(k + 1) % 3], cot);
     }
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> along(mesh.vertices.size());
+  for (const auto& [key, count] : uses)
+    if (count == 1) {
+      const auto a = std::uint32_t(key >> 32), b = std::uint32_t(key & 0xffffffffu);
+      along[a].emplace_back(b, 1.0);
+      along[b].emplace_back(a, 1.0);
+    }
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (!along[v].empty())
+      ring[v].swap(along[v]);
   std::vector<double> fitted(mesh.vertices.size()), next(mesh.vertices.size());
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
     fitted[v] = mesh.vertices[v].z();
@@ -154,10 +169,8 @@ smoothDepths(TriangleMesh& mesh, const std::vector<double>& pixels, const std::v
         }
       if (!(weight > 0))
         continue;
-      const double data = pixels[v], mean = sum / weight;
-      const double offset = (fitted[v] - mean) / (2.0 * sigma[v]);
-      const double prior = prior_pixels * std::exp(-offset * offset);
-      const double smoothed = (data * fitted[v] + prior * mean) / (data + prior);
+      const double data = pixels[v];
+      const double smoothed = (data * fitted[v] + prior_pixels * (sum / weight)) / (data + prior_pixels);
       if (smoothed > 0)
         next[v] = smoothed;
     }

@@ -39,14 +39,15 @@ cutAtJumps(const DepthField& field, const JumpRule& rule, TriangleMesh& mesh);
  * rounds, the weighted mean of its own fit (weight: the pixels it took) and
  * of its neighbours' w interpolated at it with cotangent weights in the image
  * (weight: prior_pixels), which reproduce a plane in inverse depth exactly,
- * so planes stay planes and only the noise goes. Where the fit stands off
- * that interpolation by more than its own noise (sigma, per vertex: the
- * fit's standard error), the surface is curved there, and the prior's
- * weight fades (Gaussian in the offset over 2 sigma), so curved parts keep
- * their shape. Vertices with w = 0 (no fit) take no part. */
+ * so planes stay planes and mostly the noise goes (a curved surface is
+ * flattened a little where its fits are weak: they took few pixels). A
+ * Kinect's errors are correlated over many pixels, so a test of each fit's
+ * offset against its standard error, to spare curved parts, read them as
+ * curvature and left its walls rough (docs/algorithm.md). Vertices with
+ * w = 0 (no fit) take no part; boundary vertices are smoothed along the
+ * boundary only. */
 void
-smoothDepths(TriangleMesh& mesh, const std::vector<double>& pixels, const std::vector<double>& sigma,
-             double prior_pixels);
+smoothDepths(TriangleMesh& mesh, const std::vector<double>& pixels, double prior_pixels);
 
 /** \brief Removes the faces of the components (faces joined through shared
  * vertices) with fewer than min_vertices vertices: the crumbs that cutting
