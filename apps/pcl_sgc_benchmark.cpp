@@ -50,6 +50,7 @@ optionTable()
       {"-repeat", 1, "N",
        "timed runs; the one with the median wall time is reported (default 3)"},
       {"-seed", 1, "N", "random seed (default 1)"},
+      {"-threads", 1, "N", "threads to use; 0 = every core (default 0)"},
       {"-flip_interval", 1, "N", "steps between local Delaunay checks (default: the library's)"},
       {"-granularity", 1, "0|1", "curvature-driven granularity adaption (default 0)"},
       {"-topology", 1, "0|1", "topology learning (default: the library's)"},

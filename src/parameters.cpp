@@ -74,6 +74,8 @@ Parameters::validate() const
     return rangeError("depth_noise", depth_noise, "[0, 1e6]");
   if (fit_iterations > 100)
     return rangeError("fit_iterations", fit_iterations, "[0, 100]");
+  if (num_threads > 1024)
+    return rangeError("num_threads", num_threads, "[0, 1024]");
   return {};
 }
 

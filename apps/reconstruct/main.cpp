@@ -61,6 +61,7 @@ optionTable()
       {"-seed", 1, "N",
        format("seed of the random sample order (default %llu)",
               static_cast<unsigned long long>(d.seed))},
+      {"-threads", 1, "N", "threads to use; 0 = every core (default 0)"},
       {"-epsilon_winner", 1, "X",
        format("winner learning rate, (0, 1] (default %g)", d.epsilon_winner)},
       {"-epsilon_neighbour", 1, "X",

@@ -262,6 +262,11 @@ struct Parameters {
    * another, equally valid, mesh. */
   std::uint64_t seed = 1;
 
+  /** \brief Threads the parts that can share out their work use. 0 = every core
+   * of the machine (default), 1 = the calling thread alone; range [0, 1024].
+   * The same seed, input and thread count give the same mesh, byte for byte. */
+  unsigned num_threads = 0;
+
   /** \brief Checks every field. \return an empty string when valid, else one
    * sentence naming the first offending parameter and its valid range. */
   std::string

@@ -578,6 +578,20 @@ public:
     return parameters_.seed;
   }
 
+  /** \brief Threads reconstruct() may use (PCL's *OMP convention): 0 = every core
+   * (default), 1 = the calling thread alone. The same seed, input and thread count
+   * give the same mesh. */
+  void
+  setNumberOfThreads(unsigned threads)
+  {
+    parameters_.num_threads = threads;
+  }
+  unsigned
+  getNumberOfThreads() const
+  {
+    return parameters_.num_threads;
+  }
+
   /** \brief Calls callback every interval steps (>= 1) during reconstruct();
    * returning false stops the run, which still outputs a valid mesh. The
    * callback runs on the calling thread and must not throw. */

@@ -7,6 +7,7 @@
 #include "depth_fit.h"
 #include "depth_regions.h"
 #include "image_mesh.h"
+#include "util/parallel.h"
 #include "util/random.h"
 
 #include <pcl_sgc/depth_image.h>
@@ -84,6 +85,7 @@ imageParameters(const Parameters& user, std::size_t target, std::int32_t region)
   // (the depths are fitted by DepthFitter).
   p.fit_iterations = 0;
   p.seed = user.seed + static_cast<std::uint64_t>(region);
+  p.num_threads = 1; // the regions already share out the cores
   return p;
 }
 
@@ -246,26 +248,6 @@ addStatistics(const Statistics& s, Statistics& total)
   total.cancelled = total.cancelled || s.cancelled;
 }
 
-/** Runs job(i) for i in [0, n) on up to the machine's cores; each job writes only its own slot. */
-template <typename Job>
-void
-parallelFor(std::size_t n, Job job)
-{
-  const std::size_t workers =
-      std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
-  std::atomic<std::size_t> next{0};
-  auto work = [&]() {
-    for (std::size_t i = next++; i < n; i = next++)
-      job(i);
-  };
-  std::vector<std::thread> threads;
-  for (std::size_t t = 1; t < workers; ++t)
-    threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads)
-    t.join();
-}
-
 } // namespace
 
 bool
@@ -331,7 +313,7 @@ meshDepthImage(const DepthImage& image,
   std::mutex progress_mutex;
   std::atomic<bool> cancelled{false};
   std::vector<double> done(regions.pixels.size(), 0.0);
-  parallelFor(meshes.size(), [&](std::size_t r) {
+  parallelFor(meshes.size(), parameters.num_threads, [&](std::size_t r) {
     const auto region = static_cast<std::int32_t>(r);
     const std::size_t region_target =
         static_cast<std::size_t>(std::llround(double(regions.pixels[r]) / pixels_per_vertex));
