@@ -121,12 +121,13 @@ TEST(Untangle, NoisySphereAtOneVertexPerSampleComesOutClean)
 TEST(ClosedFragments, ANoiseBallOverAnOpenSheetIsRemoved)
 {
   // A flat patch (an open sheet) and a small ball of scattered points above
-  // it, which the network wraps in a closed bubble of 94 of the 9,715 faces.
-  Points samples = samplePlanarPatch(20000, 1.0, 5);
+  // it, which the network wraps in a closed bubble (checked: without
+  // removeClosedFragments() the mesh has 2 components).
+  Points samples = samplePlanarPatch(4000, 1.0, 5);
   const Points ball = withNoise(Points(150, Eigen::Vector3d(0.0, 0.0, 0.2)), 0.01, 6);
   samples.insert(samples.end(), ball.begin(), ball.end());
   Parameters p;
-  p.target_vertices = 5000;
+  p.target_vertices = 1000;
   const TopologyReport topology = computeTopology(runEngine(samples, p));
   ASSERT_EQ(topology.components, 1u);
   EXPECT_EQ(topology.boundary_loops, 1u);
