@@ -64,6 +64,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/mesh/neural_mesh_validate.cpp
   src/mesh/mesh_observer.cpp
   src/mesh/ring_cache.cpp
+  src/mesh/triangle_components.cpp
   src/mesh/delaunay_flips.cpp
   src/mesh/self_intersections.cpp
   src/spatial/sample_index.cpp

@@ -14,6 +14,11 @@ pcl_sgc_set_warnings(pcl_sgc_make_depth_scene)
 add_executable(pcl_sgc_depth_scene_truth depth_scene_truth.cpp)
 target_link_libraries(pcl_sgc_depth_scene_truth PRIVATE pcl_sgc_depth_scene pcl_sgc::io)
 pcl_sgc_set_warnings(pcl_sgc_depth_scene_truth)
+# Procedural shapes as text clouds, for bench/topology_seeds.sh.
+add_executable(pcl_sgc_make_shape make_shape.cpp procedural_shapes.cpp)
+target_link_libraries(pcl_sgc_make_shape PRIVATE pcl_sgc::pcl_sgc)
+target_include_directories(pcl_sgc_make_shape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+pcl_sgc_set_warnings(pcl_sgc_make_shape)
 
 add_executable(pcl_sgc_tests
   procedural_shapes.cpp

@@ -65,7 +65,6 @@ findRegions(const DepthField& f, const JumpRule& rule, std::size_t min_pixels)
   std::vector<std::int32_t> renumber(sizes.size(), -1);
   for (const std::int32_t old : order) {
     if (sizes[old] < min_pixels) {
-      ++r.dropped_regions;
       r.dropped_pixels += sizes[old];
       continue;
     }

@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "image_mesh.h"
+#include "mesh/triangle_components.h"
 
 #include <boost/pending/disjoint_sets.hpp>
 
@@ -183,14 +184,7 @@ std::size_t
 removeSmallComponents(TriangleMesh& mesh, std::size_t min_vertices)
 {
   const std::size_t n = mesh.vertices.size();
-  std::vector<std::size_t> rank(n), parent(n);
-  boost::disjoint_sets<std::size_t*, std::size_t*> parts(rank.data(), parent.data());
-  for (std::size_t v = 0; v < n; ++v)
-    parts.make_set(v);
-  for (const Triangle& t : mesh.triangles) {
-    parts.union_set(t[0], t[1]);
-    parts.union_set(t[0], t[2]);
-  }
+  const std::vector<std::size_t> component = vertexComponents(mesh);
   std::vector<char> used(n, 0);
   for (const Triangle& t : mesh.triangles)
     for (const std::uint32_t v : t)
@@ -198,10 +192,10 @@ removeSmallComponents(TriangleMesh& mesh, std::size_t min_vertices)
   std::vector<std::size_t> size(n, 0);
   for (std::size_t v = 0; v < n; ++v)
     if (used[v])
-      ++size[parts.find_set(v)];
+      ++size[component[v]];
   const std::size_t before = mesh.triangles.size();
   mesh.triangles.erase(std::remove_if(mesh.triangles.begin(), mesh.triangles.end(),
-                                      [&](const Triangle& t) { return size[parts.find_set(t[0])] < min_vertices; }),
+                                      [&](const Triangle& t) { return size[component[t[0]]] < min_vertices; }),
                        mesh.triangles.end());
   return before - mesh.triangles.size();
 }
