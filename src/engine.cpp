@@ -2,19 +2,23 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include "util/huge_pages.h"
 #include "util/morton.h"
+#include "util/parallel.h"
 #include "learning/trainer.h"
 
 #include <pcl_sgc/engine.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <boost/sort/parallel_stable_sort/parallel_stable_sort.hpp>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +52,9 @@ namespace {
  * settling steps each) at about 12 minutes. */
 constexpr double kMaxExpectedSteps = 2e9;
 
+/** The largest valid Parameters::num_threads. */
+constexpr unsigned kMaxThreads = 1024;
+
 /** "4e+09" and the like, for messages. */
 std::string
 shortNumber(double value)
@@ -63,114 +70,359 @@ isFinite(const Eigen::Vector3d& p)
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
 }
 
-/** Frame of the finite points; false when they span no volume, area or length. */
-bool
-computeFrame(const Points& points, Frame& frame)
-{
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  for (const auto& p : points) {
-    if (!isFinite(p))
-      continue;
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+// Input points per parallel range of the set-up passes. The ranges do not
+// depend on the thread count, and sums over them are added in range order,
+// so the set-up is the same for any thread count.
+constexpr std::size_t kPointsPerRange = std::size_t{1} << 16;
+
+/** The input points that are finite and not far outliers, read through a
+ * PointSource in parallel passes: the set-up works on them where it
+ * worked on a copy in double precision (24 bytes a point). */
+class InputPoints {
+public:
+  using Source = Engine::PointSource;
+
+  InputPoints(std::size_t count, const Source& source, unsigned threads)
+      : count_(count), source_(source), threads_(threads),
+        ranges_((count + kPointsPerRange - 1) / kPointsPerRange)
+  {}
+
+  /** Counts the finite points per range; returns their number. */
+  std::size_t
+  countFinite()
+  {
+    finite_before_.assign(ranges_ + 1, 0);
+    forRanges([&](std::size_t r, std::size_t begin, std::size_t end) {
+      std::size_t n = 0;
+      for (std::size_t i = begin; i < end; ++i)
+        n += isFinite(source_(i)) ? 1 : 0;
+      finite_before_[r + 1] = n;
+    });
+    for (std::size_t r = 0; r < ranges_; ++r)
+      finite_before_[r + 1] += finite_before_[r];
+    return finite_before_.back();
   }
-  const double extent = (hi - lo).maxCoeff();
-  if (!(extent > 0.0) || !std::isfinite(extent))
-    return false;
-  frame.center = 0.5 * (lo + hi);
-  frame.scale = 1.0 / extent;
-  return true;
-}
 
-/** True when the finite points lie on one line, to within what the float
- * local frame resolves: the second principal variance is below
- * kCollinearVarianceRatio of the first. Such points span no surface. */
-bool
-isCollinear(const Points& points, const Frame& frame)
-{
-  constexpr double kCollinearVarianceRatio = 1e-12;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-  for (const auto& p : points)
-    if (isFinite(p)) {
-      mean += (p - frame.center) * frame.scale;
-      ++n;
-    }
-  mean /= static_cast<double>(n);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points)
-    if (isFinite(p)) {
-      const Eigen::Vector3d d = (p - frame.center) * frame.scale - mean;
-      covariance += d * d.transpose();
-    }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d variances = solver.eigenvalues(); // ascending
-  return variances[1] <= kCollinearVarianceRatio * variances[2];
-}
+  /** Every stride-th finite point's coordinates (in the order of the finite
+   * points), per axis. Requires countFinite(). */
+  std::array<std::vector<double>, 3>
+  finiteSubsample(std::size_t stride) const
+  {
+    std::array<std::vector<double>, 3> values;
+    const std::size_t taken = (finite_before_.back() + stride - 1) / stride;
+    for (auto& v : values)
+      v.resize(taken);
+    forRanges([&](std::size_t r, std::size_t begin, std::size_t end) {
+      std::size_t k = finite_before_[r];
+      for (std::size_t i = begin; i < end; ++i) {
+        const Eigen::Vector3d p = source_(i);
+        if (!isFinite(p))
+          continue;
+        if (k % stride == 0)
+          for (int a = 0; a < 3; ++a)
+            values[a][k / stride] = p[a];
+        ++k;
+      }
+    });
+    return values;
+  }
 
-/** Value at fraction q of a subsample of one coordinate of the points (at most
- * kQuantileSamples of them, evenly spaced in input order, so it is deterministic and
- * costs little memory on very large inputs). */
+  /** From now on, a finite point farther than reach from the box [lo, hi] is
+   * a far outlier and left out; returns how many there are and the farthest
+   * (the first of the farthest, in input order), and takes the bounds of the
+   * points kept. Requires countFinite(). */
+  std::size_t
+  excludeFarFrom(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double reach,
+                 Eigen::Vector3d& farthest)
+  {
+    lo_ = lo;
+    hi_ = hi;
+    reach_ = reach;
+    struct Part {
+      std::size_t kept = 0;
+      double farthest_distance = 0.0;
+      Eigen::Vector3d farthest = Eigen::Vector3d::Zero();
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+      Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+    };
+    std::vector<Part> parts(ranges_);
+    forRanges([&](std::size_t r, std::size_t begin, std::size_t end) {
+      Part& part = parts[r];
+      for (std::size_t i = begin; i < end; ++i) {
+        const Eigen::Vector3d p = source_(i);
+        if (!isFinite(p))
+          continue;
+        const double d = outlierDistance(p);
+        if (d > reach_) {
+          if (d > part.farthest_distance) {
+            part.farthest_distance = d;
+            part.farthest = p;
+          }
+          continue;
+        }
+        ++part.kept;
+        part.lo = part.lo.cwiseMin(p);
+        part.hi = part.hi.cwiseMax(p);
+      }
+    });
+    kept_before_.assign(ranges_ + 1, 0);
+    double farthest_distance = 0.0;
+    bounds_lo_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    bounds_hi_ = -bounds_lo_;
+    for (std::size_t r = 0; r < ranges_; ++r) {
+      const Part& part = parts[r];
+      kept_before_[r + 1] = kept_before_[r] + part.kept;
+      if (part.farthest_distance > farthest_distance) {
+        farthest_distance = part.farthest_distance;
+        farthest = part.farthest;
+      }
+      bounds_lo_ = bounds_lo_.cwiseMin(part.lo);
+      bounds_hi_ = bounds_hi_.cwiseMax(part.hi);
+    }
+    return finite_before_.back() - kept_before_.back();
+  }
+
+  /** Number of points kept. Requires excludeFarFrom(). */
+  std::size_t
+  size() const
+  {
+    return kept_before_.back();
+  }
+  const Eigen::Vector3d&
+  lo() const
+  {
+    return bounds_lo_;
+  }
+  const Eigen::Vector3d&
+  hi() const
+  {
+    return bounds_hi_;
+  }
+
+  /** job(k, p) for every kept point p, k its rank among them; ranges of
+   * points run in parallel. */
+  template <typename Job>
+  void
+  forEachKept(Job job) const
+  {
+    forRanges([&](std::size_t r, std::size_t begin, std::size_t end) {
+      std::size_t k = kept_before_[r];
+      for (std::size_t i = begin; i < end; ++i) {
+        const Eigen::Vector3d p = source_(i);
+        if (isKept(p))
+          job(k++, p);
+      }
+    });
+  }
+
+  /** The sum of value(p) over the kept points: per range in input order, the
+   * ranges' sums in range order. */
+  template <typename T, typename Value>
+  T
+  sum(const T& zero, Value value) const
+  {
+    std::vector<T, Eigen::aligned_allocator<T>> parts(ranges_, zero);
+    forRanges([&](std::size_t r, std::size_t begin, std::size_t end) {
+      T part = zero;
+      for (std::size_t i = begin; i < end; ++i) {
+        const Eigen::Vector3d p = source_(i);
+        if (isKept(p))
+          part += value(p);
+      }
+      parts[r] = part;
+    });
+    T total = zero;
+    for (const T& part : parts)
+      total += part;
+    return total;
+  }
+
+private:
+  double
+  outlierDistance(const Eigen::Vector3d& p) const
+  {
+    return (p - p.cwiseMax(lo_).cwiseMin(hi_)).norm();
+  }
+  bool
+  isKept(const Eigen::Vector3d& p) const
+  {
+    return isFinite(p) && !(outlierDistance(p) > reach_);
+  }
+  template <typename Job>
+  void
+  forRanges(Job job) const
+  {
+    parallelFor(ranges_, threads_, [&](std::size_t r) {
+      job(r, r * kPointsPerRange, std::min(count_, (r + 1) * kPointsPerRange));
+    });
+  }
+
+  std::size_t count_;
+  const Source& source_;
+  unsigned threads_;
+  std::size_t ranges_;
+  std::vector<std::size_t> finite_before_; // finite points before each range
+  std::vector<std::size_t> kept_before_;   // kept points before each range
+  Eigen::Vector3d lo_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hi_ = Eigen::Vector3d::Zero();
+  double reach_ = std::numeric_limits<double>::infinity(); // no outliers
+  Eigen::Vector3d bounds_lo_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d bounds_hi_ = Eigen::Vector3d::Zero();
+};
+
+/** Value at fraction q of values (reordered). */
 double
-coordinateQuantile(const Points& points, int axis, double q)
+quantile(std::vector<double>& values, double q)
 {
-  constexpr std::size_t kQuantileSamples = 1u << 20;
-  const std::size_t stride = points.size() / kQuantileSamples + 1;
-  std::vector<double> values;
-  values.reserve(points.size() / stride + 1);
-  for (std::size_t i = 0; i < points.size(); i += stride)
-    values.push_back(points[i][axis]);
   const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
   return values[k];
 }
 
-/** Removes the far outliers from points (see Statistics::far_outliers); returns how many
- * and the farthest. The bounds that ignore the outermost 0.1 % per axis are not moved by a
- * few stray points, however far: the frame, the initial size and the spacing then follow
- * the bulk of the samples. */
+/** Leaves the far outliers out of points (see Statistics::far_outliers); returns how many
+ * and the farthest. The bounds that ignore the outermost 0.1 % per axis, taken on a
+ * subsample of at most kQuantileSamples finite points evenly spaced in input order (so it
+ * is deterministic and costs little memory on very large inputs), are not moved by a few
+ * stray points, however far: the frame, the initial size and the spacing then follow the
+ * bulk of the samples. */
 std::size_t
-removeFarOutliers(Points& points, Eigen::Vector3d& farthest)
+excludeFarOutliers(InputPoints& points, Eigen::Vector3d& farthest)
 {
   constexpr double kTail = 0.001;
-  if (points.size() < 8)
-    return 0;
+  constexpr std::size_t kQuantileSamples = 1u << 20;
+  const std::size_t finite = points.countFinite();
+  const double none = std::numeric_limits<double>::infinity();
+  if (finite < 8)
+    return points.excludeFarFrom(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), none, farthest);
+  std::array<std::vector<double>, 3> values = points.finiteSubsample(finite / kQuantileSamples + 1);
   Eigen::Vector3d lo, hi;
   for (int k = 0; k < 3; ++k) {
-    lo[k] = coordinateQuantile(points, k, kTail);
-    hi[k] = coordinateQuantile(points, k, 1.0 - kTail);
+    lo[k] = quantile(values[k], kTail);
+    hi[k] = quantile(values[k], 1.0 - kTail);
   }
+  values = {};
   const double reach = (hi - lo).maxCoeff();
-  if (!(reach > 0.0))
-    return 0;
-  double farthest_distance = 0.0;
-  const auto is_far = [&](const Eigen::Vector3d& p) {
-    const double d = (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
-    if (d > reach && d > farthest_distance) {
-      farthest_distance = d;
-      farthest = p;
-    }
-    return d > reach;
-  };
-  const auto end = std::remove_if(points.begin(), points.end(), is_far);
-  const auto removed = static_cast<std::size_t>(points.end() - end);
-  points.erase(end, points.end());
-  return removed;
+  return points.excludeFarFrom(lo, hi, reach > 0.0 ? reach : none, farthest);
 }
 
-/** Distinct points among local-frame samples sorted along the Morton curve: equal points
- * have equal codes, so only runs of one code are compared. */
+/** Frame of the kept points; false when they span no volume, area or length. */
+bool
+computeFrame(const InputPoints& points, Frame& frame)
+{
+  if (points.size() == 0)
+    return false;
+  const double extent = (points.hi() - points.lo()).maxCoeff();
+  if (!(extent > 0.0) || !std::isfinite(extent))
+    return false;
+  frame.center = 0.5 * (points.lo() + points.hi());
+  frame.scale = 1.0 / extent;
+  return true;
+}
+
+/** A sum of points and their number. */
+struct Moment {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+
+  Moment&
+  operator+=(const Moment& other)
+  {
+    sum += other.sum;
+    count += other.count;
+    return *this;
+  }
+};
+
+/** Mean and principal axis (of largest variance) of the kept points selected by take
+ * (in the frame); the principal variances, ascending, in variances. */
+template <typename Take>
+std::pair<Eigen::Vector3d, Eigen::Vector3d>
+principalLine(const InputPoints& points, const Frame& frame, Take take, Eigen::Vector3d& variances)
+{
+  const Moment sum = points.sum(Moment(), [&](const Eigen::Vector3d& p) {
+    return take(p) ? Moment{(p - frame.center) * frame.scale, 1} : Moment();
+  });
+  const Eigen::Vector3d mean = sum.sum / static_cast<double>(std::max<std::size_t>(sum.count, 1));
+  const Eigen::Matrix3d covariance =
+      points.sum(Eigen::Matrix3d(Eigen::Matrix3d::Zero()), [&](const Eigen::Vector3d& p) {
+        if (!take(p))
+          return Eigen::Matrix3d(Eigen::Matrix3d::Zero());
+        const Eigen::Vector3d d = (p - frame.center) * frame.scale - mean;
+        return Eigen::Matrix3d(d * d.transpose());
+      });
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  variances = solver.eigenvalues();
+  return {mean, solver.eigenvectors().col(2)};
+}
+
+/** True when the kept points lie on one line, to within what the float local frame
+ * resolves: the second principal variance is below kCollinearVarianceRatio of the first.
+ * Such points span no surface. */
+bool
+isCollinear(const InputPoints& points, const Frame& frame)
+{
+  constexpr double kCollinearVarianceRatio = 1e-12;
+  Eigen::Vector3d variances;
+  principalLine(points, frame, [](const Eigen::Vector3d&) { return true; }, variances);
+  return variances[1] <= kCollinearVarianceRatio * variances[2];
+}
+
+/** Samples on one line, to within kLineTolerance of the frame: the line is fitted to all
+ * samples, then again to the half nearest to it, so a few points off a line do not tilt it.
+ * A line with a point or a few beside it spans no surface either (issue 22: such inputs
+ * gave meshes of degenerate faces). */
 std::size_t
-countDistinct(const std::vector<Eigen::Vector3f>& sorted)
+samplesOnOneLine(const InputPoints& points, const Frame& frame)
+{
+  constexpr double kLineTolerance = 1e-6;
+  using Line = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
+  const auto distance = [&](const Line& line, const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = (p - frame.center) * frame.scale - line.first;
+    return (q - q.dot(line.second) * line.second).norm();
+  };
+  Eigen::Vector3d variances;
+  const Line first = principalLine(points, frame, [](const Eigen::Vector3d&) { return true; }, variances);
+  double median = 0.0;
+  {
+    std::vector<double> d(points.size());
+    points.forEachKept([&](std::size_t k, const Eigen::Vector3d& p) { d[k] = distance(first, p); });
+    const auto half = d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2);
+    std::nth_element(d.begin(), half, d.end());
+    median = *half;
+  }
+  const Line second = principalLine(
+      points, frame, [&](const Eigen::Vector3d& p) { return distance(first, p) <= median; },
+      variances);
+  return points.sum(std::size_t{0}, [&](const Eigen::Vector3d& p) {
+    return distance(second, p) <= kLineTolerance ? std::size_t{1} : std::size_t{0};
+  });
+}
+
+/** Sorts samples along the Morton curve, whose codes their memories hold (ties keep
+ * input order), on threads threads. boost::sort::parallel_stable_sort: stable, so the
+ * order does not depend on the thread count, and it needs half the samples' memory
+ * beside them where sorting (code, index) keys and gathering needed three times it. */
+void
+sortSpatially(std::vector<SampleSet::Sample>& samples, unsigned threads)
+{
+  boost::sort::parallel_stable_sort(
+      samples.begin(), samples.end(),
+      [](const SampleSet::Sample& a, const SampleSet::Sample& b) { return a.memory < b.memory; },
+      resolveThreads(threads));
+}
+
+/** Distinct points among samples sorted along the Morton curve, whose codes their
+ * memories hold: equal points have equal codes, so only runs of one code are compared. */
+std::size_t
+countDistinct(const std::vector<SampleSet::Sample>& sorted)
 {
   std::size_t distinct = 0;
   std::vector<std::array<float, 3>> run;
   for (std::size_t i = 0; i < sorted.size();) {
-    const std::uint64_t code = mortonCode(sorted[i]);
+    const std::uint64_t code = sorted[i].memory;
     run.clear();
-    for (; i < sorted.size() && mortonCode(sorted[i]) == code; ++i)
-      run.push_back({sorted[i].x(), sorted[i].y(), sorted[i].z()});
+    for (; i < sorted.size() && sorted[i].memory == code; ++i)
+      run.push_back({sorted[i].position.x(), sorted[i].position.y(), sorted[i].position.z()});
     std::sort(run.begin(), run.end());
     distinct += static_cast<std::size_t>(std::unique(run.begin(), run.end()) - run.begin());
   }
@@ -184,69 +436,6 @@ expectedSteps(const Parameters& p, std::size_t target)
 {
   return static_cast<double>(target) *
          (static_cast<double>(p.steps_per_split) + p.settle_steps_per_vertex);
-}
-
-/** Principal axis and mean of the points selected by take (in the frame). */
-template <typename Take>
-std::pair<Eigen::Vector3d, Eigen::Vector3d>
-principalLine(const Points& points, const Frame& frame, Take take)
-{
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (take(i)) {
-      mean += (points[i] - frame.center) * frame.scale;
-      ++n;
-    }
-  mean /= static_cast<double>(std::max<std::size_t>(n, 1));
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (take(i)) {
-      const Eigen::Vector3d d = (points[i] - frame.center) * frame.scale - mean;
-      covariance += d * d.transpose();
-    }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  return {mean, solver.eigenvectors().col(2)};
-}
-
-/** Samples on one line, to within kLineTolerance of the frame: the line is fitted to all
- * samples, then again to the half nearest to it, so a few points off a line do not tilt it.
- * A line with a point or a few beside it spans no surface either (issue 22: such inputs
- * gave meshes of degenerate faces). */
-std::size_t
-samplesOnOneLine(const Points& points, const Frame& frame)
-{
-  constexpr double kLineTolerance = 1e-6;
-  const auto distances = [&](const std::pair<Eigen::Vector3d, Eigen::Vector3d>& line) {
-    std::vector<double> d(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const Eigen::Vector3d q = (points[i] - frame.center) * frame.scale - line.first;
-      d[i] = (q - q.dot(line.second) * line.second).norm();
-    }
-    return d;
-  };
-  std::vector<double> d = distances(principalLine(points, frame, [](std::size_t) { return true; }));
-  std::vector<double> sorted = d;
-  const auto half = static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), sorted.begin() + half, sorted.end());
-  const double median = sorted[static_cast<std::size_t>(half)];
-  d = distances(principalLine(points, frame, [&](std::size_t i) { return d[i] <= median; }));
-  return static_cast<std::size_t>(
-      std::count_if(d.begin(), d.end(), [](double x) { return x <= kLineTolerance; }));
-}
-
-/** Sorts local-frame samples along the Morton curve (ties keep input order). */
-void
-sortSpatially(std::vector<Eigen::Vector3f>& samples)
-{
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(samples.size());
-  for (std::uint32_t i = 0; i < samples.size(); ++i)
-    keys[i] = {mortonCode(samples[i]), i};
-  std::sort(keys.begin(), keys.end());
-  std::vector<Eigen::Vector3f> sorted(samples.size());
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    sorted[i] = samples[keys[i].second];
-  samples.swap(sorted);
 }
 
 void
@@ -288,6 +477,92 @@ exportMesh(const NeuralMesh& mesh, const Frame& frame, bool keep_orientation, Tr
 
 } // namespace
 
+/** The samples between setSamples() and run(): in floats, in the frame they were
+ * converted in, in Morton order; and what the set-up found. */
+struct PreparedSamples {
+  std::vector<SampleSet::Sample> samples; ///< empty while the trainer holds them
+  Frame own;                  ///< the frame of the samples themselves
+  Frame converted;            ///< the frame samples are in
+  std::size_t count = 0;      ///< valid samples (finite, not far outliers)
+  std::size_t distinct = 0;   ///< of which distinct, in the frame converted
+  std::size_t far_outliers = 0;
+  Eigen::Vector3d farthest_outlier = Eigen::Vector3d::Zero();
+  std::string error;          ///< why they cannot be trained on; empty = they can
+};
+
+namespace {
+
+bool
+sameFrame(const Frame& a, const Frame& b)
+{
+  return a.center == b.center && a.scale == b.scale;
+}
+
+/** The kept points of points in frame, Morton-sorted, their codes in their memories. */
+std::vector<SampleSet::Sample>
+toSamples(const InputPoints& points, const Frame& frame, unsigned threads)
+{
+  std::vector<SampleSet::Sample> samples;
+  samples.reserve(points.size());
+  adviseHugePages(samples.data(), samples.capacity() * sizeof(SampleSet::Sample));
+  samples.resize(points.size());
+  points.forEachKept([&](std::size_t k, const Eigen::Vector3d& p) {
+    const Eigen::Vector3f local = frame.toLocal(p);
+    samples[k] = {local, mortonCode(local)};
+  });
+  sortSpatially(samples, threads);
+  return samples;
+}
+
+/** Moves samples from frame `from` to frame `to` and sorts them again. */
+void
+reframe(std::vector<SampleSet::Sample>& samples, const Frame& from, const Frame& to, unsigned threads)
+{
+  parallelRanges(samples.size(), kPointsPerRange, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      samples[i].position = to.toLocal(from.toInput(samples[i].position));
+      samples[i].memory = mortonCode(samples[i].position);
+    }
+  });
+  sortSpatially(samples, threads);
+}
+
+/** The set-up of count points read from source: validity checks, far outliers, frame
+ * (converted: `frame`, else the points' own), samples. */
+PreparedSamples
+prepare(std::size_t count, const Engine::PointSource& source, const Frame* frame, unsigned threads)
+{
+  PreparedSamples prepared;
+  InputPoints points(count, source, threads);
+  prepared.far_outliers = excludeFarOutliers(points, prepared.farthest_outlier);
+  prepared.count = points.size();
+  if (points.size() < 4 || !computeFrame(points, prepared.own)) {
+    prepared.error = "need at least 4 valid samples that are not all identical, got " +
+                     std::to_string(points.size()) + " valid samples";
+    return prepared;
+  }
+  if (isCollinear(points, prepared.own)) {
+    prepared.error = "the " + std::to_string(points.size()) +
+                     " valid samples lie on one line: they span no surface";
+    return prepared;
+  }
+  // Refused: a line with fewer than 4 points beside it, or with under 1 % of the samples.
+  const std::size_t on_line = samplesOnOneLine(points, prepared.own);
+  const std::size_t off_line = points.size() - on_line;
+  if ((off_line < 4 && on_line > off_line) || off_line < points.size() / 100) {
+    prepared.error = std::to_string(on_line) + " of the " + std::to_string(points.size()) +
+                     " valid samples lie on one line, and the other " +
+                     std::to_string(off_line) + " are too few to span a surface";
+    return prepared;
+  }
+  prepared.converted = frame != nullptr ? *frame : prepared.own;
+  prepared.samples = toSamples(points, prepared.converted, threads);
+  prepared.distinct = countDistinct(prepared.samples);
+  return prepared;
+}
+
+} // namespace
+
 Engine::Engine() = default;
 Engine::~Engine() = default;
 Engine::Engine(Engine&&) noexcept = default;
@@ -304,18 +579,50 @@ Engine::setProgressCallback(ProgressCallback callback, std::uint64_t interval)
 void
 Engine::setSamples(const Points& samples)
 {
-  samples_.clear();
-  samples_.reserve(samples.size());
-  for (const auto& p : samples)
-    if (isFinite(p))
-      samples_.push_back(p);
+  setSamples(samples.size(), [&samples](std::size_t i) { return samples[i]; });
+}
+
+void
+Engine::setSamples(std::size_t count, const PointSource& point)
+{
+  samples_.reset(); // its memory is free for the new samples
+  // Parameters are validated by run(): an invalid thread count gets the largest valid one.
+  const unsigned threads = std::min(parameters_.num_threads, kMaxThreads);
+  samples_ = std::make_unique<PreparedSamples>(prepare(count, point, frame_.get(), threads));
 }
 
 void
 Engine::reset()
 {
+  if (trainer_ && samples_ && samples_->samples.empty())
+    samples_->samples = trainer_->releaseSamples();
   trainer_.reset();
   frame_.reset();
+}
+
+void
+Engine::clear()
+{
+  trainer_.reset();
+  frame_.reset();
+  samples_.reset();
+}
+
+void
+Engine::handOverSamples()
+{
+  PreparedSamples& prepared = *samples_;
+  if (prepared.samples.empty()) { // the trainer holds them: their memories are cleared
+    trainer_->setSamples(trainer_->releaseSamples());
+    return;
+  }
+  if (!sameFrame(prepared.converted, *frame_)) {
+    reframe(prepared.samples, prepared.converted, *frame_, parameters_.num_threads);
+    prepared.converted = *frame_;
+    prepared.distinct = countDistinct(prepared.samples);
+  }
+  trainer_->setSamples(std::move(prepared.samples));
+  prepared.samples = {};
 }
 
 std::size_t
@@ -335,48 +642,31 @@ Engine::run(TriangleMesh& out, std::string& error)
   error = parameters_.validate();
   if (!error.empty())
     return false;
-  statistics_.far_outliers = removeFarOutliers(samples_, statistics_.farthest_outlier);
-  Frame frame;
-  if (samples_.size() < 4 || !computeFrame(samples_, frame)) {
-    error = "need at least 4 valid samples that are not all identical, got " +
-            std::to_string(samples_.size()) + " valid samples";
-    return false;
-  }
-  if (isCollinear(samples_, frame)) {
-    error = "the " + std::to_string(samples_.size()) +
-            " valid samples lie on one line: they span no surface";
-    return false;
-  }
-  // Refused: a line with fewer than 4 points beside it, or with under 1 % of the samples.
-  const std::size_t on_line = samplesOnOneLine(samples_, frame);
-  const std::size_t off_line = samples_.size() - on_line;
-  if ((off_line < 4 && on_line > off_line) || off_line < samples_.size() / 100) {
-    error = std::to_string(on_line) + " of the " + std::to_string(samples_.size()) +
-            " valid samples lie on one line, and the other " + std::to_string(off_line) +
-            " are too few to span a surface";
+  if (!samples_)
+    setSamples(Points());
+  statistics_.far_outliers = samples_->far_outliers;
+  statistics_.farthest_outlier = samples_->farthest_outlier;
+  if (!samples_->error.empty()) {
+    error = samples_->error;
     return false;
   }
   if (!trainer_) {
     trainer_ = std::make_unique<Trainer>(parameters_, parameters_.seed);
-    frame_ = std::make_unique<Frame>(frame);
+    frame_ = std::make_unique<Frame>(samples_->own);
   }
   trainer_->setParameters(parameters_);
   trainer_->setViewpoint(frame_->toLocal(viewpoint_));
   trainer_->setUntangle(untangle_);
   trainer_->setOutputPlacement([frame = *frame_](const Eigen::Vector3f& p) { return frame.toInput(p); });
-  std::vector<Eigen::Vector3f> local;
-  local.reserve(samples_.size());
-  for (const auto& p : samples_)
-    local.push_back(frame_->toLocal(p));
-  sortSpatially(local);
-  const std::size_t distinct = countDistinct(local);
+  handOverSamples();
+  const std::size_t distinct = samples_->distinct;
   if (distinct < 4) {
     error = "need at least 4 distinct samples, got " + std::to_string(distinct);
     return false;
   }
   statistics_.requested_vertices = parameters_.target_vertices != 0
                                        ? parameters_.target_vertices
-                                       : defaultVertexTarget(samples_.size());
+                                       : defaultVertexTarget(samples_->count);
   // More vertices than distinct samples have nothing to learn from: they pile up into
   // degenerate, self-intersecting faces.
   const std::size_t target = std::min(statistics_.requested_vertices, distinct);
@@ -389,8 +679,7 @@ Engine::run(TriangleMesh& out, std::string& error)
             "; lower the vertex target, steps_per_split or settle_steps_per_vertex";
     return false;
   }
-  trainer_->setSamples(std::move(local));
-  statistics_.samples = samples_.size();
+  statistics_.samples = samples_->count;
   trainer_->train(target, callback_, callback_interval_, winner_check_interval_, statistics_);
   exportMesh(trainer_->mesh(), *frame_, trainer_->seededSheet(), out);
   statistics_.winner_error_rms /= frame_->scale;

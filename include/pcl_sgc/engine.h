@@ -102,6 +102,7 @@ using ProgressCallback = std::function<bool(const Progress&)>;
 
 class Trainer;
 struct Frame;
+struct PreparedSamples;
 
 /** \brief The Smart Growing Cells engine on plain points (no PCL types): the
  * non-template core behind pcl::SmartGrowingCells.
@@ -134,9 +135,21 @@ public:
   /** \brief Calls callback every interval steps (interval >= 1). */
   void
   setProgressCallback(ProgressCallback callback, std::uint64_t interval = 100000);
-  /** \brief Sets the training samples; non-finite points are skipped. */
+  /** \brief A point source: point i of a set, read by index, several times
+   * over and from up to Parameters::num_threads threads at once (so it must
+   * be safe to call concurrently). */
+  using PointSource = std::function<Eigen::Vector3d(std::size_t)>;
+  /** \brief Sets the training samples; non-finite points are skipped. The
+   * engine keeps them in floats (24 bytes a sample), not a copy of samples,
+   * and checks them here: run() reports what makes them unusable. Runs on
+   * Parameters::num_threads threads (set the parameters first). */
   void
   setSamples(const Points& samples);
+  /** \brief As setSamples(const Points&), reading the count points from
+   * point: for inputs held in another form (a point cloud), without a copy
+   * in double precision. */
+  void
+  setSamples(std::size_t count, const PointSource& point);
   /** \brief Where the samples were seen from (input units), e.g. a depth
    * camera's position; default the origin. An open sheet's triangles face it
    * when it lies within 100 bounding boxes of the samples, else they face +z.
@@ -149,6 +162,10 @@ public:
   /** \brief Forgets the network: the next run starts from scratch. */
   void
   reset();
+  /** \brief Forgets the network and the samples (the statistics of the last
+   * run stay): frees their memory. */
+  void
+  clear();
   /** \brief Trains (or continues training) and writes the mesh.
    * \return false with a one-sentence reason in error when the parameters are
    * invalid or there are fewer than 4 distinct valid samples; out is then empty. */
@@ -178,8 +195,12 @@ public:
   }
 
 private:
+  /** \brief Hands the samples to the trainer, in the training frame. */
+  void
+  handOverSamples();
+
   Parameters parameters_;
-  Points samples_;
+  std::unique_ptr<PreparedSamples> samples_; ///< the samples, while the trainer does not hold them
   Eigen::Vector3d viewpoint_ = Eigen::Vector3d::Zero();
   std::unique_ptr<Trainer> trainer_;
   std::unique_ptr<Frame> frame_;

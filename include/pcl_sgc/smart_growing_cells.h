@@ -664,11 +664,16 @@ private:
   bool
   hasInput() const;
 
-  /** \brief Gathers the finite points of input_ selected by indices_ into
-   * samples (input units) and their input indices into sample_indices, runs
-   * the engine into mesh_. \return false (error logged) on failure. */
+  /** \brief Runs the engine on the finite points of input_ selected by
+   * indices_ (read from input_, not copied) into mesh_. \return false (error
+   * logged) on failure. */
   bool
-  grow(sgc::Points& samples, pcl::Indices& sample_indices);
+  grow();
+
+  /** \brief Gathers the finite points of input_ selected by indices_ into
+   * samples (input units) and their input indices into sample_indices. */
+  void
+  gatherSamples(sgc::Points& samples, pcl::Indices& sample_indices) const;
 
   /** \brief The organized input_ as a depth image; pixels outside indices_
    * count as invalid. */
@@ -687,7 +692,7 @@ private:
   /** \brief Flips the components of mesh_ that face against the input normals
    * of their vertices' nearest samples (point types with normals only). */
   void
-  orientLikeInputNormals(const sgc::Points& samples, const pcl::Indices& sample_indices);
+  orientLikeInputNormals();
 
   /** \brief For each vertex of mesh_, the position in samples of its nearest sample. */
   std::vector<std::size_t>

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 namespace pcl {
@@ -33,40 +34,15 @@ cellKey(float a, float b, float cell)
   return (index(a) << 32) | index(b);
 }
 
-/** True when sorted heights leave a gap wider than `gap`. */
+/** True when the heights, sorted, leave a gap wider than `gap`. */
 bool
-hasGap(const std::vector<std::pair<std::uint64_t, float>>& keyed,
-       std::size_t begin,
-       std::size_t end,
-       float gap)
+hasGap(std::vector<float>::iterator begin, std::vector<float>::iterator end, float gap)
 {
-  for (std::size_t i = begin + 1; i < end; ++i)
-    if (keyed[i].second - keyed[i - 1].second > gap)
+  std::sort(begin, end);
+  for (auto h = begin + 1; h < end; ++h)
+    if (*h - *(h - 1) > gap)
       return true;
   return false;
-}
-
-/** Share of the cells (of at least kMinCellPoints) with a height gap. */
-double
-layeredShare(std::vector<std::pair<std::uint64_t, float>> keyed, float gap)
-{
-  std::sort(keyed.begin(), keyed.end());
-  std::size_t cells = 0;
-  std::size_t layered = 0;
-  for (std::size_t begin = 0; begin < keyed.size();) {
-    std::size_t end = begin + 1;
-    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
-      ++end;
-    if (end - begin >= kMinCellPoints) {
-      ++cells;
-      if (hasGap(keyed, begin, end, gap))
-        ++layered;
-    }
-    begin = end;
-  }
-  if (cells < kMinCells)
-    return 1.0;
-  return static_cast<double>(layered) / static_cast<double>(cells);
 }
 
 } // namespace
@@ -74,13 +50,19 @@ layeredShare(std::vector<std::pair<std::uint64_t, float>> keyed, float gap)
 PrincipalPlane
 principalPlane(const std::vector<Eigen::Vector3f>& points)
 {
+  return principalPlane(points.size(), [&points](std::size_t i) { return points[i]; });
+}
+
+PrincipalPlane
+principalPlane(std::size_t count, const PointAt& point)
+{
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points)
-    mean += p.cast<double>();
-  mean /= static_cast<double>(points.size());
+  for (std::size_t i = 0; i < count; ++i)
+    mean += point(i).cast<double>();
+  mean /= static_cast<double>(count);
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) {
-    const Eigen::Vector3d d = p.cast<double>() - mean;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d d = point(i).cast<double>() - mean;
     covariance += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
@@ -90,7 +72,7 @@ principalPlane(const std::vector<Eigen::Vector3f>& points)
   plane.u = axes.col(2).cast<float>();
   plane.v = axes.col(1).cast<float>();
   plane.normal = plane.u.cross(plane.v).normalized();
-  plane.variance = (solver.eigenvalues() / static_cast<double>(points.size())).cast<float>();
+  plane.variance = (solver.eigenvalues() / static_cast<double>(count)).cast<float>();
   return plane;
 }
 
@@ -100,15 +82,60 @@ layeredShare(const std::vector<Eigen::Vector3f>& points,
              float cell,
              float gap)
 {
+  return layeredShare(points.size(), [&points](std::size_t i) { return points[i]; }, plane, cell,
+                      gap);
+}
+
+double
+layeredShare(std::size_t count,
+             const PointAt& point,
+             const PrincipalPlane& plane,
+             float cell,
+             float gap)
+{
   if (!(cell >= std::numeric_limits<float>::min()) || !std::isfinite(cell))
     return 1.0;
-  std::vector<std::pair<std::uint64_t, float>> keyed;
-  keyed.reserve(points.size());
-  for (const auto& p : points) {
-    const Eigen::Vector3f d = p - plane.centre;
-    keyed.emplace_back(cellKey(d.dot(plane.u), d.dot(plane.v), cell), d.dot(plane.normal));
+  // The heights grouped by cell without a (cell key, height) pair per point:
+  // the points are counted per cell, then the heights of the cells of at
+  // least kMinCellPoints are placed into one array, cell after cell.
+  struct Cell {
+    std::uint32_t count = 0;
+    std::uint32_t next = 0; // where its next height goes
+  };
+  const auto key = [&](std::size_t i, float& height) {
+    const Eigen::Vector3f d = point(i) - plane.centre;
+    height = d.dot(plane.normal);
+    return cellKey(d.dot(plane.u), d.dot(plane.v), cell);
+  };
+  std::unordered_map<std::uint64_t, Cell> cells;
+  float height = 0.0f;
+  for (std::size_t i = 0; i < count; ++i)
+    ++cells[key(i, height)].count;
+  std::size_t counted = 0;
+  std::vector<std::uint32_t> starts;
+  std::uint32_t placed = 0;
+  for (auto& entry : cells)
+    if (entry.second.count >= kMinCellPoints) {
+      ++counted;
+      entry.second.next = placed;
+      starts.push_back(placed);
+      placed += entry.second.count;
+    }
+  if (counted < kMinCells)
+    return 1.0;
+  std::vector<float> heights(placed);
+  for (std::size_t i = 0; i < count; ++i) {
+    Cell& c = cells[key(i, height)];
+    if (c.count >= kMinCellPoints)
+      heights[c.next++] = height;
   }
-  return layeredShare(std::move(keyed), gap);
+  cells = {};
+  starts.push_back(placed);
+  std::size_t layered = 0;
+  for (std::size_t c = 0; c + 1 < starts.size(); ++c)
+    if (hasGap(heights.begin() + starts[c], heights.begin() + starts[c + 1], gap))
+      ++layered;
+  return static_cast<double>(layered) / static_cast<double>(counted);
 }
 
 } // namespace sgc

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace pcl {
@@ -34,6 +36,13 @@ struct PrincipalPlane {
 PrincipalPlane
 principalPlane(const std::vector<Eigen::Vector3f>& points);
 
+/** \brief Point i of a set that is not held as a vector (the training samples). */
+using PointAt = std::function<Eigen::Vector3f(std::size_t)>;
+
+/** \brief principalPlane() of the count points point(0), ..., point(count - 1). */
+PrincipalPlane
+principalPlane(std::size_t count, const PointAt& point);
+
 /** \brief How much of the point set lies in two or more layers above its
  * principal plane: the share of the square cells of side `cell` over the
  * plane, among those holding at least four points, whose points' heights
@@ -46,6 +55,15 @@ principalPlane(const std::vector<Eigen::Vector3f>& points);
  * float. cell and gap are in the points' units. */
 double
 layeredShare(const std::vector<Eigen::Vector3f>& points,
+             const PrincipalPlane& plane,
+             float cell,
+             float gap);
+
+/** \brief layeredShare() of the count points point(0), ..., point(count - 1),
+ * with about 8 bytes a point beside them. */
+double
+layeredShare(std::size_t count,
+             const PointAt& point,
              const PrincipalPlane& plane,
              float cell,
              float gap);

@@ -29,7 +29,7 @@ constexpr float kViewpointTolerance = 1e-3f;    // cosine below which a viewpoin
 
 bool
 startsAsSheet(const SampleSet& samples,
-              const std::vector<Vec3>& points,
+              const PointAt& point,
               const PrincipalPlane& plane,
               InitialSurface surface)
 {
@@ -44,7 +44,8 @@ startsAsSheet(const SampleSet& samples,
   const float spacing = samples.meanSpacing();
   if (!(spacing > 0.0f))
     return false;
-  return layeredShare(points, plane, kLayerCell * spacing, kLayerGap * spacing) < kMaxLayeredShare;
+  return layeredShare(samples.size(), point, plane, kLayerCell * spacing, kLayerGap * spacing) <
+         kMaxLayeredShare;
 }
 
 void
@@ -110,9 +111,10 @@ seedSheet(Network& net, const PrincipalPlane& plane, const Vec3& viewpoint)
 bool
 seedNetwork(Network& net, const SampleSet& samples, const Parameters& parameters, const Vec3& viewpoint)
 {
-  const std::vector<Vec3> points = samples.positions();
-  const PrincipalPlane plane = principalPlane(points);
-  const bool sheet = startsAsSheet(samples, points, plane, parameters.initial_surface);
+  // The samples' positions are read where they are: a copy would be 12 bytes a sample.
+  const PointAt point = [&samples](std::size_t i) { return samples[i].position; };
+  const PrincipalPlane plane = principalPlane(samples.size(), point);
+  const bool sheet = startsAsSheet(samples, point, plane, parameters.initial_surface);
   if (sheet)
     seedSheet(net, plane, viewpoint);
   else

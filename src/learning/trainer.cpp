@@ -64,11 +64,17 @@ Trainer::Trainer(const Parameters& parameters, std::uint64_t seed) : params_(par
 void
 Trainer::setSamples(std::vector<Vec3> samples)
 {
+  setSamples(SampleSet::fromPositions(samples));
+}
+
+void
+Trainer::setSamples(std::vector<SampleSet::Sample> samples)
+{
   next_sample_ = 0;
   sample_after_next_ = 0;
   stall_restarts_ = 0;
   granularity_.clear();
-  samples_.assign(samples);
+  samples_.assign(std::move(samples));
 }
 
 void
@@ -85,7 +91,7 @@ Trainer::train(std::size_t target_vertices,
                Statistics& stats)
 {
   PCL_SGC_ASSERT(!samples_.empty());
-  samples_.index();
+  samples_.index(params_.num_threads);
   if (net_.mesh.numVertices() == 0) {
     net_.mesh.reserve(target_vertices, adviseHugePages);
     initialize();

@@ -62,6 +62,15 @@ public:
    * make the first lookup of each sample cheaper. */
   void
   setSamples(std::vector<Vec3> samples);
+  /** \brief As setSamples(std::vector<Vec3>), taking over samples without a copy. */
+  void
+  setSamples(std::vector<SampleSet::Sample> samples);
+  /** \brief Gives the samples away (set new ones before training again). */
+  std::vector<SampleSet::Sample>
+  releaseSamples()
+  {
+    return samples_.release();
+  }
   /** \brief Runs growth to target_vertices and the settling phase. */
   void
   train(std::size_t target_vertices,

@@ -6,6 +6,7 @@
 
 #include "learning/seed_surface.h"
 #include "util/huge_pages.h"
+#include "util/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,27 +26,43 @@ constexpr float kPlaneFlatness = 0.05f;  // their variance across over the small
 constexpr float kSmoothScatter = 0.1f;
 // Nearest-sample queries grow at most 8-fold past duplicates.
 constexpr std::size_t kMaxDuplicateFactor = 8;
+// Blocks per parallel range of the block planes.
+constexpr std::size_t kBlocksPerRange = 1024;
 
 } // namespace
+
+std::vector<SampleSet::Sample>
+SampleSet::fromPositions(const std::vector<Vec3>& positions)
+{
+  std::vector<Sample> samples;
+  samples.reserve(positions.size());
+  adviseHugePages(samples.data(), samples.capacity() * sizeof(Sample));
+  for (const Vec3& p : positions)
+    samples.push_back({p, kNoMemory});
+  return samples;
+}
 
 void
 SampleSet::assign(const std::vector<Vec3>& positions)
 {
-  indexed_ = false;
-  samples_.clear();
-  samples_.reserve(positions.size());
-  adviseHugePages(samples_.data(), samples_.capacity() * sizeof(Sample));
-  for (const Vec3& p : positions)
-    samples_.push_back({p, kNoMemory});
+  assign(fromPositions(positions));
 }
 
-std::vector<SampleSet::Vec3>
-SampleSet::positions() const
+void
+SampleSet::assign(std::vector<Sample> samples)
 {
-  std::vector<Vec3> points(samples_.size());
-  for (std::size_t i = 0; i < samples_.size(); ++i)
-    points[i] = samples_[i].position;
-  return points;
+  indexed_ = false;
+  samples_ = std::move(samples);
+  for (Sample& s : samples_)
+    s.memory = kNoMemory;
+}
+
+std::vector<SampleSet::Sample>
+SampleSet::release()
+{
+  indexed_ = false;
+  index_.build(nullptr, 0, sizeof(Sample));
+  return std::move(samples_);
 }
 
 std::size_t
@@ -55,14 +72,14 @@ SampleSet::blockSamples(std::size_t b) const
 }
 
 void
-SampleSet::index()
+SampleSet::index(unsigned threads)
 {
   if (indexed_)
     return;
-  const std::vector<Vec3> points = positions();
-  index_.build(points);
+  index_.build(samples_.empty() ? nullptr : samples_.front().position.data(), samples_.size(),
+               sizeof(Sample));
   // Local spacing per block along the Morton order.
-  const std::vector<float> raw = index_.spacings(points, kBlock);
+  const std::vector<float> raw = index_.spacings(kBlock, threads);
   double sum = 0.0;
   std::size_t positive = 0;
   for (const float x : raw)
@@ -76,11 +93,11 @@ SampleSet::index()
   local_spacing_.resize(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i)
     local_spacing_[i] = std::clamp(raw[i], mean_spacing_, kMaxSpacingRatio * mean_spacing_);
-  const std::vector<float> radii = index_.neighbourRadii(points, kBlock, kAreaNeighbours);
-  surface_area_ = surfaceAreaFromRadii(radii, points.size());
+  const std::vector<float> radii = index_.neighbourRadii(kBlock, kAreaNeighbours, threads);
+  surface_area_ = surfaceAreaFromRadii(radii, samples_.size());
   area_weight_ = areaWeightsFromRadii(radii);
   std::vector<float> scatter;
-  block_planes_ = blockPlanes(points, scatter);
+  block_planes_ = blockPlanes(scatter, threads);
   noise_ = noiseFromScatter(scatter);
   indexed_ = true;
 }
@@ -114,27 +131,29 @@ SampleSet::surfaceAreaFromRadii(const std::vector<float>& radii, std::size_t sam
 }
 
 std::vector<SampleSet::Plane>
-SampleSet::blockPlanes(const std::vector<Vec3>& points, std::vector<float>& scatter) const
+SampleSet::blockPlanes(std::vector<float>& scatter, unsigned threads) const
 {
   // Per block, around its first sample: the plane of the kPlaneSamples
   // nearest samples, none where they are not flat (an edge, a thin tube,
   // noise) and nothing can be told.
   std::vector<Plane> planes(local_spacing_.size());
   scatter.assign(planes.size(), -1.0f);
-  std::vector<std::size_t> nearest;
-  std::vector<Vec3> patch;
-  for (std::size_t b = 0; b < planes.size(); ++b) {
-    index_.nearestK(points[b * kBlock], kPlaneSamples, nearest);
-    if (nearest.size() < static_cast<std::size_t>(kPlaneSamples))
-      continue;
-    patch.clear();
-    for (const std::size_t i : nearest)
-      patch.push_back(points[i]);
-    const PrincipalPlane plane = principalPlane(patch);
-    scatter[b] = plane.variance[0];
-    if (plane.variance[0] <= kPlaneFlatness * plane.variance[1])
-      planes[b] = {plane.normal, plane.normal.dot(plane.centre)};
-  }
+  parallelRanges(planes.size(), kBlocksPerRange, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::size_t> nearest;
+    std::vector<Vec3> patch;
+    for (std::size_t b = begin; b < end; ++b) {
+      index_.nearestK(samples_[b * kBlock].position, kPlaneSamples, nearest);
+      if (nearest.size() < static_cast<std::size_t>(kPlaneSamples))
+        continue;
+      patch.clear();
+      for (const std::size_t i : nearest)
+        patch.push_back(samples_[i].position);
+      const PrincipalPlane plane = principalPlane(patch);
+      scatter[b] = plane.variance[0];
+      if (plane.variance[0] <= kPlaneFlatness * plane.variance[1])
+        planes[b] = {plane.normal, plane.normal.dot(plane.centre)};
+    }
+  });
   return planes;
 }
 

@@ -35,11 +35,31 @@ public:
   using Vec3 = Eigen::Vector3f;
   static constexpr std::size_t kBlock = 16; ///< samples per statistics block
 
+  static constexpr std::uint64_t kNoMemory = ~std::uint64_t{0};
+
+  /** \brief A 64-bit memory key in two 32-bit halves: a 64-bit member would
+   * align a sample to 8 bytes and make it 24 bytes, not 20. */
+  class Memory {
+  public:
+    // Implicit both ways: a Memory reads and writes like the key it holds.
+    Memory(std::uint64_t key = kNoMemory)
+        : low_(static_cast<std::uint32_t>(key)), high_(static_cast<std::uint32_t>(key >> 32))
+    {}
+    operator std::uint64_t() const
+    {
+      return (std::uint64_t{high_} << 32) | low_;
+    }
+
+  private:
+    std::uint32_t low_;
+    std::uint32_t high_;
+  };
+
   struct Sample {
     Vec3 position;
-    std::uint64_t memory; ///< generation << 32 | last winner; kNoMemory = none
+    Memory memory; ///< generation << 32 | last winner; kNoMemory = none
   };
-  static constexpr std::uint64_t kNoMemory = ~std::uint64_t{0};
+  static_assert(sizeof(Sample) == 20, "a sample is its position and its memory, unpadded");
 
   /** \brief A plane n . x = offset of the samples; a zero normal = none. */
   struct Plane {
@@ -47,12 +67,24 @@ public:
     float offset = 0.0f;
   };
 
+  /** \brief Samples at positions, without memories, in memory advised for huge pages. */
+  static std::vector<Sample>
+  fromPositions(const std::vector<Vec3>& positions);
   /** \brief Replaces the samples (their memories cleared); index() must run again. */
   void
   assign(const std::vector<Vec3>& positions);
-  /** \brief Builds the nearest-sample index and the block statistics, once per assign(). */
+  /** \brief Takes over samples (their memories cleared), without a copy;
+   * index() must run again. */
   void
-  index();
+  assign(std::vector<Sample> samples);
+  /** \brief Gives the samples away (the set is then empty). */
+  std::vector<Sample>
+  release();
+  /** \brief Builds the nearest-sample index and the block statistics, once per
+   * assign(), on threads threads (0 = every core); they do not depend on the
+   * thread count. */
+  void
+  index(unsigned threads = 0);
 
   std::size_t
   size() const
@@ -79,8 +111,6 @@ public:
   {
     return samples_;
   }
-  std::vector<Vec3>
-  positions() const;
 
   std::size_t
   numBlocks() const
@@ -154,7 +184,7 @@ private:
   static double
   surfaceAreaFromRadii(const std::vector<float>& radii, std::size_t sample_count);
   std::vector<Plane>
-  blockPlanes(const std::vector<Vec3>& points, std::vector<float>& scatter) const;
+  blockPlanes(std::vector<float>& scatter, unsigned threads) const;
   float
   noiseFromScatter(const std::vector<float>& scatter) const;
 

@@ -46,17 +46,11 @@ addFloatField(pcl::PCLPointCloud2& cloud, const char* name)
 } // namespace sgc
 
 template <typename PointInT>
-bool
-SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_indices)
+void
+SmartGrowingCells<PointInT>::gatherSamples(sgc::Points& samples, pcl::Indices& sample_indices) const
 {
-  mesh_ = sgc::TriangleMesh();
   samples.clear();
   sample_indices.clear();
-  if (!input_ || !indices_) {
-    PCL_ERROR("[pcl::%s::performReconstruction] No input cloud.\n", getClassName().c_str());
-    return false;
-  }
-  depth_statistics_ = sgc::Statistics();
   samples.reserve(indices_->size());
   sample_indices.reserve(indices_->size());
   const auto n = static_cast<pcl::index_t>(input_->size());
@@ -69,13 +63,25 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     samples.emplace_back(p.x, p.y, p.z);
     sample_indices.push_back(i);
   }
+}
+
+template <typename PointInT>
+bool
+SmartGrowingCells<PointInT>::grow()
+{
+  mesh_ = sgc::TriangleMesh();
+  if (!input_ || !indices_) {
+    PCL_ERROR("[pcl::%s::performReconstruction] No input cloud.\n", getClassName().c_str());
+    return false;
+  }
+  depth_statistics_ = sgc::Statistics();
   if (parameters_.depth_image && input_->isOrganized() && input_->width > 1) {
     sgc::DepthImage image = depthImage();
     std::string why;
     if (sgc::isPinholeDepthImage(image, why)) {
       if (!growDepthImage(image))
         return false;
-      orientLikeInputNormals(samples, sample_indices);
+      orientLikeInputNormals();
       return true;
     }
     PCL_DEBUG("[pcl::%s::performReconstruction] The organized cloud is meshed as an unorganized "
@@ -91,7 +97,16 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     engine_.reset();
   engine_.setParameters(parameters);
   engine_.setViewpoint(input_->sensor_origin_.template head<3>().template cast<double>());
-  engine_.setSamples(samples);
+  // The engine reads the points from the cloud: no copy of them in double precision.
+  const PointCloud<PointInT>& cloud = *input_;
+  const pcl::Indices& indices = *indices_;
+  const auto n = static_cast<pcl::index_t>(cloud.size());
+  engine_.setSamples(indices.size(), [&cloud, &indices, n](std::size_t k) -> Eigen::Vector3d {
+    const pcl::index_t i = indices[k];
+    if (i < 0 || i >= n)
+      return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    return Eigen::Vector3d(cloud[i].x, cloud[i].y, cloud[i].z);
+  });
   std::string error;
   if (!engine_.run(mesh_, error)) {
     PCL_ERROR("[pcl::%s::performReconstruction] %s.\n", getClassName().c_str(), error.c_str());
@@ -104,7 +119,10 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     return false;
   }
   warnAboutInput(engine_.getStatistics());
-  orientLikeInputNormals(samples, sample_indices);
+  // The samples' memory is free for the output attributes, unless the next run continues.
+  if (!incremental_)
+    engine_.clear();
+  orientLikeInputNormals();
   if (engine_.getStatistics().topology_abandoned)
     PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth and was "
              "switched off: holes, handles and separate parts were not learnt.\n",
@@ -169,12 +187,14 @@ SmartGrowingCells<PointInT>::warnAboutInput(const sgc::Statistics& s) const
 
 template <typename PointInT>
 void
-SmartGrowingCells<PointInT>::orientLikeInputNormals(const sgc::Points& samples,
-                                                    const pcl::Indices& sample_indices)
+SmartGrowingCells<PointInT>::orientLikeInputNormals()
 {
   // Explicit instantiation compiles every member for every point type: the body is
   // discarded for point types without normals.
   if constexpr (pcl::traits::has_normal_v<PointInT>) {
+    sgc::Points samples;
+    pcl::Indices sample_indices;
+    gatherSamples(samples, sample_indices);
     const std::vector<std::size_t> nearest = nearestSamples(samples);
     sgc::Points reference(mesh_.vertices.size());
     for (std::size_t v = 0; v < nearest.size(); ++v) {
@@ -280,14 +300,16 @@ SmartGrowingCells<PointInT>::performReconstruction(pcl::PolygonMesh& output)
   output.polygons.clear();
   output.cloud = cloud;
   try {
-    sgc::Points samples;
-    pcl::Indices sample_indices;
-    if (!grow(samples, sample_indices))
+    if (!grow())
       return;
 
+    pcl::Indices sample_indices;
     std::vector<std::size_t> nearest;
-    if (!copied.empty())
+    if (!copied.empty()) {
+      sgc::Points samples;
+      gatherSamples(samples, sample_indices);
       nearest = nearestSamples(samples);
+    }
 
     const std::size_t nv = mesh_.vertices.size();
     const bool have_normals = mesh_.normals.size() == nv;
@@ -346,10 +368,11 @@ SmartGrowingCells<PointInT>::performReconstruction(std::vector<pcl::Vertices>& p
 {
   polygons.clear();
   try {
+    if (!grow())
+      return;
     sgc::Points samples;
     pcl::Indices sample_indices;
-    if (!grow(samples, sample_indices))
-      return;
+    gatherSamples(samples, sample_indices);
     const std::vector<std::size_t> nearest = nearestSamples(samples);
     std::set<std::array<pcl::index_t, 3>> seen;
     polygons.reserve(mesh_.triangles.size());
