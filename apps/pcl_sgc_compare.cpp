@@ -99,6 +99,11 @@ optionTable()
        "where sgc.ply, gp3.ply and poisson.ply are written; created when\n"
        "missing (default .)"},
       {"-vertices", 1, "N", "SGC vertices to grow to; 0 = from the input size (default 0)"},
+      {"-threads",
+       1,
+       "N",
+       "threads of SGC and of the evaluation, [0, 1024]; 0 = every core\n"
+       "(default 0)"},
       {"-normal_k",
        1,
        "K",
@@ -167,6 +172,7 @@ struct Options {
   std::string input_path;
   std::string outdir = ".";
   std::uint32_t target_vertices = 0;
+  unsigned threads = 0;
   NormalSettings normals;
   double gp3_radius = 0.0;
   double gp3_mu = kGp3Mu;
@@ -223,6 +229,8 @@ parseOptions(int argc, char** argv, Options& options, std::string& error)
              [](std::uint32_t v) { return v == 0 || v >= 4; },
              options.target_vertices,
              error) &&
+         readChecked(
+             line, "-threads", "0..1024", [](unsigned v) { return v <= 1024; }, options.threads, error) &&
          readChecked(line, "-normal_k", ">= 3", atLeast3, options.normals.k, error) &&
          readChecked(line, "-gp3_radius", "> 0", positive, options.gp3_radius, error) &&
          readChecked(line, "-gp3_mu", "> 0", positive, options.gp3_mu, error) &&
@@ -393,7 +401,7 @@ joinPath(const std::string& dir, const std::string& file)
 
 /** Reloads the written mesh and evaluates it against the samples. */
 void
-evaluate(const Input& input, MethodResult& result)
+evaluate(const Input& input, const pcl::sgc::MetricsOptions& metrics, MethodResult& result)
 {
   if (!result.report.ok) {
     result.error = result.report.message;
@@ -405,7 +413,7 @@ evaluate(const Input& input, MethodResult& result)
     result.error = "cannot reload the mesh: " + error;
     return;
   }
-  result.evaluation = pcl::sgc::evaluateMesh(input.samples, mesh);
+  result.evaluation = pcl::sgc::evaluateMesh(input.samples, mesh, metrics);
   result.surface =
       apps::surfaceToSamples(mesh, input.samples, input.spacing, kFarSpacings * input.spacing);
   result.vertices = mesh.vertices.size() - result.evaluation.topology.unreferenced_vertices;
@@ -651,6 +659,7 @@ runSgc(const Options& options)
                          sgc.setInputCloud(cloud);
                          if (target)
                            sgc.setTargetVertices(target);
+                         sgc.setNumberOfThreads(options.threads);
                          sgc.reconstruct(mesh);
                          return !mesh.polygons.empty();
                        });
@@ -780,12 +789,14 @@ runOrganizedFastMesh(const Options& options)
 /** Evaluates every method's mesh, in the parent, after every child has finished; true when
  * all of them succeeded. */
 bool
-evaluateAll(const Input& input, std::vector<MethodResult>& results)
+evaluateAll(const Input& input, unsigned threads, std::vector<MethodResult>& results)
 {
+  pcl::sgc::MetricsOptions metrics;
+  metrics.threads = threads;
   bool all_ok = true;
   for (MethodResult& r : results) {
     pcl::console::print_info(stderr, "Evaluating %s\n", r.name.c_str());
-    evaluate(input, r);
+    evaluate(input, metrics, r);
     all_ok = all_ok && r.evaluated;
   }
   return all_ok;
@@ -817,7 +828,7 @@ main(int argc, char** argv)
   results.push_back(runPoisson(options, input, normals));
   if (input.organized)
     results.push_back(runOrganizedFastMesh(options));
-  const bool all_ok = evaluateAll(input, results);
+  const bool all_ok = evaluateAll(input, options.threads, results);
   if (options.json)
     printJson(options.input_path, input, results);
   else

@@ -26,6 +26,8 @@ namespace {
 
 namespace apps = pcl::sgc::apps;
 
+constexpr unsigned kMaxThreads = 1024; // as Parameters::num_threads
+
 const apps::OptionTable&
 optionTable()
 {
@@ -40,7 +42,10 @@ optionTable()
        "mesh) near its sharp edges and everywhere (text only)"},
       {"-feature_angle", 1, "DEG",
        "angle between face normals from which an edge of\n"
-       "TRUTH is sharp, (0, 180) (default 30)"}};
+       "TRUTH is sharp, (0, 180) (default 30)"},
+      {"-threads", 1, "N",
+       "threads to use, [0, 1024]; 0 = every core (default 0);\n"
+       "the report is the same for any number"}};
   return table;
 }
 
@@ -53,6 +58,7 @@ printHelp(const char* program)
     rows.push_back(row);
   pcl::console::print_info("Evaluate a mesh against the point samples it should represent.\n"
                            "Usage: %s POINTS MESH [-json] [-sensor S] [-truth TRUTH [-feature_angle DEG]]\n"
+                           "       [-threads N]\n"
                            "%s",
                            program,
                            apps::helpRows(rows, 7).c_str());
@@ -65,6 +71,7 @@ struct Options {
   bool json = false;
   std::string truth_path; ///< empty: no true surface
   double feature_angle = 30.0;
+  pcl::sgc::MetricsOptions metrics;
   /** -sensor as given: auto, none or X,Y,Z; empty when not given. */
   std::string sensor;
 };
@@ -92,7 +99,8 @@ parseOptions(int argc, char** argv, Options& options)
   apps::CommandLine line;
   std::string error;
   if (!line.parse(argc, argv, optionTable(), {"POINTS", "MESH"}, error) ||
-      !line.readNumber("-feature_angle", options.feature_angle, error)) {
+      !line.readNumber("-feature_angle", options.feature_angle, error) ||
+      !line.readNumber("-threads", options.metrics.threads, error)) {
     pcl::console::print_error("Error: %s\n", error.c_str());
     return false;
   }
@@ -114,6 +122,10 @@ parseOptions(int argc, char** argv, Options& options)
   }
   if (!(options.feature_angle > 0.0 && options.feature_angle < 180.0)) {
     pcl::console::print_error("-feature_angle must lie in (0, 180) (see -h).\n");
+    return false;
+  }
+  if (options.metrics.threads > kMaxThreads) {
+    pcl::console::print_error("Error: -threads must lie in [0, %u]\n", kMaxThreads);
     return false;
   }
   return true;
@@ -209,15 +221,16 @@ printReport(const Options& options, const Inputs& inputs, const pcl::sgc::Triang
   pcl::console::TicToc timer;
   timer.tic();
   const pcl::sgc::MeshEvaluation evaluation =
-      inputs.sensor ? pcl::sgc::evaluateMesh(samples, mesh, *inputs.sensor)
-                    : pcl::sgc::evaluateMesh(samples, mesh);
+      inputs.sensor ? pcl::sgc::evaluateMesh(samples, mesh, *inputs.sensor, options.metrics)
+                    : pcl::sgc::evaluateMesh(samples, mesh, options.metrics);
   pcl::console::print_info(stderr, "Evaluated in %.0f ms\n", timer.toc());
   const std::string report =
       options.json ? pcl::sgc::toJson(evaluation) + "\n" : pcl::sgc::toText(evaluation);
   std::fputs(report.c_str(), stdout);
   if (!options.truth_path.empty()) {
     const std::string features = pcl::sgc::toText(
-        pcl::sgc::computeFeatureDistances(mesh, truth, samples, options.feature_angle));
+        pcl::sgc::computeFeatureDistances(
+        mesh, truth, samples, options.feature_angle, 1.0, options.metrics));
     std::fputs(features.c_str(), stdout);
   }
 }

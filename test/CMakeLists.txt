@@ -40,6 +40,7 @@ add_executable(pcl_sgc_tests
   test_depth_image.cpp
   test_untangle.cpp
   test_procedural_depth_scene.cpp
+  test_threads.cpp
 )
 target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval pcl_sgc_depth_scene GTest::gtest GTest::gtest_main)
 target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

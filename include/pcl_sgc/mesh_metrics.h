@@ -197,6 +197,15 @@ struct MeshEvaluation {
   static constexpr std::size_t kListedSelfIntersections = 10;
 };
 
+/** \brief How the metrics are computed; the results do not depend on it. */
+struct MetricsOptions {
+  /** \brief Threads the loops over samples, vertices and faces run on
+   * (0 = every core, PCL's *OMP convention). Each point or face writes its
+   * own result and every sum is taken afterwards in index order, so any
+   * number gives the same report, bit for bit. */
+  unsigned threads = 0;
+};
+
 /** \brief Closest point of the (solid) triangle abc to p. A degenerate triangle is handled
  * as the union of its three edges. */
 Eigen::Vector3d
@@ -206,9 +215,11 @@ closestPointOnTriangle(const Eigen::Vector3d& p,
                        const Eigen::Vector3d& c);
 
 /** \brief Exact distance from each query point to the surface of mesh (an AABB tree over the
- * triangles is built once). All distances are NaN when the mesh has no valid face. */
+ * triangles is built once), the queries shared out over threads threads (0 = every core;
+ * the distances are the same for any number). All distances are NaN when the mesh has no
+ * valid face. */
 std::vector<double>
-distancesToMesh(const Points& queries, const TriangleMesh& mesh);
+distancesToMesh(const Points& queries, const TriangleMesh& mesh, unsigned threads = 0);
 
 /** \brief Components, boundary loops, manifoldness, orientation and Euler characteristic. */
 TopologyReport
@@ -217,7 +228,7 @@ computeTopology(const TriangleMesh& mesh);
 /** \brief Delaunay and angle criteria, valences, edge length, degenerate and duplicate
  * faces, dihedral angle percentiles. */
 QualityReport
-computeQuality(const TriangleMesh& mesh);
+computeQuality(const TriangleMesh& mesh, const MetricsOptions& options = MetricsOptions());
 
 /** \brief The angle between the normals of the two faces of each interior edge,
  * degrees in [0, 180], one per edge in edge order. Only edges with exactly two
@@ -233,16 +244,23 @@ computeView(const TriangleMesh& mesh, const Eigen::Vector3d& sensor_origin);
 
 /** \brief Two-sided distances between samples and mesh, and sample-spacing statistics. */
 DistanceReport
-computeDistances(const Points& samples, const TriangleMesh& mesh);
+computeDistances(const Points& samples,
+                 const TriangleMesh& mesh,
+                 const MetricsOptions& options = MetricsOptions());
 
 /** \brief computeTopology(), computeQuality(), computeDistances() and
  * findSelfIntersections() together. */
 MeshEvaluation
-evaluateMesh(const Points& samples, const TriangleMesh& mesh);
+evaluateMesh(const Points& samples,
+             const TriangleMesh& mesh,
+             const MetricsOptions& options = MetricsOptions());
 
 /** \brief evaluateMesh() and computeView() from sensor_origin. */
 MeshEvaluation
-evaluateMesh(const Points& samples, const TriangleMesh& mesh, const Eigen::Vector3d& sensor_origin);
+evaluateMesh(const Points& samples,
+             const TriangleMesh& mesh,
+             const Eigen::Vector3d& sensor_origin,
+             const MetricsOptions& options = MetricsOptions());
 
 /** \brief Distances between the mesh and a ground-truth surface along the
  * truth's sharp edges and corners, where the scan saw them, and everywhere: a
@@ -265,7 +283,8 @@ computeFeatureDistances(const TriangleMesh& mesh,
                         const TriangleMesh& truth,
                         const Points& samples,
                         double feature_angle_degrees = 30.0,
-                        double band = 1.0);
+                        double band = 1.0,
+                        const MetricsOptions& options = MetricsOptions());
 
 /** \brief The feature report as three lines of text; distances also in mean
  * edge lengths of the mesh. */

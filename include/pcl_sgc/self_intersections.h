@@ -51,9 +51,13 @@ struct SelfIntersectionReport {
  * not depend on the order of the faces beyond their indices.
  * Cost O(faces + candidate pairs); about 1 s for a million faces.
  * \param max_pairs_listed how many of the intersecting pairs to list in
- *        SelfIntersectionReport::pairs (the smallest ones) */
+ *        SelfIntersectionReport::pairs (the smallest ones)
+ * \param threads threads the tests run on (0 = every core); the report is
+ *        the same for any number */
 SelfIntersectionReport
-findSelfIntersections(const TriangleMesh& mesh, std::size_t max_pairs_listed = 10);
+findSelfIntersections(const TriangleMesh& mesh,
+                      std::size_t max_pairs_listed = 10,
+                      unsigned threads = 0);
 
 /** \brief True when the closed triangles (a0, a1, a2) and (b0, b1, b2) share a
  * point, decided exactly (Guigue and Devillers' test on exact orientation

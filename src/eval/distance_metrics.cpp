@@ -10,6 +10,7 @@
 #include "eval/nearest_points.h"
 #include "eval/statistics.h"
 #include "mesh/closest_point.h"
+#include "util/parallel.h"
 
 #include <Eigen/Geometry>
 
@@ -205,23 +206,25 @@ closestPointOnTriangle(const Eigen::Vector3d& p,
 }
 
 std::vector<double>
-distancesToMesh(const Points& queries, const TriangleMesh& mesh)
+distancesToMesh(const Points& queries, const TriangleMesh& mesh, unsigned threads)
 {
   const std::vector<Triangle> faces = validFaces(mesh);
   std::vector<double> distances(queries.size(), kNaN);
   if (faces.empty())
     return distances;
   const TriangleBvh bvh(mesh.vertices, faces);
-  for (std::size_t i = 0; i < queries.size(); ++i)
-    distances[i] = std::sqrt(bvh.squaredDistance(queries[i]));
+  parallelRanges(queries.size(), kQueriesPerRange, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      distances[i] = std::sqrt(bvh.squaredDistance(queries[i]));
+  });
   return distances;
 }
 
 DistanceReport
-computeDistances(const Points& samples, const TriangleMesh& mesh)
+computeDistances(const Points& samples, const TriangleMesh& mesh, const MetricsOptions& options)
 {
   DistanceReport report;
-  const std::vector<double> to_mesh = distancesToMesh(samples, mesh);
+  const std::vector<double> to_mesh = distancesToMesh(samples, mesh, options.threads);
   report.rms_samples_to_mesh = rootMeanSquare(to_mesh);
   report.max_samples_to_mesh = maximum(to_mesh);
   report.bbox_longest_edge = longestBoundingBoxEdge(samples);
@@ -231,8 +234,8 @@ computeDistances(const Points& samples, const TriangleMesh& mesh)
   if (!samples.empty()) {
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     tree.setInputCloud(toFloatCloud(samples));
-    to_samples = distancesToKthNearest(tree, samples, mesh.vertices, 1);
-    spacing = distancesToKthNearest(tree, samples, samples, 2);
+    to_samples = distancesToKthNearest(tree, samples, mesh.vertices, 1, options.threads);
+    spacing = distancesToKthNearest(tree, samples, samples, 2, options.threads);
   }
   report.rms_mesh_to_samples = rootMeanSquare(to_samples);
   report.max_mesh_to_samples = maximum(to_samples);

@@ -81,8 +81,10 @@ computeFeatureDistances(const TriangleMesh& mesh,
                         const TriangleMesh& truth,
                         const Points& samples,
                         double feature_angle_degrees,
-                        double band)
+                        double band,
+                        const MetricsOptions& options)
 {
+  const unsigned threads = options.threads;
   FeatureDistanceReport r;
   const auto edges = sharpEdges(truth, feature_angle_degrees);
   r.feature_edges = edges.size();
@@ -92,7 +94,7 @@ computeFeatureDistances(const TriangleMesh& mesh,
   const EdgeTable table = buildEdgeTable(faces);
   r.mean_edge_length = meanEdgeLength(mesh.vertices, table);
   const Points mesh_points = meshPoints(mesh, faces, table);
-  const std::vector<double> to_truth = distancesToMesh(mesh_points, truth);
+  const std::vector<double> to_truth = distancesToMesh(mesh_points, truth, threads);
   r.max_mesh_to_truth = maximum(to_truth);
   r.rms_mesh_to_truth = rootMeanSquare(to_truth);
   r.max_feature_to_mesh = r.rms_feature_to_mesh = kNaN;
@@ -101,7 +103,7 @@ computeFeatureDistances(const TriangleMesh& mesh,
     return r;
   const double reach = band * r.mean_edge_length;
   const Points along = pointsAlong(truth.vertices, edges, 0.25 * r.mean_edge_length);
-  const std::vector<double> to_samples = distancesToNearest(samples, along);
+  const std::vector<double> to_samples = distancesToNearest(samples, along, threads);
   Points seen;
   for (std::size_t i = 0; i < along.size(); ++i)
     if (to_samples[i] <= reach)
@@ -110,10 +112,10 @@ computeFeatureDistances(const TriangleMesh& mesh,
   r.unseen_feature_points = along.size() - seen.size();
   if (seen.empty())
     return r;
-  const std::vector<double> to_mesh = distancesToMesh(seen, mesh);
+  const std::vector<double> to_mesh = distancesToMesh(seen, mesh, threads);
   r.max_feature_to_mesh = maximum(to_mesh);
   r.rms_feature_to_mesh = rootMeanSquare(to_mesh);
-  const std::vector<double> to_seen = distancesToNearest(seen, mesh_points);
+  const std::vector<double> to_seen = distancesToNearest(seen, mesh_points, threads);
   std::vector<double> near;
   for (std::size_t i = 0; i < mesh_points.size(); ++i)
     if (to_seen[i] <= reach)

@@ -6,6 +6,8 @@
  * surface is flat over edge length where it is curved, curvature at a fixed scale. */
 #include "eval/granularity.h"
 
+#include "util/parallel.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -149,24 +151,34 @@ double
 flatToCurvedEdgeRatio(const Points& vertices,
                       const std::vector<Triangle>& faces,
                       const EdgeTable& table,
-                      double mean_edge_length)
+                      double mean_edge_length,
+                      unsigned threads)
 {
   const std::size_t n = vertices.size();
   if (!(mean_edge_length > 0.0))
     return kNaN;
   const FaceIncidence fi = faceIncidence(vertices, faces);
   const std::vector<double> edge_length = meanIncidentEdgeLengths(vertices, table);
+  const auto measured = [&](std::size_t v) {
+    return !std::isnan(edge_length[v]) && fi.vertex_area[v] > 0.0;
+  };
+  // One range of vertices per thread, each with its own stamps (sized like
+  // the mesh); a vertex's curvature does not depend on the range it is in.
   std::vector<double> curvature(n, kNaN);
+  const std::size_t workers = resolveThreads(threads);
+  parallelRanges(n, (n + workers - 1) / workers, workers, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::size_t> face_stamp(faces.size(), n), vertex_stamp(n, n);
+    std::vector<std::uint32_t> queue;
+    for (std::size_t v = begin; v < end; ++v)
+      if (measured(v))
+        curvature[v] =
+            fixedScaleCurvature(vertices, faces, fi, static_cast<std::uint32_t>(v),
+                                kCurvatureScale * mean_edge_length, face_stamp, vertex_stamp, queue);
+  });
   std::vector<std::uint32_t> order;
-  std::vector<std::size_t> face_stamp(faces.size(), n), vertex_stamp(n, n);
-  std::vector<std::uint32_t> queue;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    if (std::isnan(edge_length[v]) || !(fi.vertex_area[v] > 0.0))
-      continue;
-    curvature[v] = fixedScaleCurvature(vertices, faces, fi, v, kCurvatureScale * mean_edge_length,
-                                       face_stamp, vertex_stamp, queue);
-    order.push_back(v);
-  }
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (measured(v))
+      order.push_back(v);
   if (order.size() < 8)
     return kNaN;
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {

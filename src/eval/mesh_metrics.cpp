@@ -131,21 +131,22 @@ writeViewJson(std::ostream& os, const ViewReport& v)
 } // namespace
 
 MeshEvaluation
-evaluateMesh(const Points& samples, const TriangleMesh& mesh)
+evaluateMesh(const Points& samples, const TriangleMesh& mesh, const MetricsOptions& options)
 {
   return {computeTopology(mesh),
-          computeQuality(mesh),
-          computeDistances(samples, mesh),
-          findSelfIntersections(mesh, MeshEvaluation::kListedSelfIntersections),
+          computeQuality(mesh, options),
+          computeDistances(samples, mesh, options),
+          findSelfIntersections(mesh, MeshEvaluation::kListedSelfIntersections, options.threads),
           std::nullopt};
 }
 
 MeshEvaluation
 evaluateMesh(const Points& samples,
              const TriangleMesh& mesh,
-             const Eigen::Vector3d& sensor_origin)
+             const Eigen::Vector3d& sensor_origin,
+             const MetricsOptions& options)
 {
-  MeshEvaluation evaluation = evaluateMesh(samples, mesh);
+  MeshEvaluation evaluation = evaluateMesh(samples, mesh, options);
   evaluation.view = computeView(mesh, sensor_origin);
   return evaluation;
 }

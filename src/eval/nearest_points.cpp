@@ -6,6 +6,7 @@
 #include "eval/nearest_points.h"
 
 #include "eval/edge_table.h"
+#include "util/parallel.h"
 
 namespace pcl {
 namespace sgc {
@@ -26,31 +27,35 @@ std::vector<double>
 distancesToKthNearest(const pcl::KdTreeFLANN<pcl::PointXYZ>& tree,
                       const Points& samples,
                       const Points& queries,
-                      int k)
+                      int k,
+                      unsigned threads)
 {
   std::vector<double> distances(queries.size(), kNaN);
   if (samples.size() < static_cast<std::size_t>(k))
     return distances;
-  pcl::Indices indices(k);
-  std::vector<float> squared(k);
-  for (std::size_t i = 0; i < queries.size(); ++i) {
-    const Eigen::Vector3d& q = queries[i];
-    const pcl::PointXYZ query(
-        static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()));
-    if (tree.nearestKSearch(query, k, indices, squared) == k)
-      distances[i] = (samples[indices[k - 1]] - q).norm();
-  }
+  // The searches are const: ranges share the tree, each with its own buffers.
+  parallelRanges(queries.size(), kQueriesPerRange, threads, [&](std::size_t begin, std::size_t end) {
+    pcl::Indices indices(k);
+    std::vector<float> squared(k);
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3d& q = queries[i];
+      const pcl::PointXYZ query(
+          static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()));
+      if (tree.nearestKSearch(query, k, indices, squared) == k)
+        distances[i] = (samples[indices[k - 1]] - q).norm();
+    }
+  });
   return distances;
 }
 
 std::vector<double>
-distancesToNearest(const Points& points, const Points& queries)
+distancesToNearest(const Points& points, const Points& queries, unsigned threads)
 {
   if (points.empty())
     return std::vector<double>(queries.size(), kNaN);
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(toFloatCloud(points));
-  return distancesToKthNearest(tree, points, queries, 1);
+  return distancesToKthNearest(tree, points, queries, 1, threads);
 }
 
 } // namespace eval

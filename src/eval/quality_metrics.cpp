@@ -122,7 +122,7 @@ fractionTrue(const std::vector<bool>& flags)
 } // namespace
 
 QualityReport
-computeQuality(const TriangleMesh& mesh)
+computeQuality(const TriangleMesh& mesh, const MetricsOptions& options)
 {
   QualityReport report;
   const std::vector<Triangle> faces = validFaces(mesh);
@@ -143,7 +143,7 @@ computeQuality(const TriangleMesh& mesh)
   fillValenceStatistics(table, referencedVertices(faces, mesh.vertices.size()), report);
   report.mean_edge_length = meanEdgeLength(mesh.vertices, table);
   report.flat_to_curved_edge_ratio =
-      flatToCurvedEdgeRatio(mesh.vertices, faces, table, report.mean_edge_length);
+      flatToCurvedEdgeRatio(mesh.vertices, faces, table, report.mean_edge_length, options.threads);
   report.degenerate_faces =
       static_cast<std::size_t>(std::count(degenerate.begin(), degenerate.end(), true));
   report.duplicate_faces = countDuplicateFaces(faces);

@@ -328,14 +328,7 @@ Trainer::refine(Statistics& s)
       on_feature[v.idx] = 1;
   }
   const auto t0 = Clock::now();
-  LeastSquaresFit fit(
-      net_.mesh, samples_, granularity_.fitDensity(),
-      [&](std::uint32_t i) {
-        const VertexId w = findWinner(net_, samples_, samples_[i].position, i);
-        samples_[i].memory = net_.memoryKey(w);
-        return w;
-      },
-      [&](VertexId v) { return vertexNormal(net_, v); });
+  LeastSquaresFit fit(net_, samples_, granularity_.fitDensity(), params_.num_threads);
   fit.run(params_.fit_iterations, on_feature);
   s.seconds_fit += seconds(t0, Clock::now());
   s.flips += restoreDelaunay(net_.mesh, on_feature);
@@ -349,7 +342,9 @@ Trainer::untangleMesh(Statistics& s)
 {
   const auto t0 = Clock::now();
   std::vector<VertexId> removed;
-  const UntangleReport report = untangle(net_.mesh, UntangleOptions(), output_placement_, removed);
+  UntangleOptions options;
+  options.threads = params_.num_threads;
+  const UntangleReport report = untangle(net_.mesh, options, output_placement_, removed);
   s.untangled_pairs += report.pairs_before;
   s.self_intersecting_pairs = report.pairs_after;
   s.untangle_deleted_faces += report.deleted_faces;

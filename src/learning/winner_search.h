@@ -10,6 +10,7 @@
 #include <pcl_sgc/engine.h>
 
 #include <cstdint>
+#include <vector>
 
 /** \file winner_search.h
  * The winner of a sample (the paper's step 2, Fig. 4): the vertex nearest to
@@ -25,6 +26,19 @@ namespace sgc {
  * memory (Network::memoryKey()). */
 VertexId
 findWinner(Network& net, const SampleSet& samples, const Eigen::Vector3f& sample, std::uint32_t sample_index);
+
+/** \brief findWinner() of every sample in indices, into winners (same order),
+ * on threads threads (0 = every core); the samples' memories are set to
+ * them at the end. Each lookup starts from the memories as they were before
+ * the call (findWinner() one sample after another would start a sample
+ * without memory from its predecessor's memory as just updated), so the
+ * winners are the same for any number of threads. */
+void
+findWinners(Network& net,
+            SampleSet& samples,
+            const std::vector<std::uint32_t>& indices,
+            unsigned threads,
+            std::vector<VertexId>& winners);
 
 /** \brief Cache hint for the vertex a memory key names, valid or not. */
 void

@@ -27,6 +27,15 @@ RingCache::store(const NeuralMesh& mesh, VertexId v, Ring& r)
   } while (h != start);
 }
 
+void
+RingCache::refresh(const NeuralMesh& mesh)
+{
+  fit(mesh);
+  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i)
+    if (!mesh.isDeleted(VertexId(i)))
+      get(mesh, VertexId(i));
+}
+
 bool
 RingCache::isCurrent(const NeuralMesh& mesh, VertexId v, const Ring& r)
 {

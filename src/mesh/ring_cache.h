@@ -60,6 +60,12 @@ public:
     PCL_SGC_EXPENSIVE_ASSERT(isCurrent(mesh, v, r));
     return r.size <= kCapacity ? &r : nullptr;
   }
+  /** \brief Stores the ring of every vertex of mesh whose stored ring is
+   * stale: until the mesh's connectivity changes, get() then only reads, and
+   * walks on several threads may share the cache (moving vertices leaves the
+   * rings current). */
+  void
+  refresh(const NeuralMesh& mesh);
   /** \brief Cache hint: starts loading v's stored ring. */
   void
   prefetch(VertexId v) const

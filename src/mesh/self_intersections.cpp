@@ -12,6 +12,8 @@
  * arithmetic is Boost.Multiprecision's. */
 #include <pcl_sgc/self_intersections.h>
 
+#include "util/parallel.h"
+
 #include <boost/multiprecision/cpp_int.hpp>
 
 #include <Eigen/Geometry>
@@ -479,37 +481,58 @@ trianglesIntersect(const Eigen::Vector3d& a0,
   return TriangleTriangleTest({&a0, &a1, &a2}, {&b0, &b1, &b2}, a_axis).intersect();
 }
 
+namespace {
+
+/** Faces per range of the per-face pass, cell groups per range of the pair
+ * tests: enough work per range to pay for handing it out. */
+constexpr std::size_t kFacesPerRange = 4096;
+constexpr std::size_t kCellsPerRange = 1024;
+
+/** The faces that take part, in face order, with their boxes and projection
+ * axes (computed on threads threads); the others are counted in skipped. */
+std::vector<TestedFace>
+testedFaces(const TriangleMesh& mesh, unsigned threads, std::size_t& skipped)
+{
+  const Points& v = mesh.vertices;
+  const std::size_t n = v.size();
+  std::vector<TestedFace> all(mesh.triangles.size());
+  parallelRanges(all.size(), kFacesPerRange, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const Triangle& t = mesh.triangles[f];
+      all[f].index = static_cast<std::uint32_t>(f);
+      all[f].axis = -1;
+      if (t[0] >= n || t[1] >= n || t[2] >= n || t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+        continue;
+      all[f].axis = projectionAxis(v[t[0]], v[t[1]], v[t[2]]);
+      all[f].lo = v[t[0]].cwiseMin(v[t[1]]).cwiseMin(v[t[2]]);
+      all[f].hi = v[t[0]].cwiseMax(v[t[1]]).cwiseMax(v[t[2]]);
+    }
+  });
+  std::vector<TestedFace> faces;
+  faces.reserve(all.size());
+  for (const TestedFace& f : all)
+    if (f.axis >= 0)
+      faces.push_back(f);
+  skipped = all.size() - faces.size();
+  return faces;
+}
+
+} // namespace
+
 SelfIntersectionReport
-findSelfIntersections(const TriangleMesh& mesh, std::size_t max_pairs_listed)
+findSelfIntersections(const TriangleMesh& mesh, std::size_t max_pairs_listed, unsigned threads)
 {
   SelfIntersectionReport report;
   const Points& v = mesh.vertices;
-  const std::size_t n = v.size();
-  std::vector<TestedFace> faces;
-  faces.reserve(mesh.triangles.size());
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    if (t[0] >= n || t[1] >= n || t[2] >= n || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      ++report.skipped_faces;
-      continue;
-    }
-    const int axis = projectionAxis(v[t[0]], v[t[1]], v[t[2]]);
-    if (axis < 0) {
-      ++report.skipped_faces;
-      continue;
-    }
-    faces.push_back({static_cast<std::uint32_t>(f),
-                     axis,
-                     v[t[0]].cwiseMin(v[t[1]]).cwiseMin(v[t[2]]),
-                     v[t[0]].cwiseMax(v[t[1]]).cwiseMax(v[t[2]])});
-  }
+  const std::vector<TestedFace> faces = testedFaces(mesh, threads, report.skipped_faces);
   PairCollector collector(mesh.triangles.size(), max_pairs_listed);
   if (faces.size() < 2) {
     collector.fill(report);
     return report;
   }
 
-  const auto test = [&](const TestedFace& a, const TestedFace& b) {
+  using Pairs = std::vector<std::array<std::uint32_t, 2>>;
+  const auto test = [&](const TestedFace& a, const TestedFace& b, Pairs& found) {
     const Triangle& ta = mesh.triangles[a.index];
     const Triangle& tb = mesh.triangles[b.index];
     if (shareVertex(ta, tb))
@@ -517,7 +540,7 @@ findSelfIntersections(const TriangleMesh& mesh, std::size_t max_pairs_listed)
     if (TriangleTriangleTest(
             {&v[ta[0]], &v[ta[1]], &v[ta[2]]}, {&v[tb[0]], &v[tb[1]], &v[tb[2]]}, a.axis)
             .intersect())
-      collector.add(a.index, b.index);
+      found.push_back({a.index, b.index});
   };
 
   // The cell edge: twice the mean of the boxes' longest sides, so that a
@@ -549,30 +572,46 @@ findSelfIntersections(const TriangleMesh& mesh, std::size_t max_pairs_listed)
           entries.push_back({FaceGrid::key(c), i});
   }
   std::sort(entries.begin(), entries.end());
+  std::vector<std::size_t> cell_start;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (i == 0 || entries[i].key != entries[i - 1].key)
+      cell_start.push_back(i);
+  cell_start.push_back(entries.size());
 
-  for (std::size_t begin = 0; begin < entries.size();) {
-    std::size_t end = begin + 1;
-    while (end < entries.size() && entries[end].key == entries[begin].key)
-      ++end;
-    for (std::size_t i = begin; i < end; ++i) {
-      const TestedFace& a = faces[entries[i].face];
-      for (std::size_t j = i + 1; j < end; ++j) {
-        const TestedFace& b = faces[entries[j].face];
-        if (boxesOverlap(a, b) &&
-            FaceGrid::key(grid.cell(a.lo.cwiseMax(b.lo))) == entries[begin].key)
-          test(a, b);
+  // Each range of cells, and each oversized face, lists its pairs in its own
+  // slot; the collector takes them in slot order (its result depends on the
+  // set of pairs only).
+  const std::size_t cells = cell_start.size() - 1;
+  const std::size_t cell_ranges = (cells + kCellsPerRange - 1) / kCellsPerRange;
+  std::vector<Pairs> found(cell_ranges + oversized.size());
+  parallelRanges(cells, kCellsPerRange, threads, [&](std::size_t first, std::size_t last) {
+    Pairs& out = found[first / kCellsPerRange];
+    for (std::size_t cell = first; cell < last; ++cell) {
+      const std::size_t begin = cell_start[cell], end = cell_start[cell + 1];
+      for (std::size_t i = begin; i < end; ++i) {
+        const TestedFace& a = faces[entries[i].face];
+        for (std::size_t j = i + 1; j < end; ++j) {
+          const TestedFace& b = faces[entries[j].face];
+          if (boxesOverlap(a, b) &&
+              FaceGrid::key(grid.cell(a.lo.cwiseMax(b.lo))) == entries[begin].key)
+            test(a, b, out);
+        }
       }
     }
-    begin = end;
-  }
+  });
   // Oversized faces against all others (and each other once).
   std::vector<char> is_oversized(faces.size(), 0);
   for (const std::uint32_t i : oversized)
     is_oversized[i] = 1;
-  for (const std::uint32_t i : oversized)
+  parallelFor(oversized.size(), threads, [&](std::size_t k) {
+    const std::uint32_t i = oversized[k];
     for (std::uint32_t j = 0; j < faces.size(); ++j)
       if (j != i && (!is_oversized[j] || j > i) && boxesOverlap(faces[i], faces[j]))
-        test(faces[i], faces[j]);
+        test(faces[i], faces[j], found[cell_ranges + k]);
+  });
+  for (const Pairs& pairs : found)
+    for (const auto& pair : pairs)
+      collector.add(pair[0], pair[1]);
 
   collector.fill(report);
   return report;

@@ -4,14 +4,16 @@
  */
 #include "refinement/least_squares_fit.h"
 
+#include "learning/adaption.h"
+#include "learning/winner_search.h"
 #include "mesh/closest_point.h"
+#include "util/parallel.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 namespace pcl {
 namespace sgc {
@@ -25,16 +27,15 @@ constexpr double kFitSamplesPerVertex = 3.0; // the fit uses at most this many s
 // The moves along the normal may differ between neighbours by about this
 // share of an edge before the samples' noise pulls them together.
 constexpr float kFitOffsetSpread = 0.02f;
+constexpr std::size_t kFitVerticesPerRange = 2048; // vertices or feet per range on several threads
 
 } // namespace
 
-LeastSquaresFit::LeastSquaresFit(NeuralMesh& mesh,
-                                 const SampleSet& samples,
+LeastSquaresFit::LeastSquaresFit(Network& net,
+                                 SampleSet& samples,
                                  const std::vector<double>& fit_density,
-                                 WinnerOf winner,
-                                 NormalOf normal)
-: mesh_(mesh), samples_(samples), fit_density_(fit_density), winner_(std::move(winner)),
-  normal_(std::move(normal))
+                                 unsigned threads)
+: net_(net), mesh_(net.mesh), samples_(samples), fit_density_(fit_density), threads_(threads)
 {}
 
 void
@@ -54,16 +55,7 @@ LeastSquaresFit::run(std::uint32_t rounds, const std::vector<char>& frozen)
   const float noise = samples_.noise();
   std::vector<Foot> feet;
   for (std::uint32_t round = 0; round < rounds; ++round) {
-    for (std::uint32_t i = 0; i < cap; ++i) {
-      const VertexId v(i);
-      if (mesh_.isDeleted(v) || mesh_.isIsolated(v))
-        continue;
-      state.normals[i] = normal_(v).normalized();
-      const float edge = mesh_.meanEdgeLength(v);
-      state.reach[i] = kFitMaxMove * edge;
-      const float spread = kFitOffsetSpread * edge;
-      state.stiffness[i] = spread > 0.0f ? noise * noise / (spread * spread) : 0.0f;
-    }
+    prepareRound(state, noise);
     findFeet(rate, feet);
     const Incidence rows = incidence(feet, cap);
     state.moved.assign(cap, 0.0f);
@@ -73,15 +65,34 @@ LeastSquaresFit::run(std::uint32_t rounds, const std::vector<char>& frozen)
 }
 
 void
-LeastSquaresFit::findFeet(double rate, std::vector<Foot>& feet)
+LeastSquaresFit::prepareRound(RoundState& state, float noise)
+{
+  // The normals read the ring cache: stored first, it is only read here.
+  net_.rings.refresh(mesh_);
+  parallelRanges(mesh_.vertexCapacity(), kFitVerticesPerRange, threads_,
+                 [&](std::size_t begin, std::size_t end) {
+                   for (std::size_t i = begin; i < end; ++i) {
+                     const VertexId v(static_cast<std::uint32_t>(i));
+                     if (mesh_.isDeleted(v) || mesh_.isIsolated(v))
+                       continue;
+                     state.normals[i] = vertexNormal(net_, v).normalized();
+                     const float edge = mesh_.meanEdgeLength(v);
+                     state.reach[i] = kFitMaxMove * edge;
+                     const float spread = kFitOffsetSpread * edge;
+                     state.stiffness[i] = spread > 0.0f ? noise * noise / (spread * spread) : 0.0f;
+                   }
+                 });
+}
+
+std::vector<std::uint32_t>
+LeastSquaresFit::fitSamples(double rate) const
 {
   // Each block of samples gives that share of its samples, evenly along the
   // Morton curve, and where granularity adaption makes the mesh finer than
   // without, that many times more: each vertex keeps its samples (a fine
   // mesh fitted to a subset strays from the samples left out). Fractions of
   // a sample carry over to the next block.
-  feet.clear();
-  Foot foot;
+  std::vector<std::uint32_t> taken_samples;
   double carry = 0.0;
   for (std::size_t b = 0; b < samples_.numBlocks(); ++b) {
     const std::size_t count = samples_.blockSamples(b);
@@ -91,16 +102,33 @@ LeastSquaresFit::findFeet(double rate, std::vector<Foot>& feet)
     const auto taken = std::min(count, static_cast<std::size_t>(carry));
     carry -= static_cast<double>(taken);
     for (std::size_t j = 0; j < taken; ++j)
-      if (findFoot(static_cast<std::uint32_t>(b * SampleSet::kBlock + j * count / taken), foot))
-        feet.push_back(foot);
+      taken_samples.push_back(static_cast<std::uint32_t>(b * SampleSet::kBlock + j * count / taken));
   }
+  return taken_samples;
+}
+
+void
+LeastSquaresFit::findFeet(double rate, std::vector<Foot>& feet)
+{
+  const std::vector<std::uint32_t> taken = fitSamples(rate);
+  std::vector<VertexId> winners;
+  findWinners(net_, samples_, taken, threads_, winners);
+  std::vector<Foot> found(taken.size());
+  std::vector<char> ok(taken.size(), 0);
+  parallelRanges(taken.size(), kFitVerticesPerRange, threads_, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k)
+      ok[k] = findFoot(taken[k], winners[k], found[k]);
+  });
+  feet.clear();
+  for (std::size_t k = 0; k < taken.size(); ++k)
+    if (ok[k])
+      feet.push_back(found[k]);
 }
 
 bool
-LeastSquaresFit::findFoot(std::uint32_t sample_index, Foot& foot)
+LeastSquaresFit::findFoot(std::uint32_t sample_index, VertexId w, Foot& foot) const
 {
   const Vec3& p = samples_[sample_index].position;
-  const VertexId w = winner_(sample_index);
   float best = std::numeric_limits<float>::infinity();
   mesh_.forEachOutgoing(w, [&](HalfedgeId h) {
     if (mesh_.isBoundary(h))

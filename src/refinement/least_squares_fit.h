@@ -4,12 +4,11 @@
  */
 #pragma once
 
-#include "mesh/neural_mesh.h"
+#include "learning/network.h"
 #include "spatial/sample_set.h"
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace pcl {
@@ -22,20 +21,22 @@ namespace sgc {
  * fixed, each vertex taking the move that best cancels the offsets of the
  * samples whose faces it spans. Noisy samples hold each vertex's move along
  * its normal close to its neighbours' (a stiffness from the samples' noise),
- * so the mesh follows the samples, not their noise. */
+ * so the mesh follows the samples, not their noise.
+ *
+ * The normals and the feet (the winners included, findWinners()) are found
+ * on threads threads, each vertex or foot in its own slot; the sweeps move
+ * one vertex after another, in slot order, each seeing the moves before it,
+ * as on one thread. The result does not depend on the number of threads. */
 class LeastSquaresFit {
 public:
   using Vec3 = Eigen::Vector3f;
-  /** The winner of sample i (its memory updated). */
-  using WinnerOf = std::function<VertexId(std::uint32_t)>;
-  /** A vertex's (unnormalised) normal. */
-  using NormalOf = std::function<Vec3(VertexId)>;
 
-  LeastSquaresFit(NeuralMesh& mesh,
-                  const SampleSet& samples,
+  /** \brief Fits net's mesh to samples (whose memories follow the winners
+   * found) on threads threads (0 = every core). */
+  LeastSquaresFit(Network& net,
+                  SampleSet& samples,
                   const std::vector<double>& fit_density,
-                  WinnerOf winner,
-                  NormalOf normal);
+                  unsigned threads);
   /** \brief Runs the given number of rounds; vertices marked in frozen
    * (indexed by slot) stay where they are. */
   void
@@ -67,9 +68,13 @@ private:
   };
 
   void
+  prepareRound(RoundState& state, float noise);
+  void
   findFeet(double rate, std::vector<Foot>& feet);
+  std::vector<std::uint32_t>
+  fitSamples(double rate) const;
   bool
-  findFoot(std::uint32_t sample_index, Foot& foot);
+  findFoot(std::uint32_t sample_index, VertexId winner, Foot& foot) const;
   static Incidence
   incidence(const std::vector<Foot>& feet, std::size_t vertex_capacity);
   void
@@ -82,11 +87,11 @@ private:
   bool
   keepsFaceOrientation(VertexId v, const Vec3& target, const Vec3& normal) const;
 
+  Network& net_;
   NeuralMesh& mesh_;
-  const SampleSet& samples_;
+  SampleSet& samples_;
   const std::vector<double>& fit_density_;
-  WinnerOf winner_;
-  NormalOf normal_;
+  unsigned threads_;
   std::vector<float> offset_; ///< per vertex, its normal moves since the fit began
 };
 

@@ -23,10 +23,10 @@ using FacePairs = std::vector<std::array<FaceId, 2>>;
 /** The pairs of the mesh's faces (listed in face order as copy's triangles)
  * that intersect in copy. */
 FacePairs
-pairsIn(const TriangleMesh& copy, const std::vector<FaceId>& face_of)
+pairsIn(const TriangleMesh& copy, const std::vector<FaceId>& face_of, unsigned threads)
 {
   const SelfIntersectionReport report =
-      findSelfIntersections(copy, std::numeric_limits<std::size_t>::max());
+      findSelfIntersections(copy, std::numeric_limits<std::size_t>::max(), threads);
   FacePairs pairs;
   pairs.reserve(report.pairs.size());
   for (const auto& p : report.pairs)
@@ -40,7 +40,7 @@ pairsIn(const TriangleMesh& copy, const std::vector<FaceId>& face_of)
  * rounding those positions to float (as most files and pcl::PointXYZ store
  * them) puts them, where a pair apart by less than the rounding may touch. */
 FacePairs
-intersectingPairs(const NeuralMesh& mesh, const Placement& place)
+intersectingPairs(const NeuralMesh& mesh, const Placement& place, unsigned threads)
 {
   TriangleMesh copy;
   copy.vertices.resize(mesh.vertexCapacity());
@@ -61,7 +61,7 @@ intersectingPairs(const NeuralMesh& mesh, const Placement& place)
     copy.triangles.push_back({v[0].idx, v[1].idx, v[2].idx});
     face_of.push_back(FaceId(f));
   }
-  FacePairs pairs = pairsIn(copy, face_of);
+  FacePairs pairs = pairsIn(copy, face_of, threads);
   if (!pairs.empty())
     return pairs;
   bool rounded = false;
@@ -70,7 +70,7 @@ intersectingPairs(const NeuralMesh& mesh, const Placement& place)
     rounded = rounded || q != p;
     p = q;
   }
-  return rounded ? pairsIn(copy, face_of) : pairs;
+  return rounded ? pairsIn(copy, face_of, threads) : pairs;
 }
 
 /** The live faces of the pairs, each once. */
@@ -247,7 +247,7 @@ untangle(NeuralMesh& mesh,
          std::vector<VertexId>& removed)
 {
   UntangleReport report;
-  FacePairs pairs = intersectingPairs(mesh, place);
+  FacePairs pairs = intersectingPairs(mesh, place, options.threads);
   report.pairs_before = pairs.size();
   for (unsigned round = 0; round < options.push_rounds && !pairs.empty(); ++round) {
     const std::vector<VertexId> corners = regionAround(mesh, facesOf(mesh, pairs), 0);
@@ -255,7 +255,7 @@ untangle(NeuralMesh& mesh,
     for (std::size_t i = 0; i < corners.size(); ++i)
       before[i] = mesh.position(corners[i]);
     pushApart(mesh, pairs);
-    FacePairs pushed_pairs = intersectingPairs(mesh, place);
+    FacePairs pushed_pairs = intersectingPairs(mesh, place, options.threads);
     if (pushed_pairs.size() >= pairs.size()) {
       for (std::size_t i = 0; i < corners.size(); ++i)
         mesh.position(corners[i]) = before[i];
@@ -272,7 +272,7 @@ untangle(NeuralMesh& mesh,
     for (std::size_t i = 0; i < region.size(); ++i)
       before[i] = mesh.position(region[i]);
     relax(mesh, region, options);
-    FacePairs relaxed_pairs = intersectingPairs(mesh, place);
+    FacePairs relaxed_pairs = intersectingPairs(mesh, place, options.threads);
     if (relaxed_pairs.size() > pairs.size()) {
       // Relaxing made it no better here: the moves are undone.
       for (std::size_t i = 0; i < region.size(); ++i)
@@ -289,7 +289,7 @@ untangle(NeuralMesh& mesh,
   // Deleting faces cannot make new intersections: this ends with none.
   while (!pairs.empty()) {
     report.deleted_faces += deleteLargerFaces(mesh, pairs, removed);
-    pairs = intersectingPairs(mesh, place);
+    pairs = intersectingPairs(mesh, place, options.threads);
   }
   report.pairs_after = pairs.size();
   return report;

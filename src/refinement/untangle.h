@@ -37,6 +37,9 @@ struct UntangleOptions {
    * way to the mean of its neighbours (along its boundary on a boundary). */
   unsigned relax_sweeps = 2;
   float relax_weight = 0.5f;
+  /** \brief Threads the intersection checks run on (0 = every core); the
+   * result is the same for any number. */
+  unsigned threads = 0;
 };
 
 /** \brief Where the output puts a vertex of the mesh (e.g. the engine's

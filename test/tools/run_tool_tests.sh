@@ -503,6 +503,21 @@ and d["view"]["edge_on_area_fraction"] == 1' < stdout.txt ||
     expect_clean_failure "$EVALUATE" in/frame.pcd in/square.obj -sensor "$bad"
   done
   ;;
+evaluate_threads)
+  # The report is the same on any number of threads; -threads beyond [0, 1024] is refused.
+  sphere_xyz 3000 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz in/sphere.ply -vertices 1000 -q
+  expect_success "$EVALUATE" in/sphere.xyz in/sphere.ply -json -threads 1
+  cp stdout.txt one.json
+  for threads in 2 3 0; do
+    expect_success "$EVALUATE" in/sphere.xyz in/sphere.ply -json -threads $threads
+    cmp -s stdout.txt one.json || fail "-threads $threads: another report than -threads 1"
+  done
+  for bad in 1025 -1 abc; do
+    expect_clean_failure "$EVALUATE" in/sphere.xyz in/sphere.ply -threads "$bad"
+    expect_clean_failure "$COMPARE" in/sphere.xyz -outdir out/compare -threads "$bad"
+  done
+  ;;
 evaluate_fail_missing_mesh)
   sphere_xyz 100 > in/sphere.xyz
   expect_clean_failure "$EVALUATE" in/sphere.xyz out/no_such_mesh.ply

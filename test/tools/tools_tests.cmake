@@ -28,6 +28,7 @@ set(_pcl_sgc_tool_cases
   reconstruct_double_output
   evaluate_happy
   evaluate_fail_missing_mesh
+  evaluate_threads
   evaluate_sensor
   compare_sphere
   compare_double_precision_input
