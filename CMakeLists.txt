@@ -60,6 +60,7 @@ endfunction()
 pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/assert.cpp
   src/parameters.cpp
+  src/sample_budget.cpp
   src/mesh/neural_mesh.cpp
   src/mesh/neural_mesh_validate.cpp
   src/mesh/mesh_observer.cpp
@@ -100,6 +101,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
 )
 pcl_sgc_add_library(pcl_sgc_io io src/io/point_io.cpp src/io/mesh_io.cpp
   src/io/mesh_readers.cpp src/io/mesh_writers.cpp)
+target_link_libraries(pcl_sgc_io PUBLIC pcl_sgc) # readPointsSubsampled() keeps a ReservoirSampler's subsample
 pcl_sgc_add_library(pcl_sgc_eval eval
   src/eval/edge_table.cpp
   src/eval/statistics.cpp

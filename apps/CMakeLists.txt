@@ -12,6 +12,7 @@ endfunction()
 pcl_sgc_add_app(pcl_sgc_reconstruct reconstruct/main.cpp reconstruct/reconstruction.cpp)
 pcl_sgc_add_app(pcl_sgc_evaluate pcl_sgc_evaluate.cpp)
 pcl_sgc_add_app(pcl_sgc_benchmark pcl_sgc_benchmark.cpp)
+pcl_sgc_add_app(pcl_sgc_make_cloud pcl_sgc_make_cloud.cpp)
 pcl_sgc_add_app(pcl_sgc_render pcl_sgc_render.cpp)
 # Offscreen mesh renderer: VTK comes with PCL's find_package. VTK 9 registers the OpenGL2
 # implementations of the rendering classes only through vtk_module_autoinit.

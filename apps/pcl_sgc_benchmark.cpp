@@ -11,6 +11,7 @@
 #include "common/organized_fast_mesh.h"
 #include "common/parameter_options.h"
 #include "common/range_scans.h"
+#include "common/sampled_input.h"
 
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
@@ -51,6 +52,9 @@ optionTable()
        "timed runs; the one with the median wall time is reported (default 3)"},
       {"-seed", 1, "N", "random seed (default 1)"},
       {"-threads", 1, "N", "threads to use; 0 = every core (default 0)"},
+      {"-max_samples", 1, "N",
+       "sample budget: a larger unorganized input is reduced to a uniform\n"
+       "random subsample of N while it is read; 0 = automatic (default 0)"},
       {"-flip_interval", 1, "N", "steps between local Delaunay checks (default: the library's)"},
       {"-granularity", 1, "0|1", "curvature-driven granularity adaption (default 0)"},
       {"-topology", 1, "0|1", "topology learning (default: the library's)"},
@@ -159,25 +163,43 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
   return true;
 }
 
-/** The samples of -points or, when given, of the scans listed in -conf; also written to
- * -save_samples (binary .pcd) when asked for. */
+/** The samples of -points or, when given, of the scans listed in -conf, within the sample
+ * budget (an unorganized -points file read in one pass); also written to -save_samples
+ * (binary .pcd) when asked for. */
 bool
-loadSamples(const Options& options,
+loadSamples(Options& options,
             pcl::sgc::Points& samples,
             pcl::sgc::DepthImage& depth,
             std::string& error)
 {
   bool organized = false;
-  if (options.conf_file.empty() && options.parameters.depth_image &&
+  pcl::sgc::PointFileHeader header;
+  if (options.conf_file.empty() &&
+      !pcl::sgc::readPointFileHeader(options.points_file, header, error))
+    return false;
+  if (options.conf_file.empty() && options.parameters.depth_image && header.height > 1 &&
       pcl::sgc::loadDepthImage(options.points_file, depth, organized, error)) {
     for (const Eigen::Vector3d& p : depth.points)
       if (p.allFinite())
         samples.push_back(p);
   }
-  else if (organized ||
-           !(options.conf_file.empty() ? pcl::sgc::loadPoints(options.points_file, samples, error)
-                                       : apps::loadRangeScans(options.conf_file, samples, error)))
+  else if (organized)
     return false;
+  else if (!options.conf_file.empty()) {
+    if (!apps::loadRangeScans(options.conf_file, samples, error))
+      return false;
+    apps::applySampleBudget(samples, options.parameters);
+  }
+  else if (header.height > 1) { // an organized frame is never subsampled
+    if (!pcl::sgc::loadPoints(options.points_file, samples, error))
+      return false;
+  }
+  else {
+    pcl::sgc::PointFileStatistics statistics;
+    if (!apps::readSampledPoints(
+            options.points_file, header, options.parameters, samples, statistics, error))
+      return false;
+  }
   if (options.parameters.target_vertices < 4) {
     error = "invalid -vertices or -check";
     return false;

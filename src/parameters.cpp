@@ -76,6 +76,8 @@ Parameters::validate() const
     return rangeError("fit_iterations", fit_iterations, "[0, 100]");
   if (num_threads > 1024)
     return rangeError("num_threads", num_threads, "[0, 1024]");
+  if (max_samples != 0 && max_samples < 4)
+    return rangeError("max_samples", max_samples, "0 (automatic) or >= 4");
   return {};
 }
 

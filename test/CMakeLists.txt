@@ -29,6 +29,7 @@ add_executable(pcl_sgc_tests
   test_trainer.cpp
   test_mesh_metrics.cpp
   test_point_io.cpp
+  test_point_stream.cpp
   test_smart_growing_cells.cpp
   test_no_precompile.cpp
   test_incremental.cpp
@@ -43,6 +44,8 @@ add_executable(pcl_sgc_tests
 )
 target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval pcl_sgc_depth_scene GTest::gtest GTest::gtest_main)
 target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(pcl_sgc_tests PRIVATE
+  PCL_SGC_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus")
 pcl_sgc_set_warnings(pcl_sgc_tests)
 gtest_discover_tests(pcl_sgc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

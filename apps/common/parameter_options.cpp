@@ -45,6 +45,7 @@ readParameters(const CommandLine& line, pcl::sgc::Parameters& p, std::string& er
   return line.readNumber("-vertices", p.target_vertices, error) &&
          line.readNumber("-seed", p.seed, error) &&
          line.readNumber("-threads", p.num_threads, error) &&
+         line.readNumber("-max_samples", p.max_samples, error) &&
          line.readNumber("-epsilon_winner", p.epsilon_winner, error) &&
          line.readNumber("-epsilon_neighbour", p.epsilon_neighbour, error) &&
          line.readNumber("-steps_per_split", p.steps_per_split, error) &&

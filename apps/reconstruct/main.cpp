@@ -14,6 +14,7 @@
 #include "common/command_line.h"
 #include "common/parameter_options.h"
 #include "common/range_scans.h"
+#include "common/sampled_input.h"
 #include "reconstruction.h"
 
 #include <pcl_sgc/mesh_metrics.h>
@@ -62,6 +63,10 @@ optionTable()
        format("seed of the random sample order (default %llu)",
               static_cast<unsigned long long>(d.seed))},
       {"-threads", 1, "N", "threads to use; 0 = every core (default 0)"},
+      {"-max_samples", 1, "N",
+       "sample budget: a larger unorganized input is reduced to a\n"
+       "uniform random subsample of N while it is read; 0 = automatic,\n"
+       "8 per target vertex, at least 2,000,000 (default 0)"},
       {"-epsilon_winner", 1, "X",
        format("winner learning rate, (0, 1] (default %g)", d.epsilon_winner)},
       {"-epsilon_neighbour", 1, "X",
@@ -161,29 +166,31 @@ struct Options {
   Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero(); ///< a PCD's VIEWPOINT, input units
 };
 
+/** The input as loaded: the cloud, and how many points the file had when it was read in
+ * one pass and subsampled (streamed). */
+struct Input {
+  pcl::PCLPointCloud2 blob;
+  bool streamed = false;
+  pcl::sgc::PointFileStatistics statistics; ///< with streamed
+};
+
 /** A text progress bar on stderr, redrawn when the percentage changes. */
 class ProgressBar {
 public:
   bool
   update(const pcl::sgc::Progress& progress)
   {
-    const int percent =
-        static_cast<int>(std::floor(100.0 * std::clamp(progress.fraction, 0.0, 1.0)));
-    if (percent == last_percent_)
-      return true;
-    last_percent_ = percent;
-    constexpr int kWidth = 40;
-    const int filled = percent * kWidth / 100;
-    std::fprintf(stderr,
-                 "\r[%s%s] %3d%%  %zu / %zu vertices%s",
-                 std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(),
-                 percent,
-                 progress.vertices,
-                 progress.target_vertices,
-                 progress.settling ? " (settling)" : "           ");
-    std::fflush(stderr);
-    drawn_ = true;
+    const std::string text = std::to_string(progress.vertices) + " / " +
+                             std::to_string(progress.target_vertices) + " vertices" +
+                             (progress.settling ? " (settling)" : "           ");
+    draw(progress.fraction, text);
+    return true;
+  }
+  /** The bar of reading the input file. */
+  bool
+  reading(double fraction)
+  {
+    draw(fraction, "reading");
     return true;
   }
   void
@@ -192,9 +199,29 @@ public:
     if (drawn_)
       std::fputc('\n', stderr);
     drawn_ = false;
+    last_percent_ = -1;
   }
 
 private:
+  void
+  draw(double fraction, const std::string& text)
+  {
+    const int percent = static_cast<int>(std::floor(100.0 * std::clamp(fraction, 0.0, 1.0)));
+    if (percent == last_percent_)
+      return;
+    last_percent_ = percent;
+    constexpr int kWidth = 40;
+    const int filled = percent * kWidth / 100;
+    std::fprintf(stderr,
+                 "\r[%s%s] %3d%%  %s",
+                 std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(),
+                 percent,
+                 text.c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
   int last_percent_ = -1;
   bool drawn_ = false;
 };
@@ -297,11 +324,32 @@ xyzCloud(const pcl::sgc::Points& points)
   return cloud;
 }
 
-/** Loads the input: a point cloud with its fields as the file gives them (and a PCD's
- * VIEWPOINT as the sensor origin), or the range scans a .conf file lists. An organized cloud
- * (a depth image) makes the automatic initial surface a sheet. */
+/** Whether the input file is read in one pass within the sample budget instead of whole: an
+ * unorganized cloud of x, y and z only (the other fields would be lost), no -sor (it needs
+ * every point's neighbours: the budget is applied after it, by pcl::SmartGrowingCells), and
+ * either a text file or more points declared than the budget (a smaller PCD or PLY is
+ * loaded as before, so its mesh stays the same byte for byte). */
 bool
-loadInput(Options& options, pcl::PCLPointCloud2& blob, std::string& error)
+streamsInput(const Options& options, const pcl::sgc::PointFileHeader& header)
+{
+  if (options.sor_neighbours > 0 || header.height > 1 || header.fields.empty())
+    return false;
+  for (const std::string& field : header.fields)
+    if (field != "x" && field != "y" && field != "z" && field != "_")
+      return false;
+  return header.points == 0 ||
+         header.points > apps::fileSampleBudget(options.parameters, options.input_path, header);
+}
+
+/** Loads the input: a point cloud with its fields as the file gives them (and a PCD's
+ * VIEWPOINT as the sensor origin), or the range scans a .conf file lists, or the sample
+ * budget's subsample of a file streamsInput() reads in one pass. An organized cloud (a
+ * depth image) makes the automatic initial surface a sheet. */
+bool
+loadInput(Options& options,
+          const pcl::sgc::ReadProgressCallback& progress,
+          Input& input,
+          std::string& error)
 {
   if (endsWithConf(options.input_path)) {
     pcl::sgc::Points points;
@@ -309,14 +357,33 @@ loadInput(Options& options, pcl::PCLPointCloud2& blob, std::string& error)
       error = "cannot load the range scans: " + error;
       return false;
     }
-    blob = xyzCloud(points);
+    input.blob = xyzCloud(points);
     return true;
   }
-  if (!pcl::sgc::loadPointCloud(options.input_path, blob, options.sensor_origin, error)) {
+  pcl::sgc::PointFileHeader header;
+  if (pcl::sgc::readPointFileHeader(options.input_path, header, error) &&
+      streamsInput(options, header)) {
+    pcl::sgc::Points points;
+    if (!apps::readSampledPoints(options.input_path,
+                                 header,
+                                 options.parameters,
+                                 points,
+                                 input.statistics,
+                                 error,
+                                 progress)) {
+      error = "cannot load " + error;
+      return false;
+    }
+    input.blob = xyzCloud(points);
+    input.streamed = true;
+    options.sensor_origin = header.sensor_origin;
+    return true;
+  }
+  if (!pcl::sgc::loadPointCloud(options.input_path, input.blob, options.sensor_origin, error)) {
     error = "cannot load " + error;
     return false;
   }
-  if (blob.height > 1 &&
+  if (input.blob.height > 1 &&
       options.parameters.initial_surface == pcl::sgc::InitialSurface::automatic)
     options.parameters.initial_surface = pcl::sgc::InitialSurface::sheet;
   return true;
@@ -350,6 +417,19 @@ printLoaded(const Options& options,
   print_info(" in ");
   print_value("%.0f", milliseconds);
   print_info(" ms\n");
+}
+
+/** What the sample budget kept of a streamed input. */
+void
+printSampled(std::uint64_t finite_points, std::size_t kept)
+{
+  if (kept >= finite_points)
+    return;
+  print_info("Sample budget: kept a uniform random subsample of ");
+  print_value("%zu", kept);
+  print_info(" of the ");
+  print_value("%llu", static_cast<unsigned long long>(finite_points));
+  print_info(" finite points\n");
 }
 
 /** Which fields reach the mesh, and the local frame when there is one. */
@@ -461,10 +541,19 @@ main(int argc, char** argv)
 
   pcl::console::TicToc total;
   total.tic();
-  pcl::PCLPointCloud2 blob;
-  if (!loadInput(options, blob, error))
+  ProgressBar bar;
+  const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) == 1;
+  pcl::sgc::ReadProgressCallback reading;
+  if (show_progress)
+    reading = [&bar](double fraction) { return bar.reading(fraction); };
+  Input input;
+  const bool loaded = loadInput(options, reading, input, error);
+  bar.finish();
+  if (!loaded)
     return fail(error);
+  pcl::PCLPointCloud2& blob = input.blob;
   apps::LocalFrame frame;
+  std::size_t input_points = static_cast<std::size_t>(blob.width) * blob.height;
   {
     pcl::sgc::Points points;
     if (!pcl::sgc::getPoints(blob, points))
@@ -472,7 +561,16 @@ main(int argc, char** argv)
     frame = chooseFrame(options, points);
     const auto finite = static_cast<std::size_t>(std::count_if(
         points.begin(), points.end(), [](const Eigen::Vector3d& p) { return p.allFinite(); }));
-    printLoaded(options, points.size(), finite, total.toc());
+    if (input.streamed) {
+      input_points = static_cast<std::size_t>(input.statistics.points);
+      printLoaded(options,
+                  input_points,
+                  static_cast<std::size_t>(input.statistics.finite_points),
+                  total.toc());
+      printSampled(input.statistics.finite_points, finite);
+    }
+    else
+      printLoaded(options, points.size(), finite, total.toc());
   }
   const apps::CloudFields fields = apps::cloudFields(blob);
   const apps::PointKind kind = apps::pointKind(fields);
@@ -484,20 +582,20 @@ main(int argc, char** argv)
   settings.sor_stddev = options.sor_stddev;
   settings.voxel_leaf = options.voxel_leaf;
   settings.sensor_origin = options.sensor_origin;
-  ProgressBar bar;
-  const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO) == 1;
   if (show_progress)
     settings.progress = [&bar](const pcl::sgc::Progress& p) { return bar.update(p); };
-  const std::size_t input_points = static_cast<std::size_t>(blob.width) * blob.height;
   apps::ReconstructionResult result;
   const bool reconstructed =
       apps::reconstructCloud(kind, std::move(blob), frame, settings, result, error);
   bar.finish();
   if (!reconstructed || !saveMesh(options.output_path, result.mesh, error))
     return fail(error);
+  // The samples trained on: fewer than given when pcl::SmartGrowingCells applied the budget.
+  const std::size_t samples =
+      result.statistics.samples != 0 ? result.statistics.samples : result.samples;
   printSummary(total.toc() / 1000.0,
                input_points,
-               result.samples,
+               samples,
                result.triangle_mesh,
                result.statistics);
   return 0;

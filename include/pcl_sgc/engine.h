@@ -39,6 +39,9 @@ struct Statistics {
   bool sheet_seed = false;
   std::uint64_t index_rebuilds = 0; ///< kd-tree snapshot rebuilds
   std::size_t samples = 0;        ///< valid samples trained on
+  /** \brief Finite input points before the sample budget (Parameters::max_samples)
+   * reduced them to samples; set by pcl::SmartGrowingCells (0 from Engine::run()). */
+  std::size_t input_samples = 0;
   /** \brief Samples left out as far outliers: farther from the box that holds
    * all but the outermost 0.1 % of the samples on each axis than that box's
    * longest edge (such points would set the frame and the initial size). */

@@ -267,6 +267,14 @@ struct Parameters {
    * The same seed, input and thread count give the same mesh, byte for byte. */
   unsigned num_threads = 0;
 
+  /** \brief Sample budget: an unorganized input with more finite points than
+   * this is reduced to a uniform random subsample of this many (the same for
+   * the same seed; see sampleBudget() and docs/scale.md). 0 = automatic
+   * (default): samplesPerVertexBudget() samples per target vertex, at least
+   * kMinSampleBudget, at most what fits in half the machine's memory.
+   * Range 0 or >= 4. Organized clouds (depth images) are never reduced. */
+  std::uint64_t max_samples = 0;
+
   /** \brief Checks every field. \return an empty string when valid, else one
    * sentence naming the first offending parameter and its valid range. */
   std::string

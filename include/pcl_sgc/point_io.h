@@ -9,7 +9,10 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/PolygonMesh.h>
 
+#include <Eigen/Geometry>
+
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,6 +65,54 @@ loadPointCloud(const std::string& path,
  * or z field or no finite point. Text files are parsed directly in double precision. */
 bool
 loadPoints(const std::string& path, Points& points, std::string& error);
+
+/** \brief What readPointsSubsampled() saw of every point of a file, whether kept or not. */
+struct PointFileStatistics {
+  std::uint64_t points = 0;        ///< point records read
+  std::uint64_t finite_points = 0; ///< of which with finite x, y and z
+  Eigen::AlignedBox3d bounds;      ///< of the finite points (empty when there is none)
+  /** \brief False when the file could not be read in one pass and was loaded whole
+   * (loadPoints()) and subsampled after: a binary_compressed PCD, a PLY whose vertex
+   * element follows an element with a list property. */
+  bool streamed = true;
+};
+
+/** \brief Called while a file is read with the fraction of its bytes read so far, in
+ * [0, 1], 1 last; returning false stops the reading. */
+using ReadProgressCallback = std::function<bool(double fraction)>;
+
+/** \brief The x, y, z of a point cloud file (the formats of loadPointCloud()) as doubles,
+ * read in one pass without holding more than max_samples points: of more finite points
+ * than that, a uniform random subsample of max_samples (ReservoirSampler of
+ * sample_budget.h with seed; the same seed keeps the same points), in the order the sampler
+ * leaves them; else every finite point in file order, exactly as loadPoints() gives them.
+ * Non-finite points are skipped. statistics counts every point of the file.
+ * Checks what loadPoints() checks (declared sizes, truncated bodies, fields) and fails as it
+ * does, with a one-line error; also when progress returns false ("reading cancelled").
+ * \param[in] max_samples 0 keeps every finite point
+ * \param[in] progress may be empty */
+bool
+readPointsSubsampled(const std::string& path,
+                     std::uint64_t max_samples,
+                     std::uint64_t seed,
+                     Points& points,
+                     PointFileStatistics& statistics,
+                     std::string& error,
+                     const ReadProgressCallback& progress = {});
+
+/** \brief What the header of a point cloud file declares, read without its body. */
+struct PointFileHeader {
+  std::uint64_t points = 0; ///< 0 for text formats (they have no header)
+  std::uint32_t height = 1; ///< above 1: organized
+  std::vector<std::string> fields; ///< the names of the point fields (PLY: vertex properties)
+  Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero(); ///< a PCD's VIEWPOINT translation
+};
+
+/** \brief The header of a PCD or PLY file (after the size checks of loadPointCloud()); for
+ * .xyz and .txt fields x, y, z and no count, for .pts no field (its columns are only known
+ * from its first point line). \return false with the reason on a bad header. */
+bool
+readPointFileHeader(const std::string& path, PointFileHeader& header, std::string& error);
 
 /** \brief An organized point cloud file (a PCD or PLY whose height is above 1) as a
  * depth image, non-finite points kept in place, with the sensor origin of a PCD's

@@ -217,6 +217,21 @@ public:
     return parameters_.target_vertices;
   }
 
+  /** \brief Sample budget: an unorganized input with more finite points is reduced
+   * to a uniform random subsample of this many (the same for the same seed, and the
+   * same points sgc::readPointsSubsampled() keeps of a file with them in that order);
+   * 0 = automatic (default, sgc::sampleBudget()). Depth images are never reduced. */
+  void
+  setMaxSamples(std::uint64_t n)
+  {
+    parameters_.max_samples = n;
+  }
+  std::uint64_t
+  getMaxSamples() const
+  {
+    return parameters_.max_samples;
+  }
+
   /** \brief Stop growing below this relative RMS winner error; 0 = off. */
   void
   setTargetError(double e)
@@ -606,7 +621,7 @@ public:
   const sgc::Statistics&
   getStatistics() const
   {
-    return depth_statistics_.depth_image ? depth_statistics_ : engine_.getStatistics();
+    return depth_statistics_.depth_image ? depth_statistics_ : statistics_;
   }
 
   /** \brief The last neural mesh in double precision, input units (empty
@@ -693,11 +708,19 @@ private:
   std::vector<std::size_t>
   nearestSamples(const sgc::Points& samples) const;
 
+  /** \brief Reduces samples and sample_indices (in step) to the sample budget when
+   * there are more; parameters then keep the vertex target of the whole input. */
+  void
+  applySampleBudget(sgc::Points& samples,
+                    pcl::Indices& sample_indices,
+                    sgc::Parameters& parameters) const;
+
   sgc::Parameters parameters_;
   bool incremental_ = false;
   sgc::Engine engine_;
   sgc::ProgressCallback progress_callback_;
   sgc::Statistics depth_statistics_; ///< of the last run, when it meshed a depth image
+  sgc::Statistics statistics_;       ///< of the last run of engine_, with input_samples
   sgc::TriangleMesh mesh_;
 };
 

@@ -5,11 +5,13 @@
 #include <pcl_sgc/point_io.h>
 #include "io_detail.h"
 #include "mesh_files.h"
+#include <pcl_sgc/sample_budget.h>
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +19,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -403,22 +406,33 @@ packRgb(const double* rgb)
   return packed;
 }
 
-/** Reads a text cloud. Blank lines and lines starting with '#' are skipped, and so is the
- * first other line when its first word is not a number (a header such as "x y z" or
- * "//X Y Z"). .xyz/.txt: the first three numbers of each line. .pts (pts true): a line
- * holding a single integer is a point count (Leica PTS; one before each scan) and skipped;
- * the first point line sets the columns (see ptsColumnsValid()), which every line must have. */
+/** Called with the numbers of each point line of a text cloud and how many there are
+ * (columns); returning false stops the reading. */
+using TextPointVisitor = std::function<bool(const double* values, std::size_t columns)>;
+
+/** Reads the point lines of a text cloud. Blank lines and lines starting with '#' are
+ * skipped, and so is the first other line when its first word is not a number (a header
+ * such as "x y z" or "//X Y Z"). .xyz/.txt: the first three numbers of each line. .pts (pts
+ * true): a line holding a single integer is a point count (Leica PTS; one before each scan)
+ * and skipped; the first point line sets the columns (see ptsColumnsValid()), which every
+ * line must have. every_lines lines, position is called with the bytes read so far. */
 bool
-readTextCloud(const std::string& path, bool pts, TextCloud& cloud, std::string& error)
+forEachTextPoint(const std::string& path,
+                 bool pts,
+                 const TextPointVisitor& visit,
+                 const std::function<bool(std::uint64_t bytes)>& position,
+                 std::string& error)
 {
+  constexpr std::size_t every_lines = 65536;
   std::ifstream in(path);
   if (!in)
     return fail(error, path, "cannot open");
-  cloud = TextCloud();
   std::size_t columns = pts ? 0 : 3;
   bool header_possible = true;
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (number % every_lines == 0 && position && !position(static_cast<std::uint64_t>(in.tellg())))
+      return fail(error, path, "reading cancelled");
     if (isBlankOrComment(line))
       continue;
     const std::vector<std::string> tokens = textTokens(line);
@@ -449,14 +463,29 @@ readTextCloud(const std::string& path, bool pts, TextCloud& cloud, std::string& 
                   path,
                   "line " + std::to_string(number) + ": expected " + std::to_string(columns) +
                       " numbers");
+    if (!visit(value, columns))
+      return fail(error, path, "reading cancelled");
+  }
+  if (in.bad())
+    return fail(error, path, "read error");
+  return true;
+}
+
+/** Reads a text cloud (see forEachTextPoint()). */
+bool
+readTextCloud(const std::string& path, bool pts, TextCloud& cloud, std::string& error)
+{
+  cloud = TextCloud();
+  const auto visit = [&cloud](const double* value, std::size_t columns) {
     cloud.xyz.emplace_back(value[0], value[1], value[2]);
     if (columns == 4 || columns == 7)
       cloud.intensity.push_back(static_cast<float>(value[3]));
     if (columns >= 6)
       cloud.rgb.push_back(packRgb(value + columns - 3));
-  }
-  if (in.bad())
-    return fail(error, path, "read error");
+    return true;
+  };
+  if (!forEachTextPoint(path, pts, visit, {}, error))
+    return false;
   if (cloud.xyz.empty())
     return fail(error, path, "no points");
   // PCLPointCloud2 counts its bytes in 32 bits (row_step): at most 32 bytes per point here.
@@ -466,6 +495,15 @@ readTextCloud(const std::string& path, bool pts, TextCloud& cloud, std::string& 
                 std::to_string(cloud.xyz.size()) +
                     " points are more than a PCL point cloud can hold; split the file");
   return true;
+}
+
+bool
+failUnknownExtension(std::string& error, const std::string& path, const std::string& extension)
+{
+  return fail(error,
+              path,
+              "unknown point cloud extension '" + extension +
+                  "' (expected .pcd, .ply, .xyz, .txt or .pts)");
 }
 
 bool
@@ -794,10 +832,7 @@ loadPointCloud(const std::string& path,
     cloud = textToPclCloud(text);
   }
   else {
-    return fail(error,
-                path,
-                "unknown point cloud extension '" + extension +
-                    "' (expected .pcd, .ply, .xyz, .txt or .pts)");
+    return failUnknownExtension(error, path, extension);
   }
   return checkCloudSize(path, cloud, error) && checkFields(path, cloud, error);
 }
@@ -825,6 +860,533 @@ loadPoints(const std::string& path, Points& points, std::string& error)
   removeNonFinite(points);
   if (points.empty())
     return fail(error, path, "no finite points");
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// The streaming, subsampling reader. PCL's readers load the whole file into a
+// PCLPointCloud2 first (and loadPoints() copies x, y, z out of it): two to three copies of
+// a 2.4 GB file. The readers below parse the bodies themselves, one buffer at a time, after
+// the same header checks loadPointCloud() makes (checkPcdBodySize(), checkPlyDeclaredSize(),
+// checkPlyGridSize()), and keep only the sample budget's points.
+
+namespace {
+
+/** Reports the bytes read as a fraction of the file, at most every 1/1000 of it. */
+class ByteProgress {
+public:
+  ByteProgress(const ReadProgressCallback& callback, std::uint64_t total)
+  : callback_(callback), total_(std::max<std::uint64_t>(total, 1))
+  {}
+
+  /** false: cancelled. */
+  bool
+  report(std::uint64_t bytes)
+  {
+    if (!callback_ || bytes < next_)
+      return true;
+    next_ = bytes + total_ / 1000 + 1;
+    return callback_(std::min(1.0, static_cast<double>(bytes) / static_cast<double>(total_)));
+  }
+
+  bool
+  finish()
+  {
+    return !callback_ || callback_(1.0);
+  }
+
+private:
+  const ReadProgressCallback& callback_;
+  std::uint64_t total_;
+  std::uint64_t next_ = 0;
+};
+
+/** Takes every point of a file: counts it, and keeps the finite ones in the reservoir. */
+class PointSink {
+public:
+  PointSink(std::uint64_t max_samples,
+            std::uint64_t seed,
+            Points& points,
+            PointFileStatistics& statistics)
+  : sampler_(max_samples, seed), points_(points), statistics_(statistics)
+  {
+    points_.clear();
+    statistics_ = PointFileStatistics();
+  }
+
+  void
+  add(const Eigen::Vector3d& p)
+  {
+    ++statistics_.points;
+    if (!p.allFinite())
+      return;
+    ++statistics_.finite_points;
+    statistics_.bounds.extend(p);
+    sampler_.offer(p, points_);
+  }
+
+private:
+  ReservoirSampler sampler_;
+  Points& points_;
+  PointFileStatistics& statistics_;
+};
+
+/** Where x, y and z lie in a point record: byte offsets and PCL datatypes (binary), token
+ * columns (ascii). */
+struct XyzLayout {
+  std::array<std::uint64_t, 3> offset{};
+  std::array<std::uint8_t, 3> datatype{};
+  std::array<std::uint64_t, 3> column{};
+  std::uint64_t columns = 0;  ///< tokens per ascii record
+  std::uint64_t step = 0;     ///< bytes per binary record
+  bool big_endian = false;
+};
+
+/** One value of a binary record, byte-swapped first when the file is big-endian. */
+double
+readValue(const std::uint8_t* data, std::uint8_t datatype, bool big_endian)
+{
+  if (!big_endian)
+    return readScalar(data, datatype);
+  std::uint8_t swapped[8];
+  const std::size_t size = pcl::getFieldSize(datatype);
+  std::reverse_copy(data, data + size, swapped);
+  return readScalar(swapped, datatype);
+}
+
+/** One ascii value, parsed as its datatype would be (floats rounded once, as PCL's and the
+ * PLY parser's stream extraction rounds them); 0 when it is not a number, as PCL's PCD
+ * reader falls back to atof(). */
+double
+parseValue(const std::string& token, std::uint8_t datatype)
+{
+  const char* begin = token.c_str();
+  double value = 0.0;
+  if (datatype == pcl::PCLPointField::FLOAT32)
+    value = std::strtof(begin, nullptr);
+  else if (datatype == pcl::PCLPointField::FLOAT64)
+    value = std::strtod(begin, nullptr);
+  else
+    value = static_cast<double>(std::strtoll(begin, nullptr, 10));
+  return value;
+}
+
+/** The words of a body line, split at blanks, tabs and carriage returns. */
+void
+splitWords(const std::string& line, std::vector<std::string>& words)
+{
+  words.clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+      ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+      ++i;
+    if (i > start)
+      words.push_back(line.substr(start, i - start));
+  }
+}
+
+/** count binary records of layout from offset begin of path into sink. */
+bool
+streamBinaryRecords(const std::string& path,
+                    std::uint64_t begin,
+                    std::uint64_t count,
+                    const XyzLayout& layout,
+                    PointSink& sink,
+                    ByteProgress& progress,
+                    std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(begin));
+  const std::uint64_t chunk = std::max<std::uint64_t>(1, (std::uint64_t{1} << 20) / layout.step);
+  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(chunk * layout.step));
+  for (std::uint64_t done = 0; done < count;) {
+    const std::uint64_t records = std::min(chunk, count - done);
+    in.read(reinterpret_cast<char*>(buffer.data()),
+            static_cast<std::streamsize>(records * layout.step));
+    if (!in)
+      return fail(error,
+                  path,
+                  "header promises " + std::to_string(count) + " points but the file ends after " +
+                      std::to_string(done) + " whole ones");
+    for (std::uint64_t r = 0; r < records; ++r) {
+      const std::uint8_t* record = &buffer[static_cast<std::size_t>(r * layout.step)];
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k)
+        p[k] = readValue(record + layout.offset[k], layout.datatype[k], layout.big_endian);
+      sink.add(p);
+    }
+    done += records;
+    if (!progress.report(begin + done * layout.step))
+      return fail(error, path, "reading cancelled");
+  }
+  return true;
+}
+
+/** count ascii records (one a line, blank lines skipped) of layout into sink, from in. A
+ * record with another number of values than the layout's is an error, or, with
+ * malformed_as_zero, the point (0, 0, 0): what PCL's PCD reader makes of it (it warns and
+ * leaves the point's values as they were allocated, zero). */
+bool
+streamAsciiRecords(const std::string& path,
+                   std::istream& in,
+                   std::uint64_t count,
+                   const XyzLayout& layout,
+                   bool malformed_as_zero,
+                   PointSink& sink,
+                   ByteProgress& progress,
+                   std::string& error)
+{
+  std::string line;
+  std::vector<std::string> words;
+  for (std::uint64_t done = 0; done < count;) {
+    if (!std::getline(in, line))
+      return fail(error,
+                  path,
+                  "header promises " + std::to_string(count) + " points but the file holds " +
+                      std::to_string(done));
+    splitWords(line, words);
+    if (words.empty())
+      continue;
+    const bool malformed = words.size() != layout.columns;
+    if (malformed && !(malformed_as_zero || words.size() > layout.columns))
+      return fail(error,
+                  path,
+                  "point " + std::to_string(done + 1) + " has " + std::to_string(words.size()) +
+                      " values, the header says " + std::to_string(layout.columns));
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3 && !(malformed && malformed_as_zero); ++k)
+      p[k] = parseValue(words[static_cast<std::size_t>(layout.column[k])], layout.datatype[k]);
+    sink.add(p);
+    if (++done % 4096 == 0 && !progress.report(static_cast<std::uint64_t>(in.tellg())))
+      return fail(error, path, "reading cancelled");
+  }
+  return true;
+}
+
+/** The layout of x, y and z in a PCD record, from the fields PCL's header reader gives. */
+XyzLayout
+pcdLayout(const pcl::PCLPointCloud2& header)
+{
+  XyzLayout layout;
+  layout.step = header.point_step;
+  for (const pcl::PCLPointField& field : header.fields) {
+    for (int k = 0; k < 3; ++k)
+      if (field.name == std::string(1, static_cast<char>('x' + k))) {
+        layout.offset[k] = field.offset;
+        layout.datatype[k] = field.datatype;
+        layout.column[k] = layout.columns;
+      }
+    layout.columns += std::max<std::uint32_t>(field.count, 1);
+  }
+  return layout;
+}
+
+/** A PCD file's header as PCL reads it, after checkPcdBodySize(). */
+bool
+readPcdHeader(const std::string& path,
+              pcl::PCLPointCloud2& header,
+              int& data_type,
+              unsigned int& data_index,
+              Eigen::Vector4f& origin,
+              std::string& error)
+{
+  if (!checkPcdBodySize(path, error))
+    return false;
+  pcl::PCDReader reader;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  if (!guardedRead([&] {
+        return reader.readHeader(
+                   path, header, origin, orientation, version, data_type, data_index) >= 0;
+      }))
+    return fail(error, path, "invalid PCD header");
+  return checkFields(path, header, error);
+}
+
+/** Streams an ascii or binary PCD; sets streamed false for binary_compressed (not read). */
+bool
+streamPcd(const std::string& path,
+          PointSink& sink,
+          ByteProgress& progress,
+          bool& streamed,
+          std::string& error)
+{
+  pcl::PCLPointCloud2 header;
+  int data_type = 0;
+  unsigned int data_index = 0;
+  Eigen::Vector4f origin;
+  if (!readPcdHeader(path, header, data_type, data_index, origin, error))
+    return false;
+  streamed = data_type != 2;
+  if (!streamed)
+    return true;
+  const XyzLayout layout = pcdLayout(header);
+  if (data_type == 1)
+    return streamBinaryRecords(path, data_index, pointCount(header), layout, sink, progress, error);
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(data_index);
+  return streamAsciiRecords(path, in, pointCount(header), layout, true, sink, progress, error);
+}
+
+/** A PLY header: its format, elements and properties, and where its body starts. */
+struct PlyHeader {
+  struct Property {
+    std::string name;
+    std::string type; ///< of a list: "list"
+  };
+  struct Element {
+    std::string name;
+    std::uint64_t count = 0;
+    std::vector<Property> properties;
+  };
+  std::string format;
+  std::vector<Element> elements;
+  std::uint64_t body = 0; ///< offset just past end_header
+  std::uint64_t rows = 1; ///< obj_info num_rows (an organized cloud)
+};
+
+/** The PCL datatype of a PLY scalar type name; 0 for an unknown one. */
+std::uint8_t
+plyDatatype(const std::string& type)
+{
+  static const std::pair<const char*, std::uint8_t> kTypes[] = {
+      {"char", pcl::PCLPointField::INT8},     {"int8", pcl::PCLPointField::INT8},
+      {"uchar", pcl::PCLPointField::UINT8},   {"uint8", pcl::PCLPointField::UINT8},
+      {"short", pcl::PCLPointField::INT16},   {"int16", pcl::PCLPointField::INT16},
+      {"ushort", pcl::PCLPointField::UINT16}, {"uint16", pcl::PCLPointField::UINT16},
+      {"int", pcl::PCLPointField::INT32},     {"int32", pcl::PCLPointField::INT32},
+      {"uint", pcl::PCLPointField::UINT32},   {"uint32", pcl::PCLPointField::UINT32},
+      {"float", pcl::PCLPointField::FLOAT32}, {"float32", pcl::PCLPointField::FLOAT32},
+      {"double", pcl::PCLPointField::FLOAT64}, {"float64", pcl::PCLPointField::FLOAT64}};
+  for (const auto& t : kTypes)
+    if (type == t.first)
+      return t.second;
+  return 0;
+}
+
+/** The PLY header, after the checks loadPly() makes before PCL's reader. */
+bool
+readPlyHeader(const std::string& path, PlyHeader& header, std::string& error)
+{
+  std::string reason;
+  if (!checkPlyDeclaredSize(path, error))
+    return false;
+  if (!checkPlyGridSize(path, reason))
+    return fail(error, path, reason);
+  bool found_end = false;
+  const auto lines = headerLines(path, "end_header", false, header.body, found_end);
+  for (const auto& tokens : lines) {
+    if (tokens.size() >= 2 && tokens[0] == "format")
+      header.format = tokens[1];
+    else if (tokens.size() >= 3 && tokens[0] == "element")
+      header.elements.push_back({tokens[1], headerNumber(tokens[2]), {}});
+    else if (tokens.size() >= 3 && tokens[0] == "property" && !header.elements.empty())
+      header.elements.back().properties.push_back(
+          {tokens.back(), tokens[1] == "list" ? std::string("list") : tokens[1]});
+    else if (tokens.size() >= 3 && tokens[0] == "obj_info" && tokens[1] == "num_rows")
+      header.rows = headerNumber(tokens[2]);
+  }
+  if (header.format != "ascii" && header.format != "binary_little_endian" &&
+      header.format != "binary_big_endian")
+    return fail(error, path, "PLY reader failed (format '" + header.format + "')");
+  return true;
+}
+
+/** The layout of x, y, z in the vertex element; false with the reason when one is missing,
+ * given twice or of an unknown type. */
+bool
+plyLayout(const std::string& path,
+          const PlyHeader::Element& vertex,
+          bool big_endian,
+          XyzLayout& layout,
+          std::string& error)
+{
+  layout = XyzLayout();
+  layout.big_endian = big_endian;
+  std::array<bool, 3> found{};
+  for (std::size_t i = 0; i < vertex.properties.size(); ++i) {
+    const PlyHeader::Property& property = vertex.properties[i];
+    for (std::size_t j = 0; j < i; ++j)
+      if (vertex.properties[j].name == property.name)
+        return fail(error, path, "field '" + property.name + "' appears twice");
+    const std::uint8_t datatype = plyDatatype(property.type);
+    if (datatype == 0)
+      return fail(error, path, "PLY reader failed (property type '" + property.type + "')");
+    for (int k = 0; k < 3; ++k)
+      if (property.name == std::string(1, static_cast<char>('x' + k))) {
+        found[k] = true;
+        layout.offset[k] = layout.step;
+        layout.datatype[k] = datatype;
+        layout.column[k] = i;
+      }
+    layout.step += pcl::getFieldSize(datatype);
+  }
+  layout.columns = vertex.properties.size();
+  for (int k = 0; k < 3; ++k)
+    if (!found[k])
+      return fail(error,
+                  path,
+                  std::string("no field '") + static_cast<char>('x' + k) +
+                      "' (x, y and z are needed)");
+  return true;
+}
+
+/** Bytes of an element of fixed-size properties; false when it has a list. */
+bool
+fixedElementSize(const PlyHeader::Element& element, std::uint64_t& bytes)
+{
+  bytes = 0;
+  for (const PlyHeader::Property& property : element.properties) {
+    if (property.type == "list")
+      return false;
+    bytes += plyTypeSize(property.type);
+  }
+  return true;
+}
+
+/** Streams the vertex element of a PLY; sets streamed false (not read) when an element
+ * with a list property comes before it. */
+bool
+streamPly(const std::string& path,
+          PointSink& sink,
+          ByteProgress& progress,
+          bool& streamed,
+          std::string& error)
+{
+  PlyHeader header;
+  if (!readPlyHeader(path, header, error))
+    return false;
+  const bool ascii = header.format == "ascii";
+  std::uint64_t skipped_bytes = 0, skipped_lines = 0;
+  for (const PlyHeader::Element& element : header.elements) {
+    if (element.name == "vertex") {
+      XyzLayout layout;
+      if (!plyLayout(path, element, header.format == "binary_big_endian", layout, error))
+        return false;
+      if (element.count == 0)
+        return fail(error, path, "no points");
+      if (!ascii)
+        return streamBinaryRecords(
+            path, header.body + skipped_bytes, element.count, layout, sink, progress, error);
+      std::ifstream in(path, std::ios::binary);
+      in.seekg(static_cast<std::streamoff>(header.body));
+      std::string line;
+      for (std::uint64_t i = 0; i < skipped_lines && std::getline(in, line);)
+        i += line.find_first_not_of(" \t\r") != std::string::npos ? 1 : 0;
+      return streamAsciiRecords(path, in, element.count, layout, false, sink, progress, error);
+    }
+    std::uint64_t bytes = 0;
+    if (!fixedElementSize(element, bytes)) {
+      streamed = false;
+      return true;
+    }
+    skipped_bytes += saturatingProduct(element.count, bytes);
+    skipped_lines += element.count;
+  }
+  return fail(error, path, "no points");
+}
+
+} // namespace
+
+bool
+readPointFileHeader(const std::string& path, PointFileHeader& header, std::string& error)
+{
+  header = PointFileHeader();
+  if (!checkReadableFile(path, error))
+    return false;
+  const std::string extension = lowerCaseExtension(path);
+  if (extension == ".pcd") {
+    pcl::PCLPointCloud2 cloud;
+    int data_type = 0;
+    unsigned int data_index = 0;
+    Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+    if (!readPcdHeader(path, cloud, data_type, data_index, origin, error))
+      return false;
+    if (origin.head<3>().allFinite())
+      header.sensor_origin = origin.head<3>().cast<double>();
+    header.points = pointCount(cloud);
+    header.height = cloud.height;
+    for (const pcl::PCLPointField& field : cloud.fields)
+      header.fields.push_back(field.name);
+    return true;
+  }
+  if (extension == ".ply") {
+    PlyHeader ply;
+    if (!readPlyHeader(path, ply, error))
+      return false;
+    for (const PlyHeader::Element& element : ply.elements)
+      if (element.name == "vertex") {
+        header.points = element.count;
+        for (const PlyHeader::Property& property : element.properties)
+          header.fields.push_back(property.name);
+      }
+    header.height = static_cast<std::uint32_t>(
+        std::min<std::uint64_t>(std::max<std::uint64_t>(ply.rows, 1), 0xffffffffu));
+    return true;
+  }
+  if (extension == ".xyz" || extension == ".txt") {
+    header.fields = {"x", "y", "z"};
+    return true;
+  }
+  if (extension == ".pts")
+    return true;
+  return failUnknownExtension(error, path, extension);
+}
+
+bool
+readPointsSubsampled(const std::string& path,
+                     std::uint64_t max_samples,
+                     std::uint64_t seed,
+                     Points& points,
+                     PointFileStatistics& statistics,
+                     std::string& error,
+                     const ReadProgressCallback& progress)
+{
+  PointSink sink(max_samples, seed, points, statistics);
+  if (!checkReadableFile(path, error))
+    return false;
+  std::error_code ec;
+  ByteProgress bytes(progress, fs::file_size(path, ec));
+  const std::string extension = lowerCaseExtension(path);
+  bool streamed = true;
+  bool ok = false;
+  if (extension == ".pcd")
+    ok = streamPcd(path, sink, bytes, streamed, error);
+  else if (extension == ".ply")
+    ok = streamPly(path, sink, bytes, streamed, error);
+  else if (isTextExtension(extension)) {
+    const auto visit = [&sink](const double* value, std::size_t) {
+      sink.add(Eigen::Vector3d(value[0], value[1], value[2]));
+      return true;
+    };
+    const auto position = [&bytes](std::uint64_t read) { return bytes.report(read); };
+    ok = forEachTextPoint(path, extension == ".pts", visit, position, error);
+    if (ok && statistics.points == 0)
+      return fail(error, path, "no points");
+  }
+  else
+    return failUnknownExtension(error, path, extension);
+  if (!ok)
+    return false;
+  if (!streamed) {
+    pcl::PCLPointCloud2 cloud;
+    Points all;
+    if (!loadPointCloud(path, cloud, error))
+      return false;
+    if (!extractXyz(cloud, all))
+      return fail(error, path, "the cloud has no x, y and z fields inside its point records");
+    cloud = pcl::PCLPointCloud2();
+    for (const Eigen::Vector3d& p : all)
+      sink.add(p);
+  }
+  statistics.streamed = streamed;
+  if (statistics.finite_points == 0)
+    return fail(error, path, "no finite points");
+  if (!bytes.finish())
+    return fail(error, path, "reading cancelled");
   return true;
 }
 

@@ -280,6 +280,64 @@ reconstruct_xyz_to_stl)
   expect_file out/sphere.stl
   evaluate_closed_sphere out/sphere.stl
   ;;
+reconstruct_max_samples)
+  # A cloud of x, y, z only above the budget is read in one pass, keeping the budget's
+  # uniform subsample: the same for the same seed.
+  [ -f "$BUNNY" ] || fail "missing $BUNNY"
+  for run in 1 2; do
+    expect_success "$RECONSTRUCT" "$BUNNY" "out/bunny$run.ply" -vertices 800 -max_samples 5000
+    grep -q "Sample budget: kept a uniform random subsample of 5000 of the 35947 finite points" \
+      stdout.txt || fail "no sample budget line: $(cat stdout.txt)"
+    grep -q "input points: 35947, samples: 5000," stdout.txt || fail "summary: $(cat stdout.txt)"
+  done
+  cmp -s out/bunny1.ply out/bunny2.ply || fail "the same seed gave another mesh"
+  expect_success "$RECONSTRUCT" "$BUNNY" out/bunny3.ply -vertices 800 -max_samples 5000 -seed 2
+  cmp -s out/bunny1.ply out/bunny3.ply && fail "another seed gave the same mesh"
+  # Text files are streamed too; with -sor the filter sees every point and
+  # pcl::SmartGrowingCells applies the budget after it.
+  sphere_xyz 3000 > in/sphere.xyz
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/sphere.ply -vertices 200 -max_samples 1000
+  grep -q "samples: 1000," stdout.txt || fail "xyz: $(cat stdout.txt)"
+  expect_success "$RECONSTRUCT" in/sphere.xyz out/sor.ply -vertices 200 -max_samples 1000 -sor 8 3
+  grep -q "samples: 1000," stdout.txt || fail "-sor: $(cat stdout.txt)"
+  # Under the budget nothing changes.
+  expect_success "$RECONSTRUCT" "$BUNNY" out/all.ply -vertices 800 -max_samples 40000
+  grep -q "samples: 35947," stdout.txt || fail "under the budget: $(cat stdout.txt)"
+  grep -q "Sample budget" stdout.txt && fail "subsampled under the budget"
+  rm -f out/*
+  expect_clean_failure "$RECONSTRUCT" "$BUNNY" out/bad.ply -max_samples 3
+  grep -q "max_samples" stderr.txt || fail "no reason for -max_samples 3: $(cat stderr.txt)"
+  expect_clean_failure "$RECONSTRUCT" "$BUNNY" out/bad.ply -max_samples many
+  ;;
+benchmark_max_samples)
+  [ -f "$BUNNY" ] || fail "missing $BUNNY"
+  expect_success "$TOOL_DIR/pcl_sgc_benchmark" -points "$BUNNY" -vertices 500 -repeat 1 \
+    -max_samples 4000 -save_samples out/kept.pcd
+  grep -q "^POINTS 4000$" out/kept.pcd || fail "the benchmark did not keep 4000 samples"
+  ;;
+make_cloud)
+  MAKE=$TOOL_DIR/pcl_sgc_make_cloud
+  sphere_ply 500 > in/scan.ply
+  printf 'camera 0 0 0 0 0 0 1\nbmesh scan.ply 0 0 0 0 0 0 1\nbmesh scan.ply 3 0 0 0 0 0 1\n' \
+    > in/scans.conf
+  expect_success "$MAKE" -conf in/scans.conf -points 5000 out/a.pcd
+  expect_success "$MAKE" -conf in/scans.conf -points 5000 out/b.pcd -q
+  expect_success "$MAKE" -conf in/scans.conf -points 5000 out/c.pcd -seed 2
+  cmp -s out/a.pcd out/b.pcd || fail "the same seed gave another cloud"
+  cmp -s out/a.pcd out/c.pcd && fail "another seed gave the same cloud"
+  grep -a -q "^DATA binary$" out/a.pcd || fail "not a binary PCD"
+  grep -a -q "^POINTS 5000$" out/a.pcd || fail "not 5000 points"
+  [ -z "$(ls out | grep -v '\.pcd$')" ] || fail "a temporary file was left: $(ls out)"
+  expect_success "$RECONSTRUCT" out/a.pcd out/a.ply -vertices 300 -max_samples 2000
+  grep -q "input points: 5000, samples: 2000," stdout.txt || fail "reconstruct: $(cat stdout.txt)"
+  expect_success "$MAKE" -conf in/scans.conf out/d.pcd -noise 0
+  grep -a -q "^POINTS 1000$" out/d.pcd || fail "without -points: not the scans' 1000 points"
+  rm -f out/*
+  expect_clean_failure "$MAKE" out/e.pcd -points 10
+  expect_clean_failure "$MAKE" -conf in/scans.conf out/e.pcd -noise -1
+  expect_clean_failure "$MAKE" -conf in/missing.conf out/e.pcd
+  expect_clean_failure "$MAKE" -conf in/scans.conf out/e.ply
+  ;;
 reconstruct_fail_missing_input)
   expect_clean_failure "$RECONSTRUCT" in/does_not_exist.pcd out/mesh.ply
   ;;
@@ -667,7 +725,7 @@ render_no_display)
   ;;
 version_every_tool)
   for tool in "$RECONSTRUCT" "$EVALUATE" "$COMPARE" "$RENDER" "$TOOL_DIR/pcl_sgc_benchmark" \
-    "$TOOL_DIR/pcl_sgc_example_pipeline"; do
+    "$TOOL_DIR/pcl_sgc_example_pipeline" "$TOOL_DIR/pcl_sgc_make_cloud"; do
     expect_success "$tool" --version
     grep -q "^$(basename "$tool") (pcl_sgc) [0-9]*\.[0-9]*\.[0-9]*, PCL 1\." stdout.txt ||
       fail "$tool --version printed: $(cat stdout.txt)"
@@ -698,7 +756,8 @@ readme_matches_help)
   # Every option a tool's -h lists is in the README, and every tool flag of the README's
   # parameter table is an option of pcl_sgc_reconstruct.
   README=$SOURCE_DIR/README.md
-  for tool in "$RECONSTRUCT" "$EVALUATE" "$COMPARE" "$RENDER" "$TOOL_DIR/pcl_sgc_benchmark"; do
+  for tool in "$RECONSTRUCT" "$EVALUATE" "$COMPARE" "$RENDER" "$TOOL_DIR/pcl_sgc_benchmark" \
+    "$TOOL_DIR/pcl_sgc_make_cloud"; do
     expect_success "$tool" -h
     for option in $(grep -o '^  -[-a-z0-9_]*' stdout.txt | tr -d ' '); do
       grep -q -E -- "(^|[^a-z0-9_-])$option([^a-z0-9_]|\$)" "$README" ||

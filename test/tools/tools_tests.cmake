@@ -11,6 +11,9 @@ set(_pcl_sgc_tool_cases
   reconstruct_xyz_to_obj
   reconstruct_ply_to_vtk
   reconstruct_xyz_to_stl
+  reconstruct_max_samples
+  benchmark_max_samples
+  make_cloud
   reconstruct_fail_missing_input
   reconstruct_fail_empty_input
   reconstruct_fail_garbage_pcd

@@ -6,6 +6,7 @@
 
 #include <pcl_sgc/smart_growing_cells.h>
 #include <pcl_sgc/depth_image.h>
+#include <pcl_sgc/sample_budget.h>
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -57,6 +58,7 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
     return false;
   }
   depth_statistics_ = sgc::Statistics();
+  statistics_ = sgc::Statistics();
   samples.reserve(indices_->size());
   sample_indices.reserve(indices_->size());
   const auto n = static_cast<pcl::index_t>(input_->size());
@@ -87,13 +89,19 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
   sgc::Parameters parameters = parameters_;
   if (parameters.initial_surface == sgc::InitialSurface::automatic && input_->isOrganized())
     parameters.initial_surface = sgc::InitialSurface::sheet;
+  const std::size_t input_samples = samples.size();
+  if (!input_->isOrganized())
+    applySampleBudget(samples, sample_indices, parameters);
   if (!incremental_)
     engine_.reset();
   engine_.setParameters(parameters);
   engine_.setViewpoint(input_->sensor_origin_.template head<3>().template cast<double>());
   engine_.setSamples(samples);
   std::string error;
-  if (!engine_.run(mesh_, error)) {
+  const bool ran = engine_.run(mesh_, error);
+  statistics_ = engine_.getStatistics();
+  statistics_.input_samples = input_samples;
+  if (!ran) {
     PCL_ERROR("[pcl::%s::performReconstruction] %s.\n", getClassName().c_str(), error.c_str());
     mesh_ = sgc::TriangleMesh();
     return false;
@@ -103,13 +111,46 @@ SmartGrowingCells<PointInT>::grow(sgc::Points& samples, pcl::Indices& sample_ind
               getClassName().c_str());
     return false;
   }
-  warnAboutInput(engine_.getStatistics());
+  warnAboutInput(statistics_);
   orientLikeInputNormals(samples, sample_indices);
-  if (engine_.getStatistics().topology_abandoned)
+  if (statistics_.topology_abandoned)
     PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth and was "
              "switched off: holes, handles and separate parts were not learnt.\n",
              getClassName().c_str());
   return true;
+}
+
+template <typename PointInT>
+void
+SmartGrowingCells<PointInT>::applySampleBudget(sgc::Points& samples,
+                                               pcl::Indices& sample_indices,
+                                               sgc::Parameters& parameters) const
+{
+  const std::uint64_t budget = sgc::sampleBudget(parameters, samples.size());
+  if (samples.size() <= budget)
+    return;
+  // The positions are sampled, as readPointsSubsampled() samples the points of a file.
+  sgc::ReservoirSampler sampler(budget, parameters.seed);
+  std::vector<std::size_t> kept;
+  kept.reserve(static_cast<std::size_t>(budget));
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    sampler.offer(i, kept);
+  sgc::Points kept_samples(kept.size());
+  pcl::Indices kept_indices(kept.size());
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    kept_samples[j] = samples[kept[j]];
+    kept_indices[j] = sample_indices[kept[j]];
+  }
+  PCL_DEBUG("[pcl::%s::performReconstruction] %zu samples are more than the budget of %llu: "
+            "training on a uniform random subsample of them.\n",
+            getClassName().c_str(),
+            samples.size(),
+            static_cast<unsigned long long>(budget));
+  if (parameters.target_vertices == 0)
+    parameters.target_vertices = static_cast<std::uint32_t>(
+        std::min<std::size_t>(sgc::defaultVertexTarget(samples.size()), 0xffffffffu));
+  samples = std::move(kept_samples);
+  sample_indices = std::move(kept_indices);
 }
 
 template <typename PointInT>
