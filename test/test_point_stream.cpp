@@ -379,6 +379,37 @@ TEST(SampleBudget, SmartGrowingCellsReducesALargerCloudButNotADepthImage)
   EXPECT_NE(sgc.getStatistics().samples, 1500u);
 }
 
+/** The class keeps of a cloud in memory what the reader keeps of the same cloud in a file:
+ * training on the reader's points gives the same mesh. */
+TEST_F(PointStream, ClassAndReaderKeepTheSameSubsample)
+{
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(
+      new pcl::PointCloud<pcl::PointXYZ>(xyzCloud(sampleSphere(4000, 1.0, {0, 0, 0}, 9))));
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path("sphere.pcd"), *cloud), 0);
+  Points kept;
+  PointFileStatistics statistics;
+  std::string error;
+  ASSERT_TRUE(readPointsSubsampled(path("sphere.pcd"), 1200, 3, kept, statistics, error));
+  pcl::PointCloud<pcl::PointXYZ>::Ptr streamed(new pcl::PointCloud<pcl::PointXYZ>(xyzCloud(kept)));
+
+  pcl::SmartGrowingCells<pcl::PointXYZ> in_memory, from_file;
+  for (auto* sgc : {&in_memory, &from_file}) {
+    sgc->setTargetVertices(150);
+    sgc->setSeed(3);
+    sgc->setNumberOfThreads(1);
+  }
+  in_memory.setInputCloud(cloud);
+  in_memory.setMaxSamples(1200);
+  from_file.setInputCloud(streamed);
+  pcl::PolygonMesh a, b;
+  in_memory.reconstruct(a);
+  from_file.reconstruct(b);
+  ASSERT_FALSE(a.polygons.empty());
+  EXPECT_EQ(in_memory.getStatistics().samples, 1200u);
+  EXPECT_EQ(from_file.getStatistics().samples, 1200u);
+  EXPECT_EQ(a.cloud.data, b.cloud.data);
+}
+
 } // namespace
 } // namespace test
 } // namespace sgc
