@@ -6,6 +6,7 @@
 
 #include <pcl_sgc/smart_growing_cells.h>
 #include <pcl_sgc/depth_image.h>
+#include <pcl_sgc/sample_budget.h>
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -75,6 +76,7 @@ SmartGrowingCells<PointInT>::grow()
     return false;
   }
   depth_statistics_ = sgc::Statistics();
+  statistics_ = sgc::Statistics();
   if (parameters_.depth_image && input_->isOrganized() && input_->width > 1) {
     sgc::DepthImage image = depthImage();
     std::string why;
@@ -93,13 +95,17 @@ SmartGrowingCells<PointInT>::grow()
   sgc::Parameters parameters = parameters_;
   if (parameters.initial_surface == sgc::InitialSurface::automatic && input_->isOrganized())
     parameters.initial_surface = sgc::InitialSurface::sheet;
+  // Over the sample budget, the engine reads a uniform subsample of the finite
+  // points; otherwise every point indices_ selects.
+  std::size_t input_samples = 0;
+  const pcl::Indices kept = budgetIndices(parameters, input_samples);
+  const pcl::Indices& indices = kept.empty() ? *indices_ : kept;
   if (!incremental_)
     engine_.reset();
   engine_.setParameters(parameters);
   engine_.setViewpoint(input_->sensor_origin_.template head<3>().template cast<double>());
   // The engine reads the points from the cloud: no copy of them in double precision.
   const PointCloud<PointInT>& cloud = *input_;
-  const pcl::Indices& indices = *indices_;
   const auto n = static_cast<pcl::index_t>(cloud.size());
   engine_.setSamples(indices.size(), [&cloud, &indices, n](std::size_t k) -> Eigen::Vector3d {
     const pcl::index_t i = indices[k];
@@ -108,7 +114,10 @@ SmartGrowingCells<PointInT>::grow()
     return Eigen::Vector3d(cloud[i].x, cloud[i].y, cloud[i].z);
   });
   std::string error;
-  if (!engine_.run(mesh_, error)) {
+  const bool ran = engine_.run(mesh_, error);
+  statistics_ = engine_.getStatistics();
+  statistics_.input_samples = input_samples;
+  if (!ran) {
     PCL_ERROR("[pcl::%s::performReconstruction] %s.\n", getClassName().c_str(), error.c_str());
     mesh_ = sgc::TriangleMesh();
     return false;
@@ -118,16 +127,49 @@ SmartGrowingCells<PointInT>::grow()
               getClassName().c_str());
     return false;
   }
-  warnAboutInput(engine_.getStatistics());
+  warnAboutInput(statistics_);
   // The samples' memory is free for the output attributes, unless the next run continues.
   if (!incremental_)
     engine_.clear();
   orientLikeInputNormals();
-  if (engine_.getStatistics().topology_abandoned)
+  if (statistics_.topology_abandoned)
     PCL_WARN("[pcl::%s::performReconstruction] Topology learning stalled growth and was "
              "switched off: holes, handles and separate parts were not learnt.\n",
              getClassName().c_str());
   return true;
+}
+
+template <typename PointInT>
+pcl::Indices
+SmartGrowingCells<PointInT>::budgetIndices(sgc::Parameters& parameters, std::size_t& input_samples) const
+{
+  const auto n = static_cast<pcl::index_t>(input_->size());
+  auto finite = [&](pcl::index_t i) {
+    if (i < 0 || i >= n)
+      return false;
+    const PointInT& p = (*input_)[i];
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  };
+  input_samples = static_cast<std::size_t>(std::count_if(indices_->begin(), indices_->end(), finite));
+  const std::uint64_t budget = sgc::sampleBudget(parameters, input_samples);
+  if (input_->isOrganized() || input_samples <= budget)
+    return {};
+  // The finite points are sampled in order, as readPointsSubsampled() samples a file's.
+  sgc::ReservoirSampler sampler(budget, parameters.seed);
+  pcl::Indices kept;
+  kept.reserve(static_cast<std::size_t>(budget));
+  for (const pcl::index_t i : *indices_)
+    if (finite(i))
+      sampler.offer(i, kept);
+  PCL_DEBUG("[pcl::%s::performReconstruction] %zu samples are more than the budget of %llu: "
+            "training on a uniform random subsample of them.\n",
+            getClassName().c_str(),
+            input_samples,
+            static_cast<unsigned long long>(budget));
+  if (parameters.target_vertices == 0)
+    parameters.target_vertices = static_cast<std::uint32_t>(
+        std::min<std::size_t>(sgc::defaultVertexTarget(input_samples), 0xffffffffu));
+  return kept;
 }
 
 template <typename PointInT>
