@@ -33,7 +33,7 @@ below(std::uint64_t draw, std::uint64_t n)
 std::size_t
 samplesPerVertexBudget()
 {
-  return 8;
+  return 16;
 }
 
 std::uint64_t

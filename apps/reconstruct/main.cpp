@@ -66,7 +66,7 @@ optionTable()
       {"-max_samples", 1, "N",
        "sample budget: a larger unorganized input is reduced to a\n"
        "uniform random subsample of N while it is read; 0 = automatic,\n"
-       "8 per target vertex, at least 2,000,000 (default 0)"},
+       "16 per target vertex, at least 2,000,000 (default 0)"},
       {"-epsilon_winner", 1, "X",
        format("winner learning rate, (0, 1] (default %g)", d.epsilon_winner)},
       {"-epsilon_neighbour", 1, "X",
