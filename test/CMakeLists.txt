@@ -15,13 +15,19 @@ add_executable(pcl_sgc_depth_scene_truth depth_scene_truth.cpp)
 target_link_libraries(pcl_sgc_depth_scene_truth PRIVATE pcl_sgc_depth_scene pcl_sgc::io)
 pcl_sgc_set_warnings(pcl_sgc_depth_scene_truth)
 # Procedural shapes as text clouds, for bench/topology_seeds.sh.
-add_executable(pcl_sgc_make_shape make_shape.cpp procedural_shapes.cpp)
+add_executable(pcl_sgc_make_shape make_shape.cpp procedural_shapes.cpp procedural_parts.cpp)
 target_link_libraries(pcl_sgc_make_shape PRIVATE pcl_sgc::pcl_sgc)
-target_include_directories(pcl_sgc_make_shape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pcl_sgc_make_shape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 pcl_sgc_set_warnings(pcl_sgc_make_shape)
+# The parts' crease score of a mesh, for bench/creases.sh.
+add_executable(pcl_sgc_score_part score_part.cpp procedural_shapes.cpp procedural_parts.cpp)
+target_link_libraries(pcl_sgc_score_part PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io)
+target_include_directories(pcl_sgc_score_part PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+pcl_sgc_set_warnings(pcl_sgc_score_part)
 
 add_executable(pcl_sgc_tests
   procedural_shapes.cpp
+  procedural_parts.cpp
   neural_mesh_io.cpp
   mesh_operations.cpp
   test_parameters.cpp
@@ -48,6 +54,7 @@ add_executable(pcl_sgc_tests
   test_procedural_depth_scene.cpp
   test_sample_memory.cpp
   test_threads.cpp
+  test_creases.cpp
 )
 target_link_libraries(pcl_sgc_tests PRIVATE pcl_sgc::pcl_sgc pcl_sgc::io pcl_sgc::eval pcl_sgc_depth_scene GTest::gtest GTest::gtest_main)
 target_include_directories(pcl_sgc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

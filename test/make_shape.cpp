@@ -2,10 +2,12 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-/* Writes a procedural shape's samples (procedural_shapes.h) as x y z text, for
- * bench/topology_seeds.sh. Not installed.
+/* Writes a procedural shape's samples (procedural_shapes.h, procedural_parts.h)
+ * as x y z text, for bench/topology_seeds.sh and bench/creases.sh. Not installed.
  * Usage: pcl_sgc_make_shape SHAPE N SEED OUT.xyz
- *   SHAPE: double_torus | lopsided_sphere (20:1 between halves) | torus | sphere */
+ *   SHAPE: double_torus | lopsided_sphere (20:1 between halves) | torus | sphere |
+ *          capped_cylinder | cylinder_through_plate | filleted_box */
+#include "procedural_parts.h"
 #include "procedural_shapes.h"
 
 #include <cstdio>
@@ -16,7 +18,10 @@ int
 main(int argc, char** argv)
 {
   if (argc != 5) {
-    std::fprintf(stderr, "Usage: %s double_torus|lopsided_sphere|torus|sphere N SEED OUT.xyz\n", argv[0]);
+    std::fprintf(stderr,
+                 "Usage: %s double_torus|lopsided_sphere|torus|sphere|capped_cylinder|"
+                 "cylinder_through_plate|filleted_box N SEED OUT.xyz\n",
+                 argv[0]);
     return 1;
   }
   namespace t = pcl::sgc::test;
@@ -24,7 +29,10 @@ main(int argc, char** argv)
   const std::size_t n = std::strtoul(argv[2], nullptr, 10);
   const std::uint64_t seed = std::strtoull(argv[3], nullptr, 10);
   pcl::sgc::Points points;
-  if (shape == "double_torus")
+  t::Part part;
+  if (t::partFromName(shape, part))
+    points = t::samplePart(part, n, seed);
+  else if (shape == "double_torus")
     points = t::sampleDoubleTorus(n, seed);
   else if (shape == "lopsided_sphere")
     points = t::sampleLopsidedSphere(n, 20.0, seed);

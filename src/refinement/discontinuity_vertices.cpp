@@ -154,20 +154,13 @@ nearestToCorner(const NeuralMesh& mesh, VertexId v, const Vec3& corner)
   return nearest;
 }
 
-/** Distance from p to plane k. */
-float
-planeDistance(const FeaturePlanes& planes, std::size_t k, const Vec3& p)
-{
-  return std::abs(planes.normals[k].dot(p) - planes.offsets[k]);
-}
-
 /** The plane nearest to p. */
 std::size_t
 nearestPlane(const FeaturePlanes& planes, const Vec3& p)
 {
   std::size_t best = 0;
   for (std::size_t k = 1; k < planes.normals.size(); ++k)
-    if (planeDistance(planes, k, p) < planeDistance(planes, best, p))
+    if (featureDistance(planes, k, p) < featureDistance(planes, best, p))
       best = k;
   return best;
 }
@@ -191,11 +184,11 @@ cutsAcross(const FeaturePlanes& planes, const Vec3& a, const Vec3& b, float tole
 {
   std::size_t i = nearestPlane(planes, a);
   std::size_t j = nearestPlane(planes, b);
-  if (i == j || planeDistance(planes, i, a) > tolerance || planeDistance(planes, j, b) > tolerance)
+  if (i == j || featureDistance(planes, i, a) > tolerance || featureDistance(planes, j, b) > tolerance)
     return false;
   const Vec3 mid = 0.5f * (a + b);
   for (std::size_t k = 0; k < planes.normals.size(); ++k)
-    if (planeDistance(planes, k, mid) <= tolerance)
+    if (featureDistance(planes, k, mid) <= tolerance)
       return false;
   if (i > j)
     std::swap(i, j);

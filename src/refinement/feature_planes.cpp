@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace pcl {
@@ -37,6 +38,11 @@ constexpr float kRoughFit = 0.2f;         // after the first, samples within 0.2
 constexpr int kRansacDraws = 64;          // sample triples tried per plane
 constexpr std::size_t kPreviewStride = 4; // RANSAC counts every 4th sample before all
 constexpr float kMinRansacShare = 0.1f;   // a plane the samples alone show holds 10 % of them
+constexpr int kBentRounds = 4;            // sample assignments and height-field fits of bent surfaces
+constexpr std::size_t kMinBentSamples = 12; // samples a height field is fitted to at least
+constexpr float kMaxBend = 1.0f;          // second-order coefficients within 1 / edge length
+constexpr int kCreaseSteps = 8;           // Gauss-Newton steps onto two bent surfaces
+constexpr int kProjectionSteps = 4;       // Newton steps onto one
 
 /** How far samples may lie from the planes they confirm. */
 struct Tolerance {
@@ -269,13 +275,22 @@ densestHeight(const std::vector<Vec3>& samples, const Vec3& n, float tolerance)
   return h.empty() ? 0.0f : 0.5f * (h[best_first] + h[best_first + best_count - 1]);
 }
 
-/** True when the samples lie on the planes (n_k, offset_k): each (all but
- * kMaxOffShare of them) within tolerance of one of them, and every plane
- * nearest to at least kMinPlaneSamples of them. */
+/** Distance from a sample to the feature's surface k. */
+using SurfaceDistance = std::function<float(std::size_t, const Vec3&)>;
+
+SurfaceDistance
+planesDistance(const std::vector<Vec3>& normals, const std::vector<float>& offsets)
+{
+  return [&normals, &offsets](std::size_t k, const Vec3& s) { return std::abs(normals[k].dot(s) - offsets[k]); };
+}
+
+/** True when the samples lie on the feature's `surfaces` surfaces: each
+ * (all but kMaxOffShare of them) within tolerance of one of them, and every
+ * surface nearest to at least kMinPlaneSamples of them. */
 bool
 samplesConfirm(const std::vector<Vec3>& samples,
-               const std::vector<Vec3>& normals,
-               const std::vector<float>& offsets,
+               std::size_t surfaces,
+               const SurfaceDistance& distance,
                float tolerance)
 {
   const auto max_off = static_cast<std::size_t>(kMaxOffShare * static_cast<float>(samples.size()));
@@ -284,8 +299,8 @@ samplesConfirm(const std::vector<Vec3>& samples,
   for (const Vec3& s : samples) {
     std::size_t best = 0;
     float best_distance = std::numeric_limits<float>::infinity();
-    for (std::size_t k = 0; k < normals.size(); ++k) {
-      const float d = std::abs(normals[k].dot(s) - offsets[k]);
+    for (std::size_t k = 0; k < surfaces; ++k) {
+      const float d = distance(k, s);
       if (d < best_distance) {
         best_distance = d;
         best = k;
@@ -298,7 +313,7 @@ samplesConfirm(const std::vector<Vec3>& samples,
     }
     ++on_plane[best];
   }
-  for (std::size_t k = 0; k < normals.size(); ++k)
+  for (std::size_t k = 0; k < surfaces; ++k)
     if (on_plane[k] < kMinPlaneSamples)
       return false;
   return true;
@@ -438,7 +453,7 @@ confirmPlanes(const std::vector<Vec3>& samples,
   for (std::size_t stage = 0; stage < tolerance.size(); ++stage) {
     for (int round = 0; round < rounds[stage]; ++round)
       refinePlanes(samples, faces_normals, normals, offsets, tol.reach, tol.fine);
-    if (samplesConfirm(samples, normals, offsets, tolerance[stage]))
+    if (samplesConfirm(samples, normals.size(), planesDistance(normals, offsets), tolerance[stage]))
       continue;
     // Near a corner, the faces may show two of its planes and the samples three.
     if (normals.size() == 3 ||
@@ -447,10 +462,29 @@ confirmPlanes(const std::vector<Vec3>& samples,
     faces_normals.push_back(normals.back());
     for (int round = 0; round < kRefineRounds - 1; ++round)
       refinePlanes(samples, faces_normals, normals, offsets, tol.reach, tol.fine);
-    if (!samplesConfirm(samples, normals, offsets, tolerance[stage]))
+    if (!samplesConfirm(samples, normals.size(), planesDistance(normals, offsets), tolerance[stage]))
       return false;
   }
   return true;
+}
+
+/** The offsets of the planes with the given normals through the faces of
+ * v's two-ring near them (planeOffset()), or where those are too uneven,
+ * through the most samples (densestHeight()). */
+std::vector<float>
+facesOffsets(const NeuralMesh& mesh,
+             VertexId v,
+             const std::vector<RingFace>& faces,
+             const std::vector<Vec3>& normals,
+             const Tolerance& tol,
+             const std::vector<Vec3>& samples)
+{
+  const float edge = mesh.meanEdgeLength(v);
+  std::vector<float> offsets(normals.size());
+  for (std::size_t k = 0; k < normals.size(); ++k)
+    if (!planeOffset(mesh, v, faces, normals[k], kPlanarity * edge, offsets[k]))
+      offsets[k] = densestHeight(samples, normals[k], tol.rough);
+  return offsets;
 }
 
 /** The feature planes the groups of faces of v's two-ring outline (with
@@ -466,12 +500,8 @@ facesPlanes(const NeuralMesh& mesh,
             std::vector<Vec3>& normals,
             std::vector<float>& offsets)
 {
-  const float edge = mesh.meanEdgeLength(v);
   normals = faces_normals;
-  offsets.resize(normals.size());
-  for (std::size_t k = 0; k < normals.size(); ++k)
-    if (!planeOffset(mesh, v, faces, normals[k], kPlanarity * edge, offsets[k]))
-      offsets[k] = densestHeight(samples, normals[k], tol.rough);
+  offsets = facesOffsets(mesh, v, faces, faces_normals, tol, samples);
   return confirmPlanes(samples, min_cosine, tol, faces_normals, normals, offsets);
 }
 
@@ -567,6 +597,152 @@ samplesPlanes(const std::vector<Vec3>& samples,
   return (creasePoint(planes, p) - p).norm() <= tol.reach;
 }
 
+/** Distance from x to the bent surface, to first order. */
+float
+bentDistance(const BentSurface& b, const Vec3& x)
+{
+  const float g = b.gradient(x).norm();
+  const float f = std::abs(b.value(x));
+  return g > 0.0f ? f / g : f;
+}
+
+/** Fits the surface's height field to the points by least squares (its
+ * frame kept), by the normal equations in coordinates divided by `scale`
+ * (about an edge length, so that they are well conditioned); false for
+ * fewer than kMinBentSamples points or when they do not determine it. */
+bool
+fitHeightField(const std::vector<Vec3>& points, float scale, BentSurface& surface)
+{
+  if (points.size() < kMinBentSamples)
+    return false;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Vec6 ath = Vec6::Zero();
+  for (const Vec3& point : points) {
+    const Vec3 d = (point - surface.origin) / scale;
+    const double u = d.dot(surface.u_axis);
+    const double v = d.dot(surface.v_axis);
+    Vec6 row;
+    row << 1.0, u, v, u * u, u * v, v * v;
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
+    ath += row * static_cast<double>(d.dot(surface.normal));
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(ata.selfadjointView<Eigen::Lower>());
+  const Vec6 pivots = ldlt.vectorD().cwiseAbs();
+  if (ldlt.info() != Eigen::Success || !(pivots.minCoeff() > 1e-9 * pivots.maxCoeff()))
+    return false;
+  const Vec6 c = ldlt.solve(ath);
+  if (!c.allFinite())
+    return false;
+  // Back to input units: h = scale * (c0 + c1 u' + ... ) with u' = u / scale.
+  const std::array<double, 6> unit{scale, 1.0, 1.0, 1.0 / scale, 1.0 / scale, 1.0 / scale};
+  for (std::size_t k = 0; k < 6; ++k)
+    surface.c[k] = static_cast<float>(c(static_cast<Eigen::Index>(k)) * unit[k]);
+  return true;
+}
+
+/** The two bent surfaces the samples near p lie on, starting from the
+ * planes of the faces' two groups: kBentRounds times, every sample goes to
+ * the surface nearer to it (within reach the first time, within the rough
+ * tolerance after; none within the fine tolerance of both, which would bend
+ * the fits towards each other) and each surface is fitted to its samples
+ * (fitHeightField()). False when a fit fails or bends more than kMaxBend. */
+bool
+fitBentSurfaces(const std::vector<Vec3>& samples,
+                const Vec3& p,
+                const std::vector<Vec3>& normals,
+                const std::vector<float>& offsets,
+                const Tolerance& tol,
+                float edge,
+                std::vector<BentSurface>& bent)
+{
+  bent.assign(2, BentSurface());
+  for (std::size_t k = 0; k < 2; ++k) {
+    bent[k].normal = normals[k];
+    bent[k].origin = p + (offsets[k] - normals[k].dot(p)) * normals[k];
+    bent[k].u_axis = normals[k].unitOrthogonal();
+    bent[k].v_axis = normals[k].cross(bent[k].u_axis);
+  }
+  const SurfaceDistance distance = [&bent](std::size_t k, const Vec3& s) { return bentDistance(bent[k], s); };
+  for (int round = 0; round < kBentRounds; ++round) {
+    const float reach = round == 0 ? tol.reach : tol.rough;
+    std::array<std::vector<Vec3>, 2> members;
+    for (const Vec3& s : samples) {
+      const float d0 = bentDistance(bent[0], s);
+      const float d1 = bentDistance(bent[1], s);
+      if (std::max(d0, d1) > tol.fine && std::min(d0, d1) <= reach)
+        members[d0 <= d1 ? 0 : 1].push_back(s);
+    }
+    for (std::size_t k = 0; k < 2; ++k)
+      if (!fitHeightField(members[k], edge, bent[k]))
+        return false;
+    // Samples that the first fits leave far off both (a smooth bend, noise)
+    // would not come within the fine tolerance after the others.
+    if (round == 0 && !samplesConfirm(samples, 2, distance, tol.rough))
+      return false;
+  }
+  for (const BentSurface& b : bent)
+    for (std::size_t k = 3; k < 6; ++k)
+      if (std::abs(b.c[k]) * edge > kMaxBend)
+        return false;
+  return true;
+}
+
+/** The crease between two curved surfaces the samples show where the faces'
+ * two groups outline one (fitBentSurfaces()), confirmed by the samples as
+ * planes are, within tol.reach of p, the surfaces' normals there more than
+ * the feature angle apart. */
+bool
+bentPlanes(const std::vector<Vec3>& samples,
+           const Vec3& p,
+           const std::vector<Vec3>& faces_normals,
+           const std::vector<float>& offsets,
+           float min_cosine,
+           const Tolerance& tol,
+           float edge,
+           FeaturePlanes& planes)
+{
+  if (faces_normals.size() != 2)
+    return false;
+  std::vector<BentSurface> bent;
+  if (!fitBentSurfaces(samples, p, faces_normals, offsets, tol, edge, bent))
+    return false;
+  const SurfaceDistance distance = [&bent](std::size_t k, const Vec3& s) { return bentDistance(bent[k], s); };
+  if (!samplesConfirm(samples, 2, distance, tol.fine))
+    return false;
+  planes.bent = bent;
+  const Vec3 crease = creasePoint(planes, p);
+  if (!crease.allFinite() || (crease - p).norm() > tol.reach)
+    return false;
+  const Vec3 n0 = bent[0].gradient(crease).normalized();
+  const Vec3 n1 = bent[1].gradient(crease).normalized();
+  if (!(n0.dot(n1) < min_cosine))
+    return false;
+  planes.normals = {n0, n1};
+  planes.offsets = {n0.dot(crease), n1.dot(crease)};
+  return true;
+}
+
+/** Gauss-Newton steps from p onto the curve where two bent surfaces meet:
+ * each the shortest move that zeroes both values to first order. Not
+ * finite when the surfaces' gradients are (nearly) parallel there. */
+Vec3
+bentCrease(const std::vector<BentSurface>& bent, const Vec3& p)
+{
+  Vec3 x = p;
+  for (int step = 0; step < kCreaseSteps; ++step) {
+    const Vec3 g0 = bent[0].gradient(x);
+    const Vec3 g1 = bent[1].gradient(x);
+    Eigen::Matrix2f m;
+    m << g0.dot(g0), g0.dot(g1), g0.dot(g1), g1.dot(g1);
+    if (!(m.determinant() > 1e-6f * m(0, 0) * m(1, 1)))
+      return Vec3::Constant(std::numeric_limits<float>::quiet_NaN());
+    const Eigen::Vector2f l = m.inverse() * Eigen::Vector2f(bent[0].value(x), bent[1].value(x));
+    x -= l[0] * g0 + l[1] * g1;
+  }
+  return x;
+}
+
 } // namespace
 
 /** The point of the ray from origin in unit direction ray nearest to p. */
@@ -576,10 +752,55 @@ pointOnRay(const Vec3& origin, const Vec3& ray, const Vec3& p)
   return origin + std::max(0.0f, (p - origin).dot(ray)) * ray;
 }
 
+float
+BentSurface::value(const Vec3& x) const
+{
+  const Vec3 d = x - origin;
+  const float u = d.dot(u_axis);
+  const float v = d.dot(v_axis);
+  return d.dot(normal) - (c[0] + c[1] * u + c[2] * v + c[3] * u * u + c[4] * u * v + c[5] * v * v);
+}
+
+Vec3
+BentSurface::gradient(const Vec3& x) const
+{
+  const Vec3 d = x - origin;
+  const float u = d.dot(u_axis);
+  const float v = d.dot(v_axis);
+  return normal - (c[1] + 2.0f * c[3] * u + c[4] * v) * u_axis - (c[2] + c[4] * u + 2.0f * c[5] * v) * v_axis;
+}
+
+float
+featureDistance(const FeaturePlanes& planes, std::size_t k, const Vec3& p)
+{
+  if (!planes.bent.empty())
+    return bentDistance(planes.bent[k], p);
+  return std::abs(planes.normals[k].dot(p) - planes.offsets[k]);
+}
+
+NeuralMesh::Position
+projectOnto(const FeaturePlanes& planes, std::size_t k, const Vec3& p)
+{
+  if (planes.bent.empty())
+    return p + (planes.offsets[k] - planes.normals[k].dot(p)) * planes.normals[k];
+  const BentSurface& b = planes.bent[k];
+  Vec3 x = p;
+  for (int step = 0; step < kProjectionSteps; ++step) {
+    const Vec3 g = b.gradient(x);
+    const float g2 = g.squaredNorm();
+    if (!(g2 > 0.0f))
+      break;
+    x -= (b.value(x) / g2) * g;
+  }
+  return x;
+}
+
 /** The point of the line where the two planes meet nearest to p. */
 NeuralMesh::Position
 creasePoint(const FeaturePlanes& planes, const Vec3& p)
 {
+  if (!planes.bent.empty())
+    return bentCrease(planes.bent, p);
   // p + l0 n0 + l1 n1 on both planes.
   const Vec3& n0 = planes.normals[0];
   const Vec3& n1 = planes.normals[1];
@@ -613,17 +834,21 @@ findFeaturePlanes(const NeuralMesh& mesh,
   near(mesh.position(v), samples);
   std::vector<Vec3> normals;
   std::vector<float> offsets;
+  planes.bent.clear();
+  planes.rays.clear();
+  planes.reach = kMaxSnap * edge;
   if (!facesPlanes(mesh, v, faces, faces_normals, min_cosine, tol, samples, normals, offsets) &&
-      !samplesPlanes(samples, mesh.position(v), min_cosine, tol, v.idx, normals, offsets))
-    return false;
+      !samplesPlanes(samples, mesh.position(v), min_cosine, tol, v.idx, normals, offsets)) {
+    planes.bent.clear();
+    return bentPlanes(samples, mesh.position(v), faces_normals,
+                      facesOffsets(mesh, v, faces, faces_normals, tol, samples), min_cosine, tol, edge, planes);
+  }
   planes.normals = normals;
   planes.offsets = offsets;
-  planes.rays.clear();
   if (normals.size() == 3) {
     planes.corner = cornerPoint(planes);
     planes.rays = creaseRays(samples, planes);
   }
-  planes.reach = kMaxSnap * edge;
   return true;
 }
 
@@ -650,7 +875,7 @@ featureTargets(const FeaturePlanes& planes, const NeuralMesh::Position& p, bool 
     creases.push_back(creasePoint(planes, p));
   std::vector<Vec3> projections;
   for (std::size_t k = 0; k < planes.normals.size(); ++k)
-    projections.push_back(p + (planes.offsets[k] - planes.normals[k].dot(p)) * planes.normals[k]);
+    projections.push_back(projectOnto(planes, k, p));
   std::sort(creases.begin(), creases.end(), nearest_first);
   std::sort(projections.begin(), projections.end(), nearest_first);
   for (const Vec3& t : creases)
