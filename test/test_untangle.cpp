@@ -93,11 +93,8 @@ TEST(Untangle, NoisySphereAtOneVertexPerSampleComesOutClean)
 {
   // 1,500 samples with noise of 8-10 % of the radius, one vertex per sample:
   // each of these meshes intersected itself in 2 pairs before the untangling.
-  // The expensive-checks build runs the first only (each took 70 s there).
   const std::vector<std::pair<int, double>> runs{{1, 0.08}, {2, 0.1}, {3, 0.1}};
-  const std::size_t count = PCL_SGC_EXPENSIVE_CHECKS_ENABLED ? 1 : runs.size();
-  for (std::size_t r = 0; r < count; ++r) {
-    const auto [seed, sigma] = runs[r];
+  for (const auto& [seed, sigma] : runs) {
     SCOPED_TRACE(seed);
     const Points samples =
         withNoise(sampleSphere(1500, 1.0, Eigen::Vector3d::Zero(), seed), sigma, seed + 100);

@@ -7,90 +7,91 @@
  * after each operator in the expensive-checks build (PCL_SGC_EXPENSIVE_CHECKS). */
 #include "mesh/neural_mesh.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 namespace pcl {
 namespace sgc {
 
+namespace {
+
+/** "<what> <id><rest>": a failed check's message, built only on failure
+ * (an ostringstream per element, even unused, made validate() spend half
+ * its time constructing locales). */
+std::string
+issue(const char* what, std::uint32_t id, const char* rest)
+{
+  return std::string(what) + " " + std::to_string(id) + rest;
+}
+
+} // namespace
+
 std::string
 NeuralMesh::validateHalfedge(HalfedgeId h) const
 {
-  std::ostringstream s;
   const std::size_t nh = halfedgeCapacity();
   const HalfedgeId n = next(h);
   const HalfedgeId p = prev(h);
   if (!n.valid() || !p.valid() || n.idx >= nh || p.idx >= nh)
-    s << "half-edge " << h.idx << " has an invalid next or prev";
-  else if (isDeleted(edge(n)) || isDeleted(edge(p)))
-    s << "half-edge " << h.idx << " links to a deleted half-edge";
-  else if (prev(n) != h || next(p) != h)
-    s << "half-edge " << h.idx << ": next and prev are not inverse";
-  else if (fromVertex(n) != toVertex(h))
-    s << "half-edge " << h.idx << ": next does not start where it ends";
-  else if (!toVertex(h).valid() || toVertex(h).idx >= vertexCapacity() || isDeleted(toVertex(h)))
-    s << "half-edge " << h.idx << " points to a missing vertex";
-  else if (toVertex(h) == fromVertex(h))
-    s << "half-edge " << h.idx << " is a loop";
-  else if (face(h).valid() && (face(h).idx >= faceCapacity() || isDeleted(face(h))))
-    s << "half-edge " << h.idx << " belongs to a deleted face";
-  else if (face(n) != face(h))
-    s << "half-edge " << h.idx << " and its next belong to different faces";
-  else if (isBoundary(h) && isBoundary(opposite(h)))
-    s << "edge " << edge(h).idx << " has no face";
-  return s.str();
+    return issue("half-edge", h.idx, " has an invalid next or prev");
+  if (isDeleted(edge(n)) || isDeleted(edge(p)))
+    return issue("half-edge", h.idx, " links to a deleted half-edge");
+  if (prev(n) != h || next(p) != h)
+    return issue("half-edge", h.idx, ": next and prev are not inverse");
+  if (fromVertex(n) != toVertex(h))
+    return issue("half-edge", h.idx, ": next does not start where it ends");
+  if (!toVertex(h).valid() || toVertex(h).idx >= vertexCapacity() || isDeleted(toVertex(h)))
+    return issue("half-edge", h.idx, " points to a missing vertex");
+  if (toVertex(h) == fromVertex(h))
+    return issue("half-edge", h.idx, " is a loop");
+  if (face(h).valid() && (face(h).idx >= faceCapacity() || isDeleted(face(h))))
+    return issue("half-edge", h.idx, " belongs to a deleted face");
+  if (face(n) != face(h))
+    return issue("half-edge", h.idx, " and its next belong to different faces");
+  if (isBoundary(h) && isBoundary(opposite(h)))
+    return issue("edge", edge(h).idx, " has no face");
+  return {};
 }
 
 std::string
 NeuralMesh::validateVertex(VertexId v) const
 {
-  std::ostringstream s;
   const HalfedgeId start = halfedge(v);
   if (!start.valid())
     return {}; // isolated vertices are allowed (e.g. while a mesh is being built)
-  if (start.idx >= halfedgeCapacity() || isDeleted(edge(start)) || fromVertex(start) != v) {
-    s << "vertex " << v.idx << " has a half-edge that does not leave it";
-    return s.str();
-  }
+  if (start.idx >= halfedgeCapacity() || isDeleted(edge(start)) || fromVertex(start) != v)
+    return issue("vertex", v.idx, " has a half-edge that does not leave it");
   unsigned boundary = 0;
   unsigned count = 0;
   HalfedgeId h = start;
   do {
-    if (fromVertex(h) != v) {
-      s << "vertex " << v.idx << ": ring circulation leaves the vertex";
-      return s.str();
-    }
+    if (fromVertex(h) != v)
+      return issue("vertex", v.idx, ": ring circulation leaves the vertex");
     boundary += isBoundary(h) ? 1u : 0u;
-    if (++count > halfedgeCapacity()) {
-      s << "vertex " << v.idx << ": ring circulation does not close";
-      return s.str();
-    }
+    if (++count > halfedgeCapacity())
+      return issue("vertex", v.idx, ": ring circulation does not close");
     h = nextOutgoing(h);
   } while (h != start);
   if (boundary > 1)
-    s << "vertex " << v.idx << " is not manifold: " << boundary << " boundary gaps";
-  else if (boundary == 1 && !isBoundary(start))
-    s << "boundary vertex " << v.idx << " does not store its boundary half-edge";
-  return s.str();
+    return issue("vertex", v.idx, (" is not manifold: " + std::to_string(boundary) + " boundary gaps").c_str());
+  if (boundary == 1 && !isBoundary(start))
+    return issue("boundary vertex", v.idx, " does not store its boundary half-edge");
+  return {};
 }
 
 std::string
 NeuralMesh::validateFace(FaceId f) const
 {
-  std::ostringstream s;
   const HalfedgeId h = halfedge(f);
-  if (!h.valid() || h.idx >= halfedgeCapacity() || isDeleted(edge(h)) || face(h) != f) {
-    s << "face " << f.idx << " has a half-edge that is not its own";
-    return s.str();
-  }
+  if (!h.valid() || h.idx >= halfedgeCapacity() || isDeleted(edge(h)) || face(h) != f)
+    return issue("face", f.idx, " has a half-edge that is not its own");
   if (next(next(next(h))) != h)
-    s << "face " << f.idx << " is not a triangle";
-  else {
-    const auto v = faceVertices(f);
-    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
-      s << "face " << f.idx << " repeats a vertex";
-  }
-  return s.str();
+    return issue("face", f.idx, " is not a triangle");
+  const auto v = faceVertices(f);
+  if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
+    return issue("face", f.idx, " repeats a vertex");
+  return {};
 }
 
 std::string
@@ -98,8 +99,6 @@ NeuralMesh::validate() const
 {
   std::size_t edges = 0, faces = 0, vertices = 0;
   std::vector<unsigned> outgoing(vertexCapacity(), 0);
-  std::vector<std::uint64_t> directed; // from << 32 | to, checked for repeats below
-  directed.reserve(halfedgeCapacity());
   for (std::uint32_t e = 0; e < e_deleted_.size(); ++e) {
     if (e_deleted_[e])
       continue;
@@ -110,14 +109,29 @@ NeuralMesh::validate() const
       if (!err.empty())
         return err;
       ++outgoing[fromVertex(h).idx];
-      directed.push_back((std::uint64_t{fromVertex(h).idx} << 32) | toVertex(h).idx);
     }
   }
-  std::sort(directed.begin(), directed.end());
-  const auto repeat = std::adjacent_find(directed.begin(), directed.end());
-  if (repeat != directed.end())
-    return "duplicate edge between vertices " + std::to_string(*repeat >> 32) + " and " +
-           std::to_string(*repeat & 0xffffffffu);
+  // Repeated edges: the half-edges' targets bucketed by their source, each
+  // bucket (a vertex's valence) sorted on its own.
+  std::vector<std::size_t> first(vertexCapacity() + 1, 0);
+  for (std::size_t v = 0; v < outgoing.size(); ++v)
+    first[v + 1] = first[v] + outgoing[v];
+  std::vector<std::uint32_t> targets(first.back());
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for (std::uint32_t e = 0; e < e_deleted_.size(); ++e)
+    if (!e_deleted_[e])
+      for (int i = 0; i < 2; ++i) {
+        const HalfedgeId h = halfedge(EdgeId(e), i);
+        targets[fill[fromVertex(h).idx]++] = toVertex(h).idx;
+      }
+  for (std::size_t v = 0; v < outgoing.size(); ++v) {
+    const auto begin = targets.begin() + static_cast<std::ptrdiff_t>(first[v]);
+    const auto end = targets.begin() + static_cast<std::ptrdiff_t>(first[v + 1]);
+    std::sort(begin, end);
+    const auto repeat = std::adjacent_find(begin, end);
+    if (repeat != end)
+      return "duplicate edge between vertices " + std::to_string(v) + " and " + std::to_string(*repeat);
+  }
   for (std::uint32_t f = 0; f < f_deleted_.size(); ++f) {
     if (f_deleted_[f])
       continue;
