@@ -81,10 +81,12 @@ ball(const Eigen::Vector3d& centre, double radius)
 }
 
 /** Renders the nearest surface per pixel with noise and quantized disparity;
- * label receives the index of the surface seen (-1 = none). */
+ * label receives the index of the surface seen (-1 = none). With
+ * noise_block > 1 the pixels of each noise_block x noise_block block share
+ * one noise draw (errors correlated as a stereo matcher's window makes them). */
 DepthImage
 render(const std::vector<Surface>& scene, std::uint32_t width, std::uint32_t height, std::uint64_t seed,
-       std::vector<int>* label = nullptr)
+       std::vector<int>* label = nullptr, std::uint32_t noise_block = 1)
 {
   DepthImage image;
   image.width = width;
@@ -99,6 +101,7 @@ render(const std::vector<Surface>& scene, std::uint32_t width, std::uint32_t hei
     const double u2 = double(random() >> 11) / 9007199254740992.0;
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
   };
+  std::vector<double> noises(image.points.size(), 0.0);
   for (std::uint32_t v = 0; v < height; ++v)
     for (std::uint32_t u = 0; u < width; ++u) {
       const Eigen::Vector3d ray = rayOf(u, v, width, height);
@@ -109,7 +112,10 @@ render(const std::vector<Surface>& scene, std::uint32_t width, std::uint32_t hei
           best = *t;
           seen = static_cast<int>(s);
         }
-      const double noise = gaussian(); // drawn for every pixel: frames differ only where they differ
+      // Drawn for every pixel: frames differ only where they differ.
+      noises[std::size_t(v) * width + u] = gaussian();
+      const std::uint32_t u0 = u / noise_block * noise_block, v0 = v / noise_block * noise_block;
+      const double noise = noises[std::size_t(v0) * width + u0];
       if (seen < 0)
         continue;
       // Quantized like a Kinect's 640 x 480 disparity (f = 525), whatever the frame's size.
@@ -181,6 +187,19 @@ medianDihedral(const TriangleMesh& m)
   return angles[angles.size() / 2];
 }
 
+/** RMS distance of the vertices from the plane n.p = d along the view axis
+ * (each vertex lies on its pixel ray by construction), in noise sigmas there. */
+double
+rmsToPlane(const TriangleMesh& m, const Eigen::Vector3d& n, double d)
+{
+  double sum = 0;
+  for (const Eigen::Vector3d& p : m.vertices) {
+    const double truth = d / n.dot(p / p.z());
+    sum += std::pow((p.z() - truth) / sigmaAt(truth), 2);
+  }
+  return std::sqrt(sum / double(m.vertices.size()));
+}
+
 } // namespace
 
 TEST(DepthImage, APlaneBecomesOneFlatSheetWithinHalfTheNoise)
@@ -194,14 +213,7 @@ TEST(DepthImage, APlaneBecomesOneFlatSheetWithinHalfTheNoise)
   expectClean(m);
   EXPECT_TRUE(s.depth_image);
   EXPECT_EQ(pcl::sgc::computeTopology(m).components, 1u);
-  // Each vertex on its pixel ray by construction; its distance along the view
-  // axis from the plane, relative to the noise there.
-  double sum = 0;
-  for (const Eigen::Vector3d& p : m.vertices) {
-    const double truth = 1.0 / n.dot(p / p.z());
-    sum += std::pow((p.z() - truth) / sigmaAt(truth), 2);
-  }
-  const double rms = std::sqrt(sum / double(m.vertices.size()));
+  const double rms = rmsToPlane(m, n, 1.0);
   std::printf("plane: %zu vertices, RMS depth error %.3f sigma, median dihedral %.2f deg, noise %.3g\n",
               m.vertices.size(), rms, medianDihedral(m), s.depth_noise);
   EXPECT_LE(rms, 0.5);
@@ -209,6 +221,73 @@ TEST(DepthImage, APlaneBecomesOneFlatSheetWithinHalfTheNoise)
   // The estimate sees the quantization terraces (a 16-sample scatter read 0 on Kinect frames).
   EXPECT_GT(s.depth_noise, 0.3 * kSigma);
   EXPECT_LT(s.depth_noise, 3.0 * kSigma);
+}
+
+TEST(DepthImage, CorrelatedNoiseIsMeasuredAndAveraged)
+{
+  // One tilted plane at 1.5-2.9 m, its noise independent per pixel or shared
+  // by 4 x 4 blocks: the estimate finds the correlation area (1 and 16
+  // pixels), and the fit averages the correlated errors as well.
+  // The expensive-checks build takes a quarter of the pixels and vertices.
+  const std::uint32_t shrink = PCL_SGC_EXPENSIVE_CHECKS_ENABLED ? 2 : 1;
+  const Eigen::Vector3d n(0.0, 0.4, 1.0);
+  for (const std::uint32_t block : {1u, 4u}) {
+    const DepthImage image = render({plane(n, 2.0)}, 320 / shrink, 240 / shrink, 7, nullptr, block);
+    TriangleMesh m;
+    pcl::sgc::Statistics s;
+    ASSERT_TRUE(mesh(image, m, s, 3000 / (shrink * shrink)));
+    expectClean(m);
+    EXPECT_EQ(pcl::sgc::computeTopology(m).components, 1u);
+    const double rms = rmsToPlane(m, n, 2.0);
+    const pcl::sgc::QualityReport quality = pcl::sgc::computeQuality(m);
+    std::printf("plane, noise blocks of %u: correlation area %.1f pixels, RMS %.3f sigma, "
+                "dihedral median %.2f p90 %.2f deg\n",
+                block, s.depth_noise_pixels, rms, quality.dihedral_median_degrees,
+                quality.dihedral_p90_degrees);
+    const double area = double(block * block);
+    EXPECT_GE(s.depth_noise_pixels, 0.6 * area);
+    EXPECT_LE(s.depth_noise_pixels, 1.6 * area);
+    EXPECT_LE(rms, block == 1 ? 0.5 : 1.0);
+    EXPECT_LE(quality.dihedral_p90_degrees, 12.0);
+  }
+}
+
+TEST(DepthImage, PiecesWithTooFewIndependentErrorsAreDroppedAndCounted)
+{
+  // A 16 x 16 pixel square at 1.5 m before a wall at 2.5 m, 8,000 vertices
+  // (9.6 pixels each): with independent noise the square (256 pixels, over
+  // 24 vertices' worth) is meshed; with noise shared by 4 x 4 blocks it holds
+  // 16 independent errors, under the 24 a piece needs, and is dropped and
+  // counted.
+  // The expensive-checks build takes a quarter of the pixels and vertices
+  // (the same pixels per vertex).
+  const std::uint32_t shrink = PCL_SGC_EXPENSIVE_CHECKS_ENABLED ? 2 : 1;
+  const auto square = [](const Eigen::Vector3d& p) {
+    return std::abs(p.x() / p.z() * kFocal) < 8.0 && std::abs(p.y() / p.z() * kFocal) < 8.0;
+  };
+  for (const std::uint32_t block : {1u, 4u}) {
+    std::vector<int> label;
+    const DepthImage image = render({plane({0, 0, 1}, 2.5), plane({0, 0, 1}, 1.5, square)},
+                                    320 / shrink, 240 / shrink, 8, &label, block);
+    const std::size_t square_pixels = std::size_t(std::count(label.begin(), label.end(), 1));
+    TriangleMesh m;
+    pcl::sgc::Statistics s;
+    ASSERT_TRUE(mesh(image, m, s, 8000 / (shrink * shrink)));
+    expectClean(m);
+    std::size_t near = 0;
+    for (const Eigen::Vector3d& p : m.vertices)
+      near += p.z() < 2.0 ? 1 : 0;
+    if (block == 1) {
+      EXPECT_EQ(pcl::sgc::computeTopology(m).components, 2u);
+      EXPECT_GT(near, 0u);
+      EXPECT_EQ(s.depth_dropped_regions, 0u);
+    } else {
+      EXPECT_EQ(pcl::sgc::computeTopology(m).components, 1u);
+      EXPECT_EQ(near, 0u);
+      EXPECT_EQ(s.depth_dropped_regions, 1u);
+      EXPECT_GE(s.depth_dropped_pixels, square_pixels);
+    }
+  }
 }
 
 TEST(DepthImage, AStepCutsTheSurfaceIntoTwoPieces)

@@ -469,6 +469,21 @@ saveMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string& err
   return true;
 }
 
+/** The depth image's noise correlation and pieces, the dropped ones counted. */
+void
+printDepthSummary(const pcl::sgc::Statistics& statistics)
+{
+  print_info("Depth image: noise correlated over ");
+  print_value("%.1f", statistics.depth_noise_pixels);
+  print_info(" pixels, pieces meshed ");
+  print_value("%zu", statistics.depth_regions);
+  print_info(", dropped as too small ");
+  print_value("%zu", statistics.depth_dropped_regions);
+  print_info(" (");
+  print_value("%zu", statistics.depth_dropped_pixels);
+  print_info(" pixels)\n");
+}
+
 void
 printSummary(double seconds,
              std::size_t input_points,
@@ -521,6 +536,8 @@ printSummary(double seconds,
   print_info(", degenerate faces ");
   print_value("%zu", quality.degenerate_faces);
   print_info("\n");
+  if (statistics.depth_image)
+    printDepthSummary(statistics);
 }
 
 } // namespace

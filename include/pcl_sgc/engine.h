@@ -83,8 +83,13 @@ struct Statistics {
   /** \brief Depth image: the noise coefficient used (Parameters::depth_noise,
    * or its estimate from the frame). */
   double depth_noise = 0.0;
+  /** \brief Depth image: the area, in pixels, over which the frame's depth
+   * errors are correlated (1: independent pixels), estimated from the frame;
+   * a fit to n pixels counts as n / area independent ones. */
+  double depth_noise_pixels = 1.0;
   std::size_t depth_regions = 0;        ///< depth image: pieces of surface meshed
   std::size_t depth_dropped_pixels = 0; ///< depth image: valid pixels in pieces too small to mesh
+  std::size_t depth_dropped_regions = 0; ///< depth image: pieces too small to mesh
   /** \brief Depth image: faces dropped because a corner could not be fitted
    * or the face turned away from the sensor. */
   std::size_t depth_dropped_faces = 0;

@@ -55,7 +55,21 @@ makeDepthField(const DepthImage& image, const CameraModel& camera, DepthNoiseMod
 double
 estimateNoise(const DepthField& field);
 
-
+/** \brief The area, in pixels, over which the frame's depth errors are
+ * correlated: a fit to n pixels averages about n / area independent errors.
+ * 1 for independent pixels (a rendered frame with white noise); a Kinect
+ * matches its speckle pattern over a window of pixels and quantizes
+ * disparity into terraces, so its errors are shared by neighbouring pixels.
+ * Measured as the median, over whole 48 x 48 pixel tiles whose RMS scatter
+ * about their best plane is within 2 noise sigmas (noise: the coefficient of
+ * estimateNoise(); tiles over jumps or curved surfaces show the surface, not
+ * the noise), of the variance
+ * of the mean residual of 12 x 12 blocks about the tile's best plane, times
+ * the block's pixels, over the variance of one pixel's residual (1 for
+ * independent errors, 144 for errors shared by a whole block), clamped to
+ * [1, 144]. \return 1 when no tile qualifies. */
+double
+estimateCorrelationArea(const DepthField& field, double noise);
 
 } // namespace depth
 } // namespace sgc

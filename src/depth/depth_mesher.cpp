@@ -33,9 +33,11 @@ constexpr double kEdgeOnDegrees = 15.0;
  * and its fitted depth moves by at most kGrowSigmas sigmas. */
 constexpr double kFitSigmas = 3.0;
 constexpr double kGrowSigmas = 2.0;
-/** Pieces holding fewer pixels than this many vertices' worth are dropped. */
+/** Pieces holding fewer pixels than this many vertices' worth, or than this
+ * many independent depth errors (correlation areas), are dropped. */
 constexpr double kMinVerticesPerRegion = 24.0;
-/** Strength of the smoothing of the fitted depths, in vertices' worth of pixels. */
+/** Strength of the smoothing of the fitted depths, in vertices' worth of
+ * independent pixels (a correlation area of the frame's noise counts as one). */
 constexpr double kPriorVertices = 16.0;
 /** Pixels the network trains on per vertex. */
 constexpr double kSamplesPerVertex = 4.0;
@@ -148,12 +150,20 @@ orientAndDropFolds(const depth::CameraModel& camera, TriangleMesh& image_mesh)
   return before - faces.size();
 }
 
+/** What every region's fit shares: the frame's noise and the jump rule. */
+struct FitSettings {
+  double noise = 0;       ///< noise coefficient of w
+  double correlation = 1; ///< pixels per independent depth error
+  depth::JumpRule rule;
+  double r0 = 1; ///< smallest fit window half-width, pixels
+};
+
 /** One region: train the network over its pixels, unfold it, fit the depths,
  * cut it at depth jumps, keep it manifold, lift it onto the pixel rays. */
 void
 meshRegion(const depth::DepthField& field, const depth::Regions& regions, const depth::CameraModel& camera,
-           const Parameters& parameters, double noise, const depth::JumpRule& rule, double r0, std::int32_t region,
-           std::size_t target, const ProgressCallback& callback, RegionMesh& out)
+           const Parameters& parameters, const FitSettings& fit, std::int32_t region, std::size_t target,
+           const ProgressCallback& callback, RegionMesh& out)
 {
   Engine engine;
   engine.setUntangle(false); // the image mesh is flat; unfoldImageMesh() keeps it an embedding
@@ -170,14 +180,15 @@ meshRegion(const depth::DepthField& field, const depth::Regions& regions, const 
   if (!out.ok)
     return;
   out.dropped_faces += depth::unfoldImageMesh(image_mesh);
-  const depth::DepthFitter fitter(field, regions, region, noise, kFitSigmas, kGrowSigmas, rule);
-  const std::vector<double> pixels = fitDepths(fitter, r0, image_mesh);
-  out.dropped_faces += depth::cutAtJumps(field, rule, image_mesh);
-  depth::smoothDepths(image_mesh, pixels, kPriorVertices * 4.0 * r0 * r0);
+  const depth::DepthFitter fitter(field, regions, region, fit.noise, kFitSigmas, kGrowSigmas, fit.rule);
+  const std::vector<double> pixels = fitDepths(fitter, fit.r0, image_mesh);
+  out.dropped_faces += depth::cutAtJumps(field, fit.rule, image_mesh);
+  // A fit to n pixels weighs n / correlation independent ones against the prior.
+  depth::smoothDepths(image_mesh, pixels, kPriorVertices * 4.0 * fit.r0 * fit.r0 * fit.correlation);
   out.dropped_faces += orientAndDropFolds(camera, image_mesh);
   std::vector<char> moved;
   depth::splitFans(image_mesh, moved);
-  fitDepths(fitter, r0, image_mesh, moved);
+  fitDepths(fitter, fit.r0, image_mesh, moved);
   out.dropped_faces += orientAndDropFolds(camera, image_mesh);
   out.dropped_faces += depth::removeSmallComponents(image_mesh, std::size_t(kMinVerticesPerRegion / 2));
   out.mesh.triangles = image_mesh.triangles;
@@ -285,29 +296,36 @@ meshDepthImage(const DepthImage& image,
     return false;
   const depth::DepthField field = depth::makeDepthField(image, camera, parameters.depth_noise_model);
   statistics.samples = field.valid;
-  const double noise = parameters.depth_noise > 0 ? parameters.depth_noise : depth::estimateNoise(field);
-  if (!(noise > 0)) {
+  FitSettings fit;
+  fit.noise = parameters.depth_noise > 0 ? parameters.depth_noise : depth::estimateNoise(field);
+  if (!(fit.noise > 0)) {
     error = "the frame has too few valid pixels to estimate its depth noise; set depth_noise";
     return false;
   }
-  statistics.depth_noise = noise;
+  statistics.depth_noise = fit.noise;
+  fit.correlation = depth::estimateCorrelationArea(field, fit.noise);
+  statistics.depth_noise_pixels = fit.correlation;
   statistics.requested_vertices =
       parameters.target_vertices != 0 ? parameters.target_vertices : defaultVertexTarget(field.valid);
   const std::size_t target = std::min(statistics.requested_vertices, field.valid);
   statistics.target_vertices = target;
   const double pixels_per_vertex = double(field.valid) / double(target);
-  depth::JumpRule rule;
-  rule.noise_limit = kJumpSigmas * noise;
-  rule.edge_slope = 1.0 / std::tan(kEdgeOnDegrees * M_PI / 180.0) / std::sqrt(std::abs(camera.fx * camera.fy));
-  const depth::Regions regions = depth::findRegions(
-      field, rule, static_cast<std::size_t>(std::ceil(kMinVerticesPerRegion * pixels_per_vertex)));
+  fit.rule.noise_limit = kJumpSigmas * fit.noise;
+  fit.rule.edge_slope =
+      1.0 / std::tan(kEdgeOnDegrees * M_PI / 180.0) / std::sqrt(std::abs(camera.fx * camera.fy));
+  // A piece needs kMinVerticesPerRegion vertices' worth of pixels, and as many
+  // independent depth errors: fewer cannot place its vertices above the noise.
+  const double min_pixels = kMinVerticesPerRegion * std::max(pixels_per_vertex, fit.correlation);
+  const depth::Regions regions =
+      depth::findRegions(field, fit.rule, static_cast<std::size_t>(std::ceil(min_pixels)));
   statistics.depth_regions = regions.pixels.size();
   statistics.depth_dropped_pixels = regions.dropped_pixels;
+  statistics.depth_dropped_regions = regions.dropped_regions;
   if (regions.pixels.empty()) {
     error = "no piece of the frame is large enough to mesh at this vertex count";
     return false;
   }
-  const double r0 = 0.5 * std::sqrt(pixels_per_vertex);
+  fit.r0 = 0.5 * std::sqrt(pixels_per_vertex);
 
   std::vector<RegionMesh> meshes(regions.pixels.size());
   std::mutex progress_mutex;
@@ -331,7 +349,7 @@ meshDepthImage(const DepthImage& image,
           cancelled = true;
         return !cancelled;
       };
-    meshRegion(field, regions, camera, parameters, noise, rule, r0, region, region_target, region_callback, meshes[r]);
+    meshRegion(field, regions, camera, parameters, fit, region, region_target, region_callback, meshes[r]);
   });
 
   statistics.depth_regions = 0;
@@ -339,6 +357,7 @@ meshDepthImage(const DepthImage& image,
     const RegionMesh& m = meshes[r];
     if (!m.ok) { // a strip of pixels the engine refused (e.g. on one line)
       statistics.depth_dropped_pixels += regions.pixels[r];
+      ++statistics.depth_dropped_regions;
       continue;
     }
     ++statistics.depth_regions;

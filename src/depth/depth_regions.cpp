@@ -66,6 +66,7 @@ findRegions(const DepthField& f, const JumpRule& rule, std::size_t min_pixels)
   for (const std::int32_t old : order) {
     if (sizes[old] < min_pixels) {
       r.dropped_pixels += sizes[old];
+      ++r.dropped_regions;
       continue;
     }
     renumber[old] = static_cast<std::int32_t>(r.pixels.size());

@@ -18,7 +18,8 @@ namespace depth {
 struct Regions {
   std::vector<std::int32_t> label; ///< per pixel: region, or -1 (no depth, or dropped)
   std::vector<std::size_t> pixels; ///< per region, pixel count, largest first
-  std::size_t dropped_pixels = 0; ///< pixels of the regions smaller than min_pixels
+  std::size_t dropped_pixels = 0;  ///< pixels of the regions smaller than min_pixels
+  std::size_t dropped_regions = 0; ///< regions smaller than min_pixels
 };
 
 /** \brief When two points of a depth image, pixels apart in the image, lie on
