@@ -64,6 +64,14 @@ sampleBudget(const Parameters& parameters, std::uint64_t input_points)
   return std::max<std::uint64_t>(budget, 4);
 }
 
+void
+keepVertexTarget(Parameters& parameters, std::uint64_t input_points)
+{
+  if (parameters.target_vertices == 0)
+    parameters.target_vertices = static_cast<std::uint32_t>(std::min<std::uint64_t>(
+        defaultVertexTarget(static_cast<std::size_t>(input_points)), 0xffffffffu));
+}
+
 ReservoirSampler::ReservoirSampler(std::uint64_t capacity, std::uint64_t seed)
 : capacity_(capacity), random_(std::make_unique<Random>(seed))
 {}

@@ -4,28 +4,13 @@
  */
 #include "sampled_input.h"
 
-#include <pcl_sgc/engine.h>
 #include <pcl_sgc/sample_budget.h>
 
-#include <algorithm>
 #include <filesystem>
 
 namespace pcl {
 namespace sgc {
 namespace apps {
-
-namespace {
-
-/** A target derived from the input count is kept for the whole input. */
-void
-keepVertexTarget(Parameters& parameters, std::uint64_t input_points)
-{
-  if (parameters.target_vertices == 0)
-    parameters.target_vertices = static_cast<std::uint32_t>(std::min<std::uint64_t>(
-        defaultVertexTarget(static_cast<std::size_t>(input_points)), 0xffffffffu));
-}
-
-} // namespace
 
 std::uint64_t
 fileSampleBudget(const Parameters& parameters,
@@ -61,16 +46,10 @@ std::size_t
 applySampleBudget(Points& points, Parameters& parameters)
 {
   const std::size_t n = points.size();
-  const std::uint64_t budget = sampleBudget(parameters, n);
-  if (n <= budget)
-    return n;
-  ReservoirSampler sampler(budget, parameters.seed);
+  const auto every = [](const Eigen::Vector3d&) { return true; };
   Points kept;
-  kept.reserve(static_cast<std::size_t>(budget));
-  for (const Eigen::Vector3d& p : points)
-    sampler.offer(p, kept);
-  points = std::move(kept);
-  keepVertexTarget(parameters, n);
+  if (subsampleWithinBudget(parameters, n, points, every, kept))
+    points = std::move(kept);
   return n;
 }
 

@@ -44,6 +44,11 @@ physicalMemoryBytes();
 std::uint64_t
 sampleBudget(const Parameters& parameters, std::uint64_t input_points);
 
+/** \brief Keeps the vertex target of the whole input for a run on a subsample of it: an
+ * automatic Parameters::target_vertices (0) becomes defaultVertexTarget(input_points). */
+void
+keepVertexTarget(Parameters& parameters, std::uint64_t input_points);
+
 /** \brief Uniform reservoir sampling (Vitter's Algorithm R): of the items offered one by
  * one, keeps a uniform random subset of at most capacity, in one pass, without knowing how
  * many will come. Every offer draws one number from the project's own generator
@@ -94,6 +99,33 @@ private:
   std::uint64_t offered_ = 0;
   std::unique_ptr<Random> random_;
 };
+
+/** \brief The sample budget applied to items in memory: when more than
+ * sampleBudget(parameters, input_points) of them pass keep (input_points of them do), kept
+ * becomes a ReservoirSampler subsample of those, offered in order (what
+ * readPointsSubsampled() keeps of a file holding them in this order), and
+ * keepVertexTarget(parameters, input_points) holds the vertex target to the whole input.
+ * \return true when the items were reduced (else kept is left as it was). */
+template <typename Container, typename Keep>
+bool
+subsampleWithinBudget(Parameters& parameters,
+                      std::uint64_t input_points,
+                      const Container& items,
+                      Keep keep,
+                      Container& kept)
+{
+  const std::uint64_t budget = sampleBudget(parameters, input_points);
+  if (input_points <= budget)
+    return false;
+  ReservoirSampler sampler(budget, parameters.seed);
+  kept.clear();
+  kept.reserve(static_cast<std::size_t>(budget));
+  for (const auto& item : items)
+    if (keep(item))
+      sampler.offer(item, kept);
+  keepVertexTarget(parameters, input_points);
+  return true;
+}
 
 } // namespace sgc
 } // namespace pcl

@@ -151,24 +151,16 @@ SmartGrowingCells<PointInT>::budgetIndices(sgc::Parameters& parameters, std::siz
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   };
   input_samples = static_cast<std::size_t>(std::count_if(indices_->begin(), indices_->end(), finite));
-  const std::uint64_t budget = sgc::sampleBudget(parameters, input_samples);
-  if (input_->isOrganized() || input_samples <= budget)
-    return {};
   // The finite points are sampled in order, as readPointsSubsampled() samples a file's.
-  sgc::ReservoirSampler sampler(budget, parameters.seed);
   pcl::Indices kept;
-  kept.reserve(static_cast<std::size_t>(budget));
-  for (const pcl::index_t i : *indices_)
-    if (finite(i))
-      sampler.offer(i, kept);
-  PCL_DEBUG("[pcl::%s::performReconstruction] %zu samples are more than the budget of %llu: "
+  if (input_->isOrganized() ||
+      !sgc::subsampleWithinBudget(parameters, input_samples, *indices_, finite, kept))
+    return {};
+  PCL_DEBUG("[pcl::%s::performReconstruction] %zu samples are more than the budget of %zu: "
             "training on a uniform random subsample of them.\n",
             getClassName().c_str(),
             input_samples,
-            static_cast<unsigned long long>(budget));
-  if (parameters.target_vertices == 0)
-    parameters.target_vertices = static_cast<std::uint32_t>(
-        std::min<std::size_t>(sgc::defaultVertexTarget(input_samples), 0xffffffffu));
+            kept.size());
   return kept;
 }
 
