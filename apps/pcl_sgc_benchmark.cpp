@@ -140,6 +140,7 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
                   const std::string& truth_file,
                   const std::string& label,
                   const pcl::sgc::Statistics& stats,
+                  const pcl::sgc::MetricsOptions& metrics,
                   const std::string& report_file)
 {
   std::string error;
@@ -149,7 +150,7 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
     return false;
   }
   const pcl::sgc::FeatureDistanceReport r =
-      pcl::sgc::computeFeatureDistances(mesh, truth, samples);
+      pcl::sgc::computeFeatureDistances(mesh, truth, samples, 30.0, 1.0, metrics); // the defaults
   std::printf("%s", pcl::sgc::toText(r).c_str());
   if (report_file.empty())
     return true;
@@ -416,7 +417,7 @@ main(int argc, char** argv)
     }
   }
   if (!options.truth_file.empty() &&
-      !scoreAgainstTruth(mesh, samples, options.truth_file, m.label, m.stats,
+      !scoreAgainstTruth(mesh, samples, options.truth_file, m.label, m.stats, metrics,
                          options.feature_report))
     return 1;
   if (!options.report.empty())

@@ -474,10 +474,13 @@ printSummary(double seconds,
              std::size_t input_points,
              std::size_t samples,
              const pcl::sgc::TriangleMesh& mesh,
-             const pcl::sgc::Statistics& statistics)
+             const pcl::sgc::Statistics& statistics,
+             unsigned threads)
 {
   const pcl::sgc::TopologyReport topology = pcl::sgc::computeTopology(mesh);
-  const pcl::sgc::QualityReport quality = pcl::sgc::computeQuality(mesh);
+  pcl::sgc::MetricsOptions metrics;
+  metrics.threads = threads;
+  const pcl::sgc::QualityReport quality = pcl::sgc::computeQuality(mesh, metrics);
   long genus = 0;
   for (const auto& c : topology.per_component)
     genus += c.genus;
@@ -597,6 +600,7 @@ main(int argc, char** argv)
                input_points,
                samples,
                result.triangle_mesh,
-               result.statistics);
+               result.statistics,
+               options.parameters.num_threads);
   return 0;
 }
