@@ -325,10 +325,12 @@ printMeasurements(const Measurements& m)
               static_cast<unsigned long long>(stats.restarts),
               stats.topology_abandoned ? ", abandoned (growth stalled)" : "");
   std::printf("per step (us)    lookup %.3f, adaption %.3f, counters %.3f, flips %.3f, split %.3f, "
-              "collapse %.3f; final fit %.3f s, untangle %.3f s\n",
+              "collapse %.3f; granularity %.3f s, features %.3f s, final fit %.3f s, untangle "
+              "%.3f s\n",
               stats.seconds_lookup * us, stats.seconds_adaption * us, stats.seconds_counters * us,
               stats.seconds_flips * us, stats.seconds_split * us, stats.seconds_collapse * us,
-              stats.seconds_fit, stats.seconds_untangle);
+              stats.seconds_granularity, stats.seconds_features, stats.seconds_fit,
+              stats.seconds_untangle);
   std::printf("winner exact     %.4f (%llu of %llu checked steps)\n", m.exact,
               static_cast<unsigned long long>(m.checked.winner_exact),
               static_cast<unsigned long long>(m.checked.winner_checks));

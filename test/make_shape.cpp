@@ -5,7 +5,7 @@
 /* Writes a procedural shape's samples (procedural_shapes.h) as x y z text, for
  * bench/topology_seeds.sh. Not installed.
  * Usage: pcl_sgc_make_shape SHAPE N SEED OUT.xyz
- *   SHAPE: double_torus | lopsided_sphere (20:1 between halves) | torus | sphere */
+ *   SHAPE: double_torus | lopsided_sphere (20:1 between halves) | torus | sphere | cube */
 #include "procedural_shapes.h"
 
 #include <cstdio>
@@ -16,7 +16,9 @@ int
 main(int argc, char** argv)
 {
   if (argc != 5) {
-    std::fprintf(stderr, "Usage: %s double_torus|lopsided_sphere|torus|sphere N SEED OUT.xyz\n", argv[0]);
+    std::fprintf(stderr,
+                 "Usage: %s double_torus|lopsided_sphere|torus|sphere|cube N SEED OUT.xyz\n",
+                 argv[0]);
     return 1;
   }
   namespace t = pcl::sgc::test;
@@ -32,6 +34,8 @@ main(int argc, char** argv)
     points = t::sampleTorus(n, 1.0, 0.35, seed);
   else if (shape == "sphere")
     points = t::sampleSphere(n, 1.0, Eigen::Vector3d::Zero(), seed);
+  else if (shape == "cube")
+    points = t::sampleCube(n, 1.0, seed);
   else {
     std::fprintf(stderr, "Error: unknown shape '%s'\n", argv[1]);
     return 1;

@@ -6,9 +6,11 @@
  * number of them (docs/algorithm.md, "Threads"). */
 #include "learning/network.h"
 #include "learning/winner_search.h"
+#include "refinement/granularity.h"
 #include "refinement/least_squares_fit.h"
 #include "refinement/untangle.h"
 #include "spatial/sample_set.h"
+#include "util/random.h"
 
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
@@ -20,6 +22,7 @@
 #include "procedural_shapes.h"
 #include "run_engine.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace pcl {
@@ -170,6 +173,81 @@ TEST(Threads, AReconstructionIsTheSameOnAnyNumberOfThreads)
     for (const unsigned threads : {2u, 3u}) {
       SCOPED_TRACE(threads);
       const TriangleMesh other = reconstruct(samples, sized(3000, 800), threads);
+      EXPECT_TRUE(other.vertices == one.vertices);
+      EXPECT_TRUE(other.triangles == one.triangles);
+    }
+  }
+}
+
+/** The granularity adaption's draws and fit densities for samples, on the given threads. */
+struct GranularityResult {
+  std::vector<double> fit_density;
+  std::vector<std::uint32_t> draws;
+};
+
+GranularityResult
+granularity(const SampleSet& samples, std::size_t target_vertices, unsigned threads)
+{
+  Parameters p;
+  p.granularity_adaption = true;
+  p.num_threads = threads;
+  Granularity g;
+  g.prepare(samples, p, target_vertices);
+  GranularityResult result;
+  result.fit_density = g.fitDensity();
+  Random rng(11);
+  for (int i = 0; !g.empty() && i < 1000; ++i)
+    result.draws.push_back(g.draw(samples, rng));
+  return result;
+}
+
+TEST(Threads, TheGranularityIsTheSameOnAnyNumberOfThreads)
+{
+  // A torus: the curvature, and so the density, differs inside and outside the hole.
+  std::vector<Eigen::Vector3f> positions;
+  for (const Eigen::Vector3d& p : sampleTorus(20000, 1.0, 0.35, 12))
+    positions.push_back(p.cast<float>());
+  SampleSet samples;
+  samples.assign(positions);
+  samples.index();
+  const GranularityResult one = granularity(samples, 2000, 1);
+  ASSERT_EQ(one.draws.size(), 1000u);
+  const auto [low, high] = std::minmax_element(one.fit_density.begin(), one.fit_density.end());
+  EXPECT_GT(*high, 1.2 * *low); // the density is adapted
+  for (const unsigned threads : kThreadCounts) {
+    SCOPED_TRACE(threads);
+    const GranularityResult other = granularity(samples, 2000, threads);
+    EXPECT_TRUE(other.fit_density == one.fit_density);
+    EXPECT_TRUE(other.draws == one.draws);
+  }
+}
+
+TEST(Threads, AReconstructionWithFeaturesOrGranularityIsTheSameOnAnyNumberOfThreads)
+{
+  // A cube, the sharp features on (they move vertices onto its edges and
+  // corners), and a torus with the granularity adaption.
+  struct Input {
+    Points samples;
+    bool granularity;
+  };
+  const std::vector<Input> inputs{{sampleCube(10000, 1.0, 13), false},
+                                  {sampleTorus(10000, 1.0, 0.35, 14), true}};
+  for (const Input& input : inputs) {
+    Parameters p;
+    p.target_vertices = sized(1500, 500);
+    p.sharp_features = !input.granularity;
+    p.granularity_adaption = input.granularity;
+    p.num_threads = 1;
+    Statistics stats;
+    const TriangleMesh one = runEngine(input.samples, p, &stats);
+    ASSERT_FALSE(one.triangles.empty());
+    if (p.sharp_features) {
+      EXPECT_GT(stats.feature_vertices, 0u);
+    }
+    for (const unsigned threads : {2u, 3u}) {
+      SCOPED_TRACE(threads);
+      p.num_threads = threads;
+      const TriangleMesh other = runEngine(input.samples, p);
       EXPECT_TRUE(other.vertices == one.vertices);
       EXPECT_TRUE(other.triangles == one.triangles);
     }

@@ -69,6 +69,8 @@ struct Statistics {
   double seconds_flips = 0.0;     ///< local Delaunay flips
   double seconds_split = 0.0;     ///< vertex splits
   double seconds_collapse = 0.0;  ///< edge collapses
+  double seconds_granularity = 0.0; ///< the samples' curvature for the granularity adaption
+  double seconds_features = 0.0;  ///< the sharp-feature search and the moves onto the features
   double seconds_fit = 0.0;       ///< final fit of the vertices to the samples
   double seconds_untangle = 0.0;  ///< final untangling, its detection included
   double winner_error_rms = 0.0;  ///< running RMS winner-to-sample distance at the end, input units

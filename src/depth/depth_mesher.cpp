@@ -242,6 +242,8 @@ addStatistics(const Statistics& s, Statistics& total)
   total.seconds_flips += s.seconds_flips;
   total.seconds_split += s.seconds_split;
   total.seconds_collapse += s.seconds_collapse;
+  total.seconds_granularity += s.seconds_granularity;
+  total.seconds_features += s.seconds_features;
   total.seconds_fit += s.seconds_fit;
   total.topology_abandoned = total.topology_abandoned || s.topology_abandoned;
   total.growth_stalled = total.growth_stalled || s.growth_stalled;

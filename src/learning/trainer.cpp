@@ -102,7 +102,9 @@ Trainer::train(std::size_t target_vertices,
     unsupported_cut_vertices_ = static_cast<std::size_t>(
         kUnsupportedCutShare * static_cast<double>(target_vertices));
   }
+  const auto t0 = Clock::now();
   granularity_.prepare(samples_, params_, target_vertices);
+  stats.seconds_granularity += seconds(t0, Clock::now());
   check_interval_ = winner_check_interval;
   callback_interval_ = std::max<std::uint64_t>(callback_interval, 1);
   next_callback_ = steps_ + callback_interval_;
@@ -328,19 +330,25 @@ Trainer::refine(Statistics& s)
   std::vector<char> on_feature;
   std::vector<VertexId> features;
   if (params_.sharp_features) {
+    const auto t0 = Clock::now();
     features = sharpenFeatures(net_, samples_, params_, s, {});
+    s.seconds_features += seconds(t0, Clock::now());
     on_feature.assign(net_.mesh.vertexCapacity(), 0);
     for (const VertexId v : features)
       on_feature[v.idx] = 1;
   }
-  const auto t0 = Clock::now();
+  const auto t1 = Clock::now();
   LeastSquaresFit fit(net_, samples_, granularity_.fitDensity(), params_.num_threads);
   fit.run(params_.fit_iterations, on_feature);
-  s.seconds_fit += seconds(t0, Clock::now());
+  const auto t2 = Clock::now();
+  s.seconds_fit += seconds(t1, t2);
   s.flips += restoreDelaunay(net_.mesh, on_feature);
   // The fit settles the faces next to the features: they may show more.
-  if (!features.empty())
+  if (!features.empty()) {
+    const auto t3 = Clock::now();
     sharpenFeatures(net_, samples_, params_, s, features);
+    s.seconds_features += seconds(t3, Clock::now());
+  }
 }
 
 void

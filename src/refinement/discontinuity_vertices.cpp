@@ -5,12 +5,14 @@
 #include "refinement/discontinuity_vertices.h"
 
 #include "mesh/predicates.h"
+#include "util/parallel.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace pcl {
@@ -25,6 +27,7 @@ constexpr int kFlipPasses = 4;
 constexpr float kMinSnapAngle = 0.0873f;  // a snap leaves no angle below 5 degrees
 constexpr float kOnPlane = 0.1f;          // a vertex within 0.1 edge lengths of a plane lies on it
 constexpr float kMinSplitGap = 0.2f;      // a crease vertex no nearer than 0.2 edge lengths to others
+constexpr std::size_t kVerticesPerRange = 256; // vertices per parallel range of the search
 
 
 /** Angle between the unit normals of two faces, radians. */
@@ -263,6 +266,47 @@ splitAtCorner(NeuralMesh& mesh, const FeatureVertex& f)
   return VertexId();
 }
 
+/** A vertex on a feature, with where it may go, best first. */
+struct Candidate {
+  FeatureVertex feature;
+  std::vector<NeuralMesh::Position> targets;
+};
+
+/** The vertices to test (all when tested is empty) that lie on a feature and
+ * have somewhere to go on it, in index order. The mesh is only read: each
+ * range of vertices fills its own list, on threads threads, and the lists
+ * are joined in order, so any number of threads finds the same. */
+std::vector<Candidate>
+featureCandidates(const NeuralMesh& mesh,
+                  float min_cosine,
+                  const NearSamples& near,
+                  const std::vector<char>& tested,
+                  unsigned threads)
+{
+  const std::size_t n = mesh.vertexCapacity();
+  std::vector<std::vector<Candidate>> ranges((n + kVerticesPerRange - 1) / kVerticesPerRange);
+  parallelRanges(n, kVerticesPerRange, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<Candidate>& found = ranges[begin / kVerticesPerRange];
+    FeaturePlanes planes;
+    for (std::size_t i = begin; i < end; ++i) {
+      const VertexId v(static_cast<std::uint32_t>(i));
+      if ((!tested.empty() && (i >= tested.size() || !tested[i])) ||
+          !findFeaturePlanes(mesh, v, min_cosine, near, planes))
+        continue;
+      // One vertex per corner: the one nearest to it.
+      const bool with_corner =
+          planes.normals.size() == 3 && nearestToCorner(mesh, v, planes.corner);
+      std::vector<NeuralMesh::Position> t = featureTargets(planes, mesh.position(v), with_corner);
+      if (!t.empty())
+        found.push_back({{v, planes}, std::move(t)});
+    }
+  });
+  std::vector<Candidate> candidates;
+  for (std::vector<Candidate>& found : ranges)
+    std::move(found.begin(), found.end(), std::back_inserter(candidates));
+  return candidates;
+}
+
 } // namespace
 
 std::vector<char>
@@ -292,25 +336,10 @@ snapToFeatures(NeuralMesh& mesh,
                float min_cosine,
                const NearSamples& near,
                const std::vector<char>& tested,
+               unsigned threads,
                std::vector<VertexId>& merged)
 {
-  struct Candidate {
-    FeatureVertex feature;
-    std::vector<NeuralMesh::Position> targets;
-  };
-  std::vector<Candidate> candidates;
-  FeaturePlanes planes;
-  for (std::uint32_t i = 0; i < mesh.vertexCapacity(); ++i) {
-    const VertexId v(i);
-    if ((!tested.empty() && (i >= tested.size() || !tested[i])) ||
-        !findFeaturePlanes(mesh, v, min_cosine, near, planes))
-      continue;
-    // One vertex per corner: the one nearest to it.
-    const bool with_corner = planes.normals.size() == 3 && nearestToCorner(mesh, v, planes.corner);
-    std::vector<NeuralMesh::Position> t = featureTargets(planes, mesh.position(v), with_corner);
-    if (!t.empty())
-      candidates.push_back({{v, planes}, std::move(t)});
-  }
+  std::vector<Candidate> candidates = featureCandidates(mesh, min_cosine, near, tested, threads);
   std::vector<FeatureVertex> moved;
   for (Candidate& c : candidates) {
     const VertexId v = c.feature.vertex;

@@ -27,6 +27,9 @@ struct FeatureVertex {
  * target fits is merged into its neighbour within 0.2 edge lengths of its
  * first target, if any (collapsing their edge flips no face): it would
  * flatten a face with that neighbour.
+ * The search for the planes runs on threads threads (0 = every core; near
+ * must then be safe to call from several at once) and finds the same for
+ * any number; the moves and merges follow in vertex order.
  * \param tested per vertex slot, 1 where to look; empty = everywhere
  * \param merged the vertices merged away are appended
  * \return the vertices moved, with their planes. */
@@ -35,6 +38,7 @@ snapToFeatures(NeuralMesh& mesh,
                float min_cosine,
                const NearSamples& near,
                const std::vector<char>& tested,
+               unsigned threads,
                std::vector<VertexId>& merged);
 
 /** \brief Per vertex slot, 1 for the given vertices and those within two

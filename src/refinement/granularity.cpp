@@ -7,6 +7,7 @@
 #include "learning/seed_surface.h"
 
 #include "util/assert.h"
+#include "util/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +30,7 @@ constexpr double kCurvatureSamples = 128.0;
 constexpr double kMaxDensityRatio = 8.0;      // curvature density within [1/8, 8] of the median
 constexpr double kMaxVerticesPerSample = 1.2; // denser vertices starve: no sample left to win
 constexpr int kDensityCapRounds = 8;          // rounds of the cap (each renormalises)
+constexpr std::size_t kBlocksPerRange = 64;   // blocks per parallel range of the curvature
 
 } // namespace
 
@@ -48,9 +50,9 @@ Granularity::prepare(const SampleSet& samples, const Parameters& parameters, std
   }
   const double radius = std::sqrt(samples.surfaceArea() * kCurvatureVertices /
                                   (kPi * static_cast<double>(target_vertices)));
-  std::vector<double> density =
-      curvatureDensity(surfaceVariations(samples, static_cast<float>(radius), target_vertices),
-                       parameters.granularity_strength);
+  const std::vector<float> variation = surfaceVariations(
+      samples, static_cast<float>(radius), target_vertices, parameters.num_threads);
+  std::vector<double> density = curvatureDensity(variation, parameters.granularity_strength);
   // The counters equalize, per vertex, the wins times their gain.
   std::vector<double> gain(density.size(), 1.0);
   if (parameters.equalize_density)
@@ -93,14 +95,18 @@ Granularity::relativeVertexDensity(const SampleSet& samples,
 }
 
 std::vector<float>
-Granularity::surfaceVariations(const SampleSet& samples, float radius, std::size_t target_vertices)
+Granularity::surfaceVariations(const SampleSet& samples,
+                               float radius,
+                               std::size_t target_vertices,
+                               unsigned threads)
 {
   // Per block of samples, around its first one: the variance across the
   // samples' principal plane over their total variance, about (curvature x
   // radius)^2 / 4 on a smooth surface, whatever the sampling and the mesh.
   // All samples within the radius count: the nearest few of them would make
   // a smaller disc where the sampling is dense, which looks flatter. Dense
-  // inputs are thinned evenly along the Morton curve first.
+  // inputs are thinned evenly along the Morton curve first. Each block
+  // writes its own entry: the same for any number of threads.
   const double per_disc = static_cast<double>(samples.size()) * kCurvatureVertices /
                           static_cast<double>(target_vertices);
   const auto stride = static_cast<std::size_t>(std::max(1.0, per_disc / kCurvatureSamples));
@@ -118,21 +124,23 @@ Granularity::surfaceVariations(const SampleSet& samples, float radius, std::size
     return stride > 1 ? thinned[i] : samples[i].position;
   };
   std::vector<float> variation(samples.areaWeights().size(), -1.0f);
-  std::vector<std::size_t> near;
-  std::vector<Vec3> patch;
-  for (std::size_t b = 0; b < variation.size(); ++b) {
-    index->withinRadius(samples[b * SampleSet::kBlock].position, radius,
-                        std::numeric_limits<unsigned>::max(), near);
-    if (near.size() < kCurvatureMinSamples)
-      continue;
-    patch.clear();
-    for (const std::size_t i : near)
-      patch.push_back(position(i));
-    const Vec3 variance = principalPlane(patch).variance;
-    const float total = variance.sum();
-    if (total > 0.0f)
-      variation[b] = variance[0] / total;
-  }
+  parallelRanges(variation.size(), kBlocksPerRange, threads, [&](std::size_t from, std::size_t to) {
+    std::vector<std::size_t> near;
+    std::vector<Vec3> patch;
+    for (std::size_t b = from; b < to; ++b) {
+      index->withinRadius(samples[b * SampleSet::kBlock].position, radius,
+                          std::numeric_limits<unsigned>::max(), near);
+      if (near.size() < kCurvatureMinSamples)
+        continue;
+      patch.clear();
+      for (const std::size_t i : near)
+        patch.push_back(position(i));
+      const Vec3 variance = principalPlane(patch).variance;
+      const float total = variance.sum();
+      if (total > 0.0f)
+        variation[b] = variance[0] / total;
+    }
+  });
   return variation;
 }
 

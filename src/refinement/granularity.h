@@ -27,7 +27,8 @@ public:
   void
   clear();
   /** \brief The draws for target_vertices from the samples' curvature, or
-   * none when parameters switch the adaption off. Requires samples.index(). */
+   * none when parameters switch the adaption off, on parameters.num_threads
+   * threads (the same draws for any number). Requires samples.index(). */
   void
   prepare(const SampleSet& samples, const Parameters& parameters, std::size_t target_vertices);
   /** \brief True when samples are drawn uniformly. */
@@ -49,7 +50,10 @@ public:
 
 private:
   static std::vector<float>
-  surfaceVariations(const SampleSet& samples, float radius, std::size_t target_vertices);
+  surfaceVariations(const SampleSet& samples,
+                    float radius,
+                    std::size_t target_vertices,
+                    unsigned threads);
   static std::vector<double>
   curvatureDensity(const std::vector<float>& variation, double strength);
   static void

@@ -34,15 +34,17 @@ sharpenFeatures(Network& net,
     return {};
   NeuralMesh& mesh = net.mesh;
   const auto cosine = static_cast<float>(std::cos(parameters.feature_angle * 3.14159265f / 180.0));
-  std::vector<std::size_t> indices;
+  // Called from several threads at once: its scratch is its own.
   const NearSamples near = [&](const Eigen::Vector3f& p, std::vector<Eigen::Vector3f>& out) {
+    std::vector<std::size_t> indices;
     samples.nearestDistinct(p, kFeatureSamples, indices, out);
   };
   std::vector<VertexId> all;
   std::vector<char> tested = around.empty() ? std::vector<char>() : twoRings(mesh, around);
   for (int round = 0; round < kFeatureRounds; ++round) {
     std::vector<VertexId> merged;
-    const std::vector<FeatureVertex> features = snapToFeatures(mesh, cosine, near, tested, merged);
+    const std::vector<FeatureVertex> features =
+        snapToFeatures(mesh, cosine, near, tested, parameters.num_threads, merged);
     s.collapses += merged.size();
     if (features.empty())
       break; // nothing moved or was added: another round would test nothing

@@ -19,6 +19,8 @@ namespace sgc {
  * and corners the samples confirm (snapToFeatures(), then
  * alignEdgesWithFeatures() and splitAcrossFeatures()), searching everywhere
  * when around is empty, else within two edges of the vertices in around.
+ * The search runs on parameters.num_threads threads and finds the same on
+ * any number.
  * \return the vertices put on features, moved or added. */
 std::vector<VertexId>
 sharpenFeatures(Network& net,
