@@ -2,11 +2,12 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-// readPointsSubsampled(): the one-pass reader within a sample budget, and the budget as
-// pcl::SmartGrowingCells applies it to a cloud in memory.
+// readPointsSubsampled() and readCloudSubsampled(): the one-pass readers within a sample
+// budget, and the budget as pcl::SmartGrowingCells applies it to a cloud in memory.
 #include <pcl_sgc/point_io.h>
 #include <pcl_sgc/sample_budget.h>
 #include <pcl_sgc/smart_growing_cells.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -27,6 +28,8 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 namespace pcl {
 namespace sgc {
@@ -408,6 +411,43 @@ TEST_F(PointStream, ClassAndReaderKeepTheSameSubsample)
   EXPECT_EQ(in_memory.getStatistics().samples, 1200u);
   EXPECT_EQ(from_file.getStatistics().samples, 1200u);
   EXPECT_EQ(a.cloud.data, b.cloud.data);
+}
+
+TEST_F(PointStream, CloudSubsampleKeepsEveryFieldOfTheKeptPoints)
+{
+  // The intensity is the point's index in the file: each kept record must be
+  // the whole record of one point, the same points readPointsSubsampled() keeps.
+  const pcl::PointCloud<pcl::PointXYZI> original = testCloud();
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path("binary.pcd"), original), 0);
+  ASSERT_EQ(pcl::io::savePCDFileASCII(path("ascii.pcd"), original), 0);
+  ASSERT_EQ(pcl::io::savePLYFile(path("binary.ply"), original, true), 0);
+  const std::vector<std::pair<std::string, bool>> files{
+      {"binary.pcd", true}, {"ascii.pcd", false}, {"binary.ply", false}};
+  for (const auto& [name, streamed] : files) {
+    for (const std::uint64_t budget : {50u, 0u}) {
+      SCOPED_TRACE(name + " " + std::to_string(budget));
+      pcl::PCLPointCloud2 blob;
+      PointFileStatistics statistics;
+      std::string error;
+      ASSERT_TRUE(readCloudSubsampled(path(name), budget, 5, blob, statistics, error)) << error;
+      EXPECT_EQ(statistics.streamed, streamed);
+      EXPECT_EQ(statistics.points, 200u);
+      EXPECT_EQ(statistics.finite_points, 198u);
+      Points expected;
+      PointFileStatistics ignored;
+      ASSERT_TRUE(readPointsSubsampled(path(name), budget, 5, expected, ignored, error));
+      pcl::PointCloud<pcl::PointXYZI> kept;
+      pcl::fromPCLPointCloud2(blob, kept);
+      ASSERT_EQ(kept.size(), budget == 0 ? 198u : budget);
+      ASSERT_EQ(kept.size(), expected.size());
+      for (std::size_t i = 0; i < kept.size(); ++i) {
+        EXPECT_TRUE(kept[i].getVector3fMap().cast<double>() == expected[i]) << i;
+        const auto index = static_cast<std::size_t>(kept[i].intensity);
+        ASSERT_LT(index, original.size());
+        EXPECT_LT((kept[i].getVector3fMap() - original[index].getVector3fMap()).norm(), 1e-5f);
+      }
+    }
+  }
 }
 
 } // namespace

@@ -25,6 +25,28 @@ fileSampleBudget(const Parameters& parameters,
   return sampleBudget(parameters, points);
 }
 
+namespace {
+
+/** read(budget) within fileSampleBudget(); when it kept fewer points than the file has
+ * finite ones, the vertex target follows the whole input. */
+template <typename Read>
+bool
+readWithinBudget(const std::string& path,
+                 const PointFileHeader& header,
+                 Parameters& parameters,
+                 const PointFileStatistics& statistics,
+                 Read read)
+{
+  const std::uint64_t budget = fileSampleBudget(parameters, path, header);
+  if (!read(budget))
+    return false;
+  if (statistics.finite_points > budget)
+    keepVertexTarget(parameters, statistics.finite_points);
+  return true;
+}
+
+} // namespace
+
 bool
 readSampledPoints(const std::string& path,
                   const PointFileHeader& header,
@@ -34,12 +56,23 @@ readSampledPoints(const std::string& path,
                   std::string& error,
                   const ReadProgressCallback& progress)
 {
-  const std::uint64_t budget = fileSampleBudget(parameters, path, header);
-  if (!readPointsSubsampled(path, budget, parameters.seed, points, statistics, error, progress))
-    return false;
-  if (points.size() < statistics.finite_points)
-    keepVertexTarget(parameters, statistics.finite_points);
-  return true;
+  return readWithinBudget(path, header, parameters, statistics, [&](std::uint64_t budget) {
+    return readPointsSubsampled(path, budget, parameters.seed, points, statistics, error, progress);
+  });
+}
+
+bool
+readSampledCloud(const std::string& path,
+                 const PointFileHeader& header,
+                 Parameters& parameters,
+                 pcl::PCLPointCloud2& cloud,
+                 PointFileStatistics& statistics,
+                 std::string& error,
+                 const ReadProgressCallback& progress)
+{
+  return readWithinBudget(path, header, parameters, statistics, [&](std::uint64_t budget) {
+    return readCloudSubsampled(path, budget, parameters.seed, cloud, statistics, error, progress);
+  });
 }
 
 std::size_t

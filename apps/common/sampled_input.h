@@ -39,6 +39,17 @@ readSampledPoints(const std::string& path,
                   std::string& error,
                   const ReadProgressCallback& progress = {});
 
+/** readCloudSubsampled() within fileSampleBudget(), every field of the kept points kept;
+ * the vertex target as readSampledPoints() keeps it. */
+bool
+readSampledCloud(const std::string& path,
+                 const PointFileHeader& header,
+                 Parameters& parameters,
+                 pcl::PCLPointCloud2& cloud,
+                 PointFileStatistics& statistics,
+                 std::string& error,
+                 const ReadProgressCallback& progress = {});
+
 /** The same for points in memory: more than sampleBudget() of them are reduced to a
  * ReservoirSampler subsample (what readPointsSubsampled() keeps of a file holding them in
  * this order). \return the points there were. */

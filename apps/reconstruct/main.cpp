@@ -324,21 +324,29 @@ xyzCloud(const pcl::sgc::Points& points)
   return cloud;
 }
 
-/** Whether the input file is read in one pass within the sample budget instead of whole: an
- * unorganized cloud of x, y and z only (the other fields would be lost), no -sor (it needs
- * every point's neighbours: the budget is applied after it, by pcl::SmartGrowingCells), and
- * either a text file or more points declared than the budget (a smaller PCD or PLY is
- * loaded as before, so its mesh stays the same byte for byte). */
+/** Whether the input file is read within the sample budget instead of whole: an
+ * unorganized cloud, no -sor (it needs every point's neighbours: the budget is applied after
+ * it, by pcl::SmartGrowingCells), and either a text file or more points declared than the
+ * budget (a smaller PCD or PLY is loaded as before, so its mesh stays the same byte for
+ * byte). */
 bool
 streamsInput(const Options& options, const pcl::sgc::PointFileHeader& header)
 {
   if (options.sor_neighbours > 0 || header.height > 1 || header.fields.empty())
     return false;
+  return header.points == 0 ||
+         header.points > apps::fileSampleBudget(options.parameters, options.input_path, header);
+}
+
+/** True when the file's points have x, y and z only: they are read as doubles, without
+ * their records. */
+bool
+xyzOnly(const pcl::sgc::PointFileHeader& header)
+{
   for (const std::string& field : header.fields)
     if (field != "x" && field != "y" && field != "z" && field != "_")
       return false;
-  return header.points == 0 ||
-         header.points > apps::fileSampleBudget(options.parameters, options.input_path, header);
+  return true;
 }
 
 /** Loads the input: a point cloud with its fields as the file gives them (and a PCD's
@@ -364,17 +372,26 @@ loadInput(Options& options,
   if (pcl::sgc::readPointFileHeader(options.input_path, header, error) &&
       streamsInput(options, header)) {
     pcl::sgc::Points points;
-    if (!apps::readSampledPoints(options.input_path,
-                                 header,
-                                 options.parameters,
-                                 points,
-                                 input.statistics,
-                                 error,
-                                 progress)) {
+    const bool read = xyzOnly(header) ? apps::readSampledPoints(options.input_path,
+                                                                 header,
+                                                                 options.parameters,
+                                                                 points,
+                                                                 input.statistics,
+                                                                 error,
+                                                                 progress)
+                                      : apps::readSampledCloud(options.input_path,
+                                                               header,
+                                                               options.parameters,
+                                                               input.blob,
+                                                               input.statistics,
+                                                               error,
+                                                               progress);
+    if (!read) {
       error = "cannot load " + error;
       return false;
     }
-    input.blob = xyzCloud(points);
+    if (xyzOnly(header))
+      input.blob = xyzCloud(points);
     input.streamed = true;
     options.sensor_origin = header.sensor_origin;
     return true;

@@ -100,6 +100,21 @@ readPointsSubsampled(const std::string& path,
                      std::string& error,
                      const ReadProgressCallback& progress = {});
 
+/** \brief readPointsSubsampled() keeping every field: of more finite points than
+ * max_samples, the same uniform random subsample (same seed, same points, same order), each
+ * kept point with its whole record (colour, intensity, normals, ...), as an unorganized
+ * cloud of the file's fields (as loadPointCloud() gives them); else every finite point in
+ * file order. A binary PCD is read in one pass holding only the kept records; other files
+ * are loaded whole (loadPointCloud()) and then subsampled (statistics.streamed false). */
+bool
+readCloudSubsampled(const std::string& path,
+                    std::uint64_t max_samples,
+                    std::uint64_t seed,
+                    pcl::PCLPointCloud2& cloud,
+                    PointFileStatistics& statistics,
+                    std::string& error,
+                    const ReadProgressCallback& progress = {});
+
 /** \brief What the header of a point cloud file declares, read without its body. */
 struct PointFileHeader {
   std::uint64_t points = 0; ///< 0 for text formats (they have no header)

@@ -901,6 +901,33 @@ private:
   std::uint64_t next_ = 0;
 };
 
+/** Counts every point of a file and offers the finite ones to the reservoir. */
+class PointCounter {
+public:
+  PointCounter(std::uint64_t max_samples, std::uint64_t seed, PointFileStatistics& statistics)
+  : sampler_(max_samples, seed), statistics_(statistics)
+  {
+    statistics_ = PointFileStatistics();
+  }
+
+  /** The reservoir slot of the point at p (ReservoirSampler::offer()), kDrop when it is
+   * not kept or not finite. */
+  std::uint64_t
+  offer(const Eigen::Vector3d& p)
+  {
+    ++statistics_.points;
+    if (!p.allFinite())
+      return ReservoirSampler::kDrop;
+    ++statistics_.finite_points;
+    statistics_.bounds.extend(p);
+    return sampler_.offer();
+  }
+
+private:
+  ReservoirSampler sampler_;
+  PointFileStatistics& statistics_;
+};
+
 /** Takes every point of a file: counts it, and keeps the finite ones in the reservoir. */
 class PointSink {
 public:
@@ -908,27 +935,69 @@ public:
             std::uint64_t seed,
             Points& points,
             PointFileStatistics& statistics)
-  : sampler_(max_samples, seed), points_(points), statistics_(statistics)
+  : counter_(max_samples, seed, statistics), points_(points)
   {
     points_.clear();
-    statistics_ = PointFileStatistics();
   }
 
   void
   add(const Eigen::Vector3d& p)
   {
-    ++statistics_.points;
-    if (!p.allFinite())
-      return;
-    ++statistics_.finite_points;
-    statistics_.bounds.extend(p);
-    sampler_.offer(p, points_);
+    const std::uint64_t slot = counter_.offer(p);
+    if (slot == points_.size())
+      points_.push_back(p);
+    else if (slot != ReservoirSampler::kDrop)
+      points_[static_cast<std::size_t>(slot)] = p;
+  }
+
+  /** For streamBinaryRecords(): the record is not kept. */
+  void
+  add(const Eigen::Vector3d& p, const std::uint8_t*)
+  {
+    add(p);
   }
 
 private:
-  ReservoirSampler sampler_;
+  PointCounter counter_;
   Points& points_;
-  PointFileStatistics& statistics_;
+};
+
+/** The same, keeping the whole binary record (step bytes) of each kept point. */
+class RecordSink {
+public:
+  RecordSink(std::uint64_t max_samples,
+             std::uint64_t seed,
+             std::vector<std::uint8_t>& records,
+             PointFileStatistics& statistics)
+  : counter_(max_samples, seed, statistics), records_(records)
+  {
+    records_.clear();
+  }
+
+  /** Bytes per record; set before the first add(). */
+  void
+  setStep(std::size_t step)
+  {
+    step_ = step;
+  }
+
+  void
+  add(const Eigen::Vector3d& p, const std::uint8_t* record)
+  {
+    const std::uint64_t slot = counter_.offer(p);
+    if (slot == ReservoirSampler::kDrop)
+      return;
+    const auto at = static_cast<std::size_t>(slot) * step_;
+    if (at == records_.size())
+      records_.insert(records_.end(), record, record + step_);
+    else
+      std::memcpy(&records_[at], record, step_);
+  }
+
+private:
+  PointCounter counter_;
+  std::vector<std::uint8_t>& records_;
+  std::size_t step_ = 0;
 };
 
 /** Where x, y and z lie in a point record: byte offsets and PCL datatypes (binary), token
@@ -988,13 +1057,15 @@ splitWords(const std::string& line, std::vector<std::string>& words)
   }
 }
 
-/** count binary records of layout from offset begin of path into sink. */
+/** count binary records of layout from offset begin of path into sink (a PointSink or a
+ * RecordSink). */
+template <typename Sink>
 bool
 streamBinaryRecords(const std::string& path,
                     std::uint64_t begin,
                     std::uint64_t count,
                     const XyzLayout& layout,
-                    PointSink& sink,
+                    Sink& sink,
                     ByteProgress& progress,
                     std::string& error)
 {
@@ -1016,7 +1087,7 @@ streamBinaryRecords(const std::string& path,
       Eigen::Vector3d p;
       for (int k = 0; k < 3; ++k)
         p[k] = readValue(record + layout.offset[k], layout.datatype[k], layout.big_endian);
-      sink.add(p);
+      sink.add(p, record);
     }
     done += records;
     if (!progress.report(begin + done * layout.step))
@@ -1289,6 +1360,46 @@ streamPly(const std::string& path,
   return fail(error, path, "no points");
 }
 
+/** Streams the records of a binary PCD into sink, header taking the file's header (its
+ * fields and point step); sets streamed false for another layout (not read). */
+bool
+streamPcdRecords(const std::string& path,
+                 RecordSink& sink,
+                 ByteProgress& progress,
+                 pcl::PCLPointCloud2& header,
+                 bool& streamed,
+                 std::string& error)
+{
+  int data_type = 0;
+  unsigned int data_index = 0;
+  Eigen::Vector4f origin;
+  if (!readPcdHeader(path, header, data_type, data_index, origin, error))
+    return false;
+  streamed = data_type == 1;
+  if (!streamed)
+    return true;
+  sink.setStep(header.point_step);
+  return streamBinaryRecords(
+      path, data_index, pointCount(header), pcdLayout(header), sink, progress, error);
+}
+
+/** The end of a subsampled read: fails when no point was finite or the reading is
+ * cancelled at the last report. */
+bool
+finishSubsampledRead(const std::string& path,
+                     bool streamed,
+                     PointFileStatistics& statistics,
+                     ByteProgress& progress,
+                     std::string& error)
+{
+  statistics.streamed = streamed;
+  if (statistics.finite_points == 0)
+    return fail(error, path, "no finite points");
+  if (!progress.finish())
+    return fail(error, path, "reading cancelled");
+  return true;
+}
+
 } // namespace
 
 bool
@@ -1382,12 +1493,49 @@ readPointsSubsampled(const std::string& path,
     for (const Eigen::Vector3d& p : all)
       sink.add(p);
   }
-  statistics.streamed = streamed;
-  if (statistics.finite_points == 0)
-    return fail(error, path, "no finite points");
-  if (!bytes.finish())
-    return fail(error, path, "reading cancelled");
-  return true;
+  return finishSubsampledRead(path, streamed, statistics, bytes, error);
+}
+
+bool
+readCloudSubsampled(const std::string& path,
+                    std::uint64_t max_samples,
+                    std::uint64_t seed,
+                    pcl::PCLPointCloud2& cloud,
+                    PointFileStatistics& statistics,
+                    std::string& error,
+                    const ReadProgressCallback& progress)
+{
+  cloud = pcl::PCLPointCloud2();
+  RecordSink sink(max_samples, seed, cloud.data, statistics);
+  if (!checkReadableFile(path, error))
+    return false;
+  std::error_code ec;
+  ByteProgress bytes(progress, fs::file_size(path, ec));
+  bool streamed = false;
+  pcl::PCLPointCloud2 source; // the header, or the whole cloud when not streamed
+  if (lowerCaseExtension(path) == ".pcd" &&
+      !streamPcdRecords(path, sink, bytes, source, streamed, error))
+    return false;
+  if (!streamed) {
+    // Loaded whole, then its records are offered as a file's would be.
+    if (!loadPointCloud(path, source, error))
+      return false;
+    const XyzLayout layout = pcdLayout(source);
+    sink.setStep(source.point_step);
+    for (std::size_t i = 0; i < pointCount(source); ++i) {
+      const std::uint8_t* record = &source.data[i * source.point_step];
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k)
+        p[k] = readScalar(record + layout.offset[k], layout.datatype[k]);
+      sink.add(p, record);
+    }
+  }
+  cloud.fields = source.fields;
+  cloud.point_step = source.point_step;
+  cloud.height = 1;
+  cloud.width = static_cast<std::uint32_t>(cloud.data.size() / std::max(cloud.point_step, 1u));
+  cloud.row_step = cloud.point_step * cloud.width;
+  return finishSubsampledRead(path, streamed, statistics, bytes, error);
 }
 
 } // namespace sgc
