@@ -140,6 +140,7 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
                   const std::string& truth_file,
                   const std::string& label,
                   const pcl::sgc::Statistics& stats,
+                  const pcl::sgc::MetricsOptions& metrics,
                   const std::string& report_file)
 {
   std::string error;
@@ -149,7 +150,7 @@ scoreAgainstTruth(const pcl::sgc::TriangleMesh& mesh,
     return false;
   }
   const pcl::sgc::FeatureDistanceReport r =
-      pcl::sgc::computeFeatureDistances(mesh, truth, samples);
+      pcl::sgc::computeFeatureDistances(mesh, truth, samples, 30.0, 1.0, metrics); // the defaults
   std::printf("%s", pcl::sgc::toText(r).c_str());
   if (report_file.empty())
     return true;
@@ -324,10 +325,12 @@ printMeasurements(const Measurements& m)
               static_cast<unsigned long long>(stats.restarts),
               stats.topology_abandoned ? ", abandoned (growth stalled)" : "");
   std::printf("per step (us)    lookup %.3f, adaption %.3f, counters %.3f, flips %.3f, split %.3f, "
-              "collapse %.3f; final fit %.3f s, untangle %.3f s\n",
+              "collapse %.3f; granularity %.3f s, features %.3f s, final fit %.3f s, untangle "
+              "%.3f s\n",
               stats.seconds_lookup * us, stats.seconds_adaption * us, stats.seconds_counters * us,
               stats.seconds_flips * us, stats.seconds_split * us, stats.seconds_collapse * us,
-              stats.seconds_fit, stats.seconds_untangle);
+              stats.seconds_granularity, stats.seconds_features, stats.seconds_fit,
+              stats.seconds_untangle);
   std::printf("winner exact     %.4f (%llu of %llu checked steps)\n", m.exact,
               static_cast<unsigned long long>(m.checked.winner_exact),
               static_cast<unsigned long long>(m.checked.winner_checks));
@@ -416,7 +419,7 @@ main(int argc, char** argv)
     }
   }
   if (!options.truth_file.empty() &&
-      !scoreAgainstTruth(mesh, samples, options.truth_file, m.label, m.stats,
+      !scoreAgainstTruth(mesh, samples, options.truth_file, m.label, m.stats, metrics,
                          options.feature_report))
     return 1;
   if (!options.report.empty())

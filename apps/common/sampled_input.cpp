@@ -4,28 +4,13 @@
  */
 #include "sampled_input.h"
 
-#include <pcl_sgc/engine.h>
 #include <pcl_sgc/sample_budget.h>
 
-#include <algorithm>
 #include <filesystem>
 
 namespace pcl {
 namespace sgc {
 namespace apps {
-
-namespace {
-
-/** A target derived from the input count is kept for the whole input. */
-void
-keepVertexTarget(Parameters& parameters, std::uint64_t input_points)
-{
-  if (parameters.target_vertices == 0)
-    parameters.target_vertices = static_cast<std::uint32_t>(std::min<std::uint64_t>(
-        defaultVertexTarget(static_cast<std::size_t>(input_points)), 0xffffffffu));
-}
-
-} // namespace
 
 std::uint64_t
 fileSampleBudget(const Parameters& parameters,
@@ -40,6 +25,28 @@ fileSampleBudget(const Parameters& parameters,
   return sampleBudget(parameters, points);
 }
 
+namespace {
+
+/** read(budget) within fileSampleBudget(); when it kept fewer points than the file has
+ * finite ones, the vertex target follows the whole input. */
+template <typename Read>
+bool
+readWithinBudget(const std::string& path,
+                 const PointFileHeader& header,
+                 Parameters& parameters,
+                 const PointFileStatistics& statistics,
+                 Read read)
+{
+  const std::uint64_t budget = fileSampleBudget(parameters, path, header);
+  if (!read(budget))
+    return false;
+  if (statistics.finite_points > budget)
+    keepVertexTarget(parameters, statistics.finite_points);
+  return true;
+}
+
+} // namespace
+
 bool
 readSampledPoints(const std::string& path,
                   const PointFileHeader& header,
@@ -49,28 +56,33 @@ readSampledPoints(const std::string& path,
                   std::string& error,
                   const ReadProgressCallback& progress)
 {
-  const std::uint64_t budget = fileSampleBudget(parameters, path, header);
-  if (!readPointsSubsampled(path, budget, parameters.seed, points, statistics, error, progress))
-    return false;
-  if (points.size() < statistics.finite_points)
-    keepVertexTarget(parameters, statistics.finite_points);
-  return true;
+  return readWithinBudget(path, header, parameters, statistics, [&](std::uint64_t budget) {
+    return readPointsSubsampled(path, budget, parameters.seed, points, statistics, error, progress);
+  });
+}
+
+bool
+readSampledCloud(const std::string& path,
+                 const PointFileHeader& header,
+                 Parameters& parameters,
+                 pcl::PCLPointCloud2& cloud,
+                 PointFileStatistics& statistics,
+                 std::string& error,
+                 const ReadProgressCallback& progress)
+{
+  return readWithinBudget(path, header, parameters, statistics, [&](std::uint64_t budget) {
+    return readCloudSubsampled(path, budget, parameters.seed, cloud, statistics, error, progress);
+  });
 }
 
 std::size_t
 applySampleBudget(Points& points, Parameters& parameters)
 {
   const std::size_t n = points.size();
-  const std::uint64_t budget = sampleBudget(parameters, n);
-  if (n <= budget)
-    return n;
-  ReservoirSampler sampler(budget, parameters.seed);
+  const auto every = [](const Eigen::Vector3d&) { return true; };
   Points kept;
-  kept.reserve(static_cast<std::size_t>(budget));
-  for (const Eigen::Vector3d& p : points)
-    sampler.offer(p, kept);
-  points = std::move(kept);
-  keepVertexTarget(parameters, n);
+  if (subsampleWithinBudget(parameters, n, points, every, kept))
+    points = std::move(kept);
   return n;
 }
 
