@@ -5,7 +5,8 @@
 # DATA_DIR defaults to ../shared/data, BUILD_DIR to build (a Release build with
 # apps and tests). SEEDS=N runs seeds 1..N of each case (default: the counts in
 # the table below); JOBS=N runs N reconstructions at a time (default 2);
-# ARGS="..." adds options to every run (e.g. ARGS="-steps_per_split 50").
+# ARGS="..." adds options to every run (e.g. ARGS="-steps_per_split 50"); ONLY=REGEX runs
+# the rows whose "label vertices" matches (e.g. ONLY="sphere.* 30000|fertility.* 20000").
 # A run counts as a success when pcl_sgc_reconstruct reports exactly the
 # expected components, genus and boundary loops, 0 non-manifold edges and
 # 0 self-intersecting face pairs.
@@ -44,6 +45,7 @@ export reconstruct work ARGS
 row() {
   local label="$1" input="$2" vertices="$3" seeds="${SEEDS:-$4}" expected="$5" target="$6"
   local results ok misses
+  [[ -z "${ONLY:-}" || "${label} ${vertices}" =~ ${ONLY} ]] || return 0
   results="$(seq 1 "${seeds}" | xargs -P "${jobs}" -I{} bash -c "one '${input}' ${vertices} {} '${expected}'")"
   ok="$(grep -c '^1$' <<< "${results}" || true)"
   misses="$(grep -v '^1$' <<< "${results}" | sed -E 's/^0 //' | sort -n | paste -sd ';' - | sed 's/;/; /g' || true)"

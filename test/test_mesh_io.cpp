@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include "procedural_shapes.h"
+#include "util/float_rounding.h"
 #include "scratch_directory.h"
 
 #include <csignal>
@@ -247,7 +248,7 @@ TEST_F(MeshIo, StlWarnsButWritesFloat)
   ASSERT_TRUE(loadTriangleMesh(path("m.stl"), back, error)) << error;
   ASSERT_FALSE(back.vertices.empty());
   const Eigen::Vector3d& first = mesh.vertices[mesh.triangles[0][0]];
-  EXPECT_EQ(back.vertices[back.triangles[0][0]], first.cast<float>().cast<double>());
+  EXPECT_EQ(back.vertices[back.triangles[0][0]], roundedToFloat(first));
 }
 
 TEST_F(MeshIo, ObjHeaderDoesNotNameTheTemporaryFile)

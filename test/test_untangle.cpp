@@ -2,18 +2,20 @@
  * pcl_sgc - Surface reconstruction with Smart Growing Cells for PCL.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "refinement/untangle.h"
-#include "util/assert.h"
-
 #include <pcl_sgc/engine.h>
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/self_intersections.h>
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
+#include "refinement/untangle.h"
 #include "run_engine.h"
+#include "util/assert.h"
+#include "util/float_rounding.h"
 
 #include <cmath>
 #include <utility>
@@ -45,6 +47,21 @@ untangleIntersecting(NeuralMesh& mesh)
   return report;
 }
 
+/** Checks that mesh is one closed manifold surface of genus 0 without
+ * self-intersections. */
+void
+expectClosedSphere(const TriangleMesh& mesh)
+{
+  EXPECT_EQ(findSelfIntersections(mesh, 0).face_pairs, 0u);
+  const TopologyReport topology = computeTopology(mesh);
+  EXPECT_EQ(topology.components, 1u);
+  EXPECT_EQ(topology.boundary_loops, 0u);
+  EXPECT_EQ(topology.euler_characteristic, 2);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
+  EXPECT_EQ(topology.non_manifold_vertices, 0u);
+  EXPECT_TRUE(topology.oriented);
+}
+
 TEST(Untangle, LeavesAMeshWithoutIntersectionsUntouched)
 {
   const TriangleMesh sphere = icosphere(3);
@@ -57,7 +74,7 @@ TEST(Untangle, LeavesAMeshWithoutIntersectionsUntouched)
   const TriangleMesh after = toTriangleMesh(mesh);
   ASSERT_EQ(after.vertices.size(), sphere.vertices.size());
   for (std::size_t i = 0; i < after.vertices.size(); ++i)
-    EXPECT_EQ(after.vertices[i], sphere.vertices[i].cast<float>().cast<double>());
+    EXPECT_EQ(after.vertices[i], roundedToFloat(sphere.vertices[i]));
 }
 
 TEST(Untangle, RelaxingUnfoldsAFoldedFan)
@@ -107,15 +124,73 @@ TEST(Untangle, NoisySphereAtOneVertexPerSampleComesOutClean)
     const TriangleMesh mesh = runEngine(samples, p, &stats);
     EXPECT_GT(stats.untangled_pairs, 0u);
     EXPECT_EQ(stats.self_intersecting_pairs, 0u);
-    EXPECT_EQ(findSelfIntersections(mesh, 0).face_pairs, 0u);
-    const TopologyReport topology = computeTopology(mesh);
-    EXPECT_EQ(topology.components, 1u);
-    EXPECT_EQ(topology.boundary_loops, 0u);
-    EXPECT_EQ(topology.euler_characteristic, 2);
-    EXPECT_EQ(topology.non_manifold_edges, 0u);
-    EXPECT_EQ(topology.non_manifold_vertices, 0u);
-    EXPECT_TRUE(topology.oriented);
+    expectClosedSphere(mesh);
   }
+}
+
+TEST(Untangle, DeletingLeavesAClosedSurfaceClosed)
+{
+  // A knot in a closed icosphere: a vertex and its ring drawn together to a
+  // thousandth of their size and turned over (each point mirrored through
+  // the vertex), so the tiny faces of its fan and the long faces around them
+  // fold through each other. Without pushing and relaxing, faces are deleted
+  // there; the holes so opened are closed again (widened first where a fan
+  // still meets the knot): the sphere stays closed.
+  const TriangleMesh sphere = icosphere(3);
+  TriangleMesh knotted = sphere;
+  const Eigen::Vector3d centre = sphere.vertices[0];
+  for (const Triangle& t : sphere.triangles)
+    if (t[0] == 0 || t[1] == 0 || t[2] == 0)
+      for (const std::uint32_t v : t)
+        knotted.vertices[v] = centre - 1e-3 * (sphere.vertices[v] - centre);
+  UntangleOptions delete_only;
+  delete_only.push_rounds = 0;
+  delete_only.relax_rounds = 0;
+  NeuralMesh mesh = toNeuralMesh(knotted);
+  ASSERT_GT(pairsOf(mesh), 0u);
+  std::vector<VertexId> removed;
+  const UntangleReport report = untangle(mesh, delete_only, {}, removed);
+  EXPECT_GT(report.deleted_faces, 0u);
+  EXPECT_GT(report.refilled_holes, 0u);
+  EXPECT_EQ(mesh.validate(), "");
+  expectClosedSphere(toTriangleMesh(mesh));
+
+  NeuralMesh with_defaults = toNeuralMesh(knotted);
+  untangleIntersecting(with_defaults);
+  expectClosedSphere(toTriangleMesh(with_defaults));
+}
+
+TEST(Untangle, FindsPairsThatOnlyTouchOnceRoundedToFloat)
+{
+  // Two triangles in parallel planes x = 1 and x = 1 + 1e-9 (where the output
+  // puts them), one over the other: apart in double, coplanar and overlapping
+  // once the coordinates are rounded to float, as files store them.
+  TriangleMesh two;
+  two.vertices = {{0.0, 0.0, 0.0},
+                  {0.0, 1.0, 0.0},
+                  {0.0, 0.0, 1.0},
+                  {1.0, 0.1, 0.1},
+                  {1.0, 0.9, 0.1},
+                  {1.0, 0.1, 0.9}};
+  two.triangles = {{0, 1, 2}, {3, 4, 5}};
+  NeuralMesh mesh = toNeuralMesh(two);
+  const Placement place = [](const NeuralMesh::Position& q) {
+    return Eigen::Vector3d(1.0 + 1e-9 * q.x(), q.y(), q.z());
+  };
+  std::vector<VertexId> removed;
+  const UntangleReport report = untangle(mesh, UntangleOptions(), place, removed);
+  EXPECT_EQ(report.pairs_before, 1u);
+  TriangleMesh saved = toTriangleMesh(mesh);
+  for (Eigen::Vector3d& v : saved.vertices)
+    v = roundedToFloat(place(v.cast<float>()));
+  EXPECT_EQ(findSelfIntersections(saved, 0).face_pairs, 0u);
+}
+
+TEST(FloatRounding, RoundsEveryCoordinate)
+{
+  // 0.1 rounded to float is 0x1.99999ap-4 (0.100000001490116...).
+  EXPECT_EQ(roundedToFloat(Eigen::Vector3d(0.1, 0.1, 0.1)),
+            Eigen::Vector3d::Constant(0x1.99999ap-4));
 }
 
 TEST(ClosedFragments, ANoiseBallOverAnOpenSheetIsRemoved)

@@ -11,6 +11,7 @@
  * check the disk themselves, with the points given as double when the cloud has them. */
 #include "mesh_files.h"
 #include "io_detail.h"
+#include "util/float_rounding.h"
 
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
@@ -454,7 +455,7 @@ writeStlMesh(const std::string& path, const pcl::PolygonMesh& mesh, std::string&
     Points xyz;
     extractXyz(mesh.cloud, xyz);
     for (const Eigen::Vector3d& p : xyz)
-      if (p.cast<float>().cast<double>() != p) {
+      if (roundedToFloat(p) != p) {
         PCL_WARN("[pcl::sgc::savePolygonMesh] STL stores float32 coordinates: the double "
                  "coordinates of the mesh lose precision (.ply, .vtk and .obj keep them)\n");
         break;

@@ -360,9 +360,10 @@ Trainer::untangleMesh(Statistics& s)
   s.seconds_untangle += spent;
   if (report.pairs_before != 0)
     PCL_DEBUG("[pcl::sgc::untangle] %zu self-intersecting face pairs: %zu vertex moves pushing "
-              "faces apart, %zu vertices relaxed, %zu faces deleted, in %.2f s\n",
+              "faces apart, %zu vertices relaxed, %zu faces deleted, %zu holes so opened closed "
+              "again, in %.2f s\n",
               report.pairs_before, report.pushed_vertices, report.relaxed_vertices,
-              report.deleted_faces, spent);
+              report.deleted_faces, report.refilled_holes, spent);
 }
 
 void

@@ -4,7 +4,9 @@
  */
 #include "refinement/untangle.h"
 
+#include "topology/cleanup.h"
 #include "topology/cut_out.h"
+#include "util/float_rounding.h"
 
 #include <pcl_sgc/self_intersections.h>
 
@@ -66,7 +68,7 @@ intersectingPairs(const NeuralMesh& mesh, const Placement& place, unsigned threa
     return pairs;
   bool rounded = false;
   for (Eigen::Vector3d& p : copy.vertices) {
-    const Eigen::Vector3d q = p.cast<float>().cast<double>();
+    const Eigen::Vector3d q = roundedToFloat(p);
     rounded = rounded || q != p;
     p = q;
   }
@@ -238,6 +240,317 @@ deleteLargerFaces(NeuralMesh& mesh, const FacePairs& pairs, std::vector<VertexId
   return before - mesh.numFaces();
 }
 
+/** Rounds of relaxing the faces of pairs and the rings around them (see
+ * UntangleOptions::relax_rounds); pairs is updated. The distinct vertices
+ * moved are counted in report. */
+void
+relaxRounds(NeuralMesh& mesh,
+            FacePairs& pairs,
+            const UntangleOptions& options,
+            const Placement& place,
+            UntangleReport& report)
+{
+  std::vector<char> relaxed(mesh.vertexCapacity(), 0);
+  for (unsigned round = 0; round < options.relax_rounds && !pairs.empty(); ++round) {
+    const std::vector<VertexId> region =
+        regionAround(mesh, facesOf(mesh, pairs), std::min(round, options.max_rings));
+    std::vector<Vec3> before(region.size());
+    for (std::size_t i = 0; i < region.size(); ++i)
+      before[i] = mesh.position(region[i]);
+    relax(mesh, region, options);
+    FacePairs relaxed_pairs = intersectingPairs(mesh, place, options.threads);
+    if (relaxed_pairs.size() > pairs.size()) {
+      // Relaxing made it no better here: the moves are undone.
+      for (std::size_t i = 0; i < region.size(); ++i)
+        mesh.position(region[i]) = before[i];
+      return;
+    }
+    for (const VertexId v : region)
+      if (!relaxed[v.idx]) {
+        relaxed[v.idx] = 1;
+        ++report.relaxed_vertices;
+      }
+    pairs = std::move(relaxed_pairs);
+  }
+}
+
+/** Deletes faces until nothing intersects (deleting faces cannot make new
+ * intersections, so this ends with none). \return the faces deleted. */
+std::size_t
+deleteUntilClean(NeuralMesh& mesh,
+                 FacePairs& pairs,
+                 const UntangleOptions& options,
+                 const Placement& place,
+                 std::vector<VertexId>& removed)
+{
+  std::size_t deleted = 0;
+  while (!pairs.empty()) {
+    deleted += deleteLargerFaces(mesh, pairs, removed);
+    pairs = intersectingPairs(mesh, place, options.threads);
+  }
+  return deleted;
+}
+
+/** Per vertex slot, 1 where the vertex is in a closed component (label:
+ * the components). */
+std::vector<char>
+inClosedComponents(const NeuralMesh& mesh, const std::vector<std::uint32_t>& label)
+{
+  std::vector<char> open(label.size(), 0);
+  for (std::uint32_t i = 0; i < label.size(); ++i) {
+    const VertexId v(i);
+    if (!mesh.isDeleted(v) && !mesh.isIsolated(v) && mesh.isBoundary(v))
+      open[label[i]] = 1;
+  }
+  std::vector<char> closed(label.size(), 0);
+  for (std::uint32_t i = 0; i < label.size(); ++i)
+    closed[i] = !open[label[i]];
+  return closed;
+}
+
+/** The holes (boundary loops, as their half-edges in order) of at most
+ * max_edges edges in components that were closed (was_closed, per vertex
+ * slot then): where deletions opened a closed surface. */
+std::vector<std::vector<HalfedgeId>>
+openedHoles(const NeuralMesh& mesh, const std::vector<char>& was_closed, std::size_t max_edges)
+{
+  std::vector<std::vector<HalfedgeId>> holes;
+  std::vector<char> seen(mesh.vertexCapacity(), 0);
+  for (std::uint32_t i = 0; i < was_closed.size(); ++i) {
+    const VertexId v(i);
+    if (seen[i] || !was_closed[i] || mesh.isDeleted(v) || mesh.isIsolated(v) || !mesh.isBoundary(v))
+      continue;
+    std::vector<HalfedgeId> loop;
+    const HalfedgeId start = mesh.halfedge(v);
+    HalfedgeId h = start;
+    do {
+      loop.push_back(h);
+      const VertexId w = mesh.toVertex(h);
+      seen[w.idx] = 1;
+      h = mesh.next(h);
+    } while (h != start && loop.size() <= max_edges);
+    if (h == start && loop.size() <= max_edges)
+      holes.push_back(std::move(loop));
+  }
+  return holes;
+}
+
+/** A fan closing a hole: its new centre vertex and faces. */
+struct Fill {
+  VertexId centre;
+  std::vector<FaceId> faces;
+};
+
+/** Takes fill out of the mesh again (the centre vertex goes to removed). */
+void
+removeFill(NeuralMesh& mesh, const Fill& fill, std::vector<VertexId>& removed)
+{
+  for (const FaceId f : fill.faces)
+    if (!mesh.isDeleted(f)) // a neighbouring hole's widening may have taken it
+      mesh.deleteFace(f, &removed);
+  if (!mesh.isDeleted(fill.centre))
+    mesh.deleteVertex(fill.centre, &removed);
+}
+
+/** Closes the hole with a fan of faces around a new vertex at the mean of its
+ * corners (a hole of three edges has no other triangulation than the face
+ * deleted there). \return false, mesh unchanged, when a face is refused. */
+bool
+fillWithFan(NeuralMesh& mesh,
+            const std::vector<HalfedgeId>& loop,
+            Fill& fill,
+            std::vector<VertexId>& removed)
+{
+  Vec3 centre = Vec3::Zero();
+  for (const HalfedgeId h : loop)
+    centre += mesh.position(mesh.fromVertex(h));
+  fill.centre = mesh.addVertex(centre / static_cast<float>(loop.size()));
+  fill.faces.clear();
+  for (const HalfedgeId h : loop) {
+    const FaceId f = mesh.addTriangle(mesh.fromVertex(h), mesh.toVertex(h), fill.centre);
+    if (!f.valid()) {
+      removeFill(mesh, fill, removed);
+      return false;
+    }
+    fill.faces.push_back(f);
+  }
+  return true;
+}
+
+/** Mean length of the edges of the live faces (each interior edge twice). */
+float
+meanFaceEdge(const NeuralMesh& mesh)
+{
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::uint32_t f = 0; f < mesh.faceCapacity(); ++f) {
+    if (mesh.isDeleted(FaceId(f)))
+      continue;
+    const auto v = mesh.faceVertices(FaceId(f));
+    for (int k = 0; k < 3; ++k)
+      sum += (mesh.position(v[k]) - mesh.position(v[(k + 1) % 3])).norm();
+    count += 3;
+  }
+  return count == 0 ? 0.0f : static_cast<float>(sum / static_cast<double>(count));
+}
+
+/** True when every face that fill's faces intersect (pairs) has a corner
+ * within two rings of the fill, and one of them is a knot face (all its
+ * edges shorter than knot_edge): a knot of tiny faces next to the hole, which
+ * a larger hole takes in, not regular surface passing through (widening
+ * there cuts through the surface). */
+bool
+meetsOnlyANearKnot(const NeuralMesh& mesh,
+                   const Fill& fill,
+                   const FacePairs& pairs,
+                   float knot_edge)
+{
+  const auto in_fill = [&](FaceId f) {
+    return std::find(fill.faces.begin(), fill.faces.end(), f) != fill.faces.end();
+  };
+  std::vector<char> near(mesh.vertexCapacity(), 0);
+  for (const VertexId v : regionAround(mesh, fill.faces, 2))
+    near[v.idx] = 1;
+  bool knot = false;
+  for (const auto& p : pairs)
+    for (int k = 0; k < 2; ++k) {
+      if (!in_fill(p[k]) || mesh.isDeleted(p[1 - k]))
+        continue;
+      const auto corners = mesh.faceVertices(p[1 - k]);
+      if (!std::any_of(
+              corners.begin(), corners.end(), [&](VertexId c) { return near[c.idx] != 0; }))
+        return false;
+      bool tiny = true;
+      for (int e = 0; e < 3; ++e)
+        tiny = tiny &&
+               (mesh.position(corners[e]) - mesh.position(corners[(e + 1) % 3])).norm() < knot_edge;
+      knot = knot || tiny;
+    }
+  return knot;
+}
+
+/** Takes fill out and widens its hole by the faces around the hole's
+ * corners; the corners of the faces deleted are appended to touched.
+ * \return the faces deleted (the fill's not counted). */
+std::size_t
+widenHole(NeuralMesh& mesh,
+          const Fill& fill,
+          std::vector<VertexId>& touched,
+          std::vector<VertexId>& removed)
+{
+  std::vector<VertexId> corners;
+  for (const FaceId f : fill.faces)
+    for (const VertexId v : mesh.faceVertices(f))
+      if (v != fill.centre)
+        corners.push_back(v);
+  removeFill(mesh, fill, removed);
+  std::vector<FaceId> ring;
+  for (const VertexId v : corners)
+    if (!mesh.isDeleted(v))
+      mesh.forEachOutgoing(v, [&](HalfedgeId h) {
+        if (!mesh.isBoundary(h))
+          ring.push_back(mesh.face(h));
+      });
+  std::sort(ring.begin(), ring.end(), [](FaceId a, FaceId b) { return a.idx < b.idx; });
+  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+  for (const FaceId f : ring) {
+    for (const VertexId v : mesh.faceVertices(f))
+      touched.push_back(v);
+    mesh.deleteFace(f, &removed);
+  }
+  return ring.size();
+}
+
+/** Closes again the holes the deletions opened in closed components
+ * (was_closed: before them), each with a fan. A fan that intersects is
+ * taken out; where it met only a knot of tiny faces next to it, its hole is
+ * widened for the next pass. No vertex moves, so the mesh is left without
+ * intersections (checked). \return the holes closed. */
+std::size_t
+refillOpenedHoles(NeuralMesh& mesh,
+                  const std::vector<char>& was_closed,
+                  const UntangleOptions& options,
+                  const Placement& place,
+                  UntangleReport& report,
+                  std::vector<VertexId>& removed)
+{
+  std::vector<Fill> fills;
+  for (const std::vector<HalfedgeId>& loop : openedHoles(mesh, was_closed, options.refill_edges)) {
+    Fill fill;
+    if (fillWithFan(mesh, loop, fill, removed))
+      fills.push_back(std::move(fill));
+  }
+  if (fills.empty())
+    return 0;
+  FacePairs pairs = intersectingPairs(mesh, place, options.threads);
+  std::vector<char> intersecting(mesh.faceCapacity(), 0);
+  for (const auto& p : pairs)
+    intersecting[p[0].idx] = intersecting[p[1].idx] = 1;
+  // A knot face: all edges under a tenth of the mean edge.
+  const float knot_edge = 0.1f * meanFaceEdge(mesh);
+  std::size_t kept = 0;
+  std::vector<VertexId> touched;
+  for (const Fill& fill : fills) {
+    const auto hit = [&](FaceId f) { return intersecting[f.idx] != 0 || mesh.isDeleted(f); };
+    const bool meets = std::any_of(fill.faces.begin(), fill.faces.end(), hit);
+    const auto gone = [&](FaceId f) { return mesh.isDeleted(f); };
+    if (!meets)
+      ++kept;
+    else if (std::none_of(fill.faces.begin(), fill.faces.end(), gone) &&
+             meetsOnlyANearKnot(mesh, fill, pairs, knot_edge))
+      report.deleted_faces += widenHole(mesh, fill, touched, removed);
+    else
+      removeFill(mesh, fill, removed);
+  }
+  const std::size_t before = mesh.numFaces();
+  cureNeedleEyes(mesh, std::move(touched), removed);
+  report.deleted_faces += before - mesh.numFaces();
+  pairs = intersectingPairs(mesh, place, options.threads);
+  report.deleted_faces += deleteUntilClean(mesh, pairs, options, place, removed);
+  return kept;
+}
+
+/** Deletes the closed pieces the untangling cut loose: where a component of
+ * the mesh before it (label: its components then) is now in several, the
+ * closed ones with under kLooseShare of the largest one's faces (knots of
+ * tiny faces cut off and closed by their fans). Open pieces are kept: on a
+ * scan they still cover samples. */
+void
+removeCutLoosePieces(NeuralMesh& mesh,
+                     const std::vector<std::uint32_t>& label,
+                     std::vector<VertexId>& removed)
+{
+  constexpr double kLooseShare = 0.01;
+  const std::vector<std::uint32_t> now = componentLabels(mesh);
+  std::vector<std::size_t> faces(now.size(), 0);
+  std::vector<char> open(now.size(), 0);
+  std::vector<std::uint32_t> was(now.size(), VertexId::kInvalid); // piece -> component before
+  for (std::uint32_t f = 0; f < mesh.faceCapacity(); ++f) {
+    if (mesh.isDeleted(FaceId(f)))
+      continue;
+    for (const VertexId v : mesh.faceVertices(FaceId(f)))
+      if (v.idx < label.size())
+        was[now[v.idx]] = label[v.idx];
+    ++faces[now[mesh.faceVertices(FaceId(f))[0].idx]];
+  }
+  for (std::uint32_t i = 0; i < now.size(); ++i)
+    if (!mesh.isDeleted(VertexId(i)) && !mesh.isIsolated(VertexId(i)) &&
+        mesh.isBoundary(VertexId(i)))
+      open[now[i]] = 1;
+  std::vector<std::size_t> largest(label.size(), 0); // per component before: its largest piece
+  for (std::uint32_t i = 0; i < now.size(); ++i)
+    if (was[i] != VertexId::kInvalid)
+      largest[was[i]] = std::max(largest[was[i]], faces[i]);
+  for (std::uint32_t i = 0; i < now.size(); ++i) {
+    const VertexId v(i);
+    const std::uint32_t piece = now[i];
+    if (!mesh.isDeleted(v) && !mesh.isIsolated(v) && !open[piece] &&
+        was[piece] != VertexId::kInvalid &&
+        static_cast<double>(faces[piece]) < kLooseShare * static_cast<double>(largest[was[piece]]))
+      mesh.deleteVertex(v, &removed);
+  }
+}
+
 } // namespace
 
 UntangleReport
@@ -264,32 +577,17 @@ untangle(NeuralMesh& mesh,
     report.pushed_vertices += corners.size();
     pairs = std::move(pushed_pairs);
   }
-  std::vector<char> relaxed(mesh.vertexCapacity(), 0);
-  for (unsigned round = 0; round < options.relax_rounds && !pairs.empty(); ++round) {
-    const std::vector<VertexId> region =
-        regionAround(mesh, facesOf(mesh, pairs), std::min(round, options.max_rings));
-    std::vector<Vec3> before(region.size());
-    for (std::size_t i = 0; i < region.size(); ++i)
-      before[i] = mesh.position(region[i]);
-    relax(mesh, region, options);
-    FacePairs relaxed_pairs = intersectingPairs(mesh, place, options.threads);
-    if (relaxed_pairs.size() > pairs.size()) {
-      // Relaxing made it no better here: the moves are undone.
-      for (std::size_t i = 0; i < region.size(); ++i)
-        mesh.position(region[i]) = before[i];
-      break;
+  relaxRounds(mesh, pairs, options, place, report);
+  if (!pairs.empty()) {
+    const std::vector<std::uint32_t> label = componentLabels(mesh);
+    const std::vector<char> was_closed = inClosedComponents(mesh, label);
+    report.deleted_faces += deleteUntilClean(mesh, pairs, options, place, removed);
+    for (unsigned pass = 0; pass < options.refill_passes; ++pass) {
+      const std::size_t closed =
+          refillOpenedHoles(mesh, was_closed, options, place, report, removed);
+      report.refilled_holes += closed;
     }
-    for (const VertexId v : region)
-      if (!relaxed[v.idx]) {
-        relaxed[v.idx] = 1;
-        ++report.relaxed_vertices;
-      }
-    pairs = std::move(relaxed_pairs);
-  }
-  // Deleting faces cannot make new intersections: this ends with none.
-  while (!pairs.empty()) {
-    report.deleted_faces += deleteLargerFaces(mesh, pairs, removed);
-    pairs = intersectingPairs(mesh, place, options.threads);
+    removeCutLoosePieces(mesh, label, removed);
   }
   report.pairs_after = pairs.size();
   return report;

@@ -15,7 +15,7 @@
  * faces that intersect each other are found with the exact detector and
  * repaired where they are, first by pushing them apart, then by relaxing the
  * vertices around them, and as a last resort by deleting the larger face of
- * each pair. */
+ * each pair and closing the small holes so opened again. */
 
 namespace pcl {
 namespace sgc {
@@ -37,6 +37,15 @@ struct UntangleOptions {
    * way to the mean of its neighbours (along its boundary on a boundary). */
   unsigned relax_sweeps = 2;
   float relax_weight = 0.5f;
+  /** \brief Holes of at most refill_edges edges that the deletions opened
+   * in a component that was closed are closed again, each with a fan of
+   * faces around a new vertex; a fan that intersects is taken out again, and
+   * where it met only faces next to it among which a knot of tiny faces (all
+   * edges under a tenth of the mean edge) its hole is widened by the faces
+   * around it for the next pass. Up to refill_passes passes (0 = the holes
+   * stay open). */
+  std::size_t refill_edges = 16;
+  unsigned refill_passes = 3;
   /** \brief Threads the intersection checks run on (0 = every core); the
    * result is the same for any number. */
   unsigned threads = 0;
@@ -48,11 +57,12 @@ using Placement = std::function<Eigen::Vector3d(const NeuralMesh::Position&)>;
 
 /** \brief What untangle() did. */
 struct UntangleReport {
-  std::size_t pairs_before = 0; ///< intersecting face pairs found at the start
-  std::size_t pairs_after = 0;  ///< left at the end: always 0
+  std::size_t pairs_before = 0;     ///< intersecting face pairs found at the start
+  std::size_t pairs_after = 0;      ///< left at the end: always 0
   std::size_t pushed_vertices = 0;  ///< vertex moves pushing faces apart
   std::size_t relaxed_vertices = 0; ///< distinct vertices moved by relaxing
   std::size_t deleted_faces = 0;    ///< faces deleted as the last resort (needle eyes' included)
+  std::size_t refilled_holes = 0;   ///< holes so opened and closed again (refill_edges)
 };
 
 /** \brief Removes every self-intersection of mesh (pairs of faces that share
