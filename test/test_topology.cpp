@@ -113,6 +113,25 @@ TEST(Topology, DoubleTorusBecomesGenus2)
   expectCleanMesh(samples, mesh);
 }
 
+TEST(Topology, ASphereSampledTwentyTimesDenserOnOneHalfIsOneClosedSurface)
+{
+  // Issue 21: 40,000 samples, 20:1 between the halves, one closed surface at
+  // 2,000, 10,000 and 30,000 vertices. At 30,000 the sparse half holds about
+  // one sample per vertex (bench/topology_seeds.sh measures the seeds: 8 of
+  // 10 there); this is engine seed 1.
+  const Points samples = test::sampleLopsidedSphere(40000, 20.0, 1);
+  for (const std::uint32_t vertices : {2000u, 10000u, 30000u}) {
+    SCOPED_TRACE(vertices);
+    const TriangleMesh mesh = reconstruct(samples, vertices, true);
+    const TopologyReport t = computeTopology(mesh);
+    EXPECT_EQ(t.components, 1u);
+    EXPECT_EQ(genera(t), std::vector<long>{0});
+    EXPECT_EQ(t.boundary_loops, 0u);
+    EXPECT_EQ(t.non_manifold_edges, 0u);
+    EXPECT_TRUE(t.oriented);
+  }
+}
+
 TEST(Topology, SeparateObjectsBecomeSeparateComponents)
 {
   const Points samples = test::sampleSpheresAndTorus(32000, 1);
