@@ -487,24 +487,6 @@ facesOffsets(const NeuralMesh& mesh,
   return offsets;
 }
 
-/** The feature planes the groups of faces of v's two-ring outline (with
- * normals faces_normals, from normalGroups()), confirmed by the samples. */
-bool
-facesPlanes(const NeuralMesh& mesh,
-            VertexId v,
-            const std::vector<RingFace>& faces,
-            const std::vector<Vec3>& faces_normals,
-            float min_cosine,
-            const Tolerance& tol,
-            const std::vector<Vec3>& samples,
-            std::vector<Vec3>& normals,
-            std::vector<float>& offsets)
-{
-  normals = faces_normals;
-  offsets = facesOffsets(mesh, v, faces, faces_normals, tol, samples);
-  return confirmPlanes(samples, min_cosine, tol, faces_normals, normals, offsets);
-}
-
 /** The samples not taken, of every stride-th one, within tolerance of the
  * plane n . x = d. */
 std::size_t
@@ -606,6 +588,13 @@ bentDistance(const BentSurface& b, const Vec3& x)
   return g > 0.0f ? f / g : f;
 }
 
+/** Distance from a sample to bent surface k (bentDistance()). */
+SurfaceDistance
+bentSurfacesDistance(const std::vector<BentSurface>& bent)
+{
+  return [&bent](std::size_t k, const Vec3& s) { return bentDistance(bent[k], s); };
+}
+
 /** Fits the surface's height field to the points by least squares (its
  * frame kept), by the normal equations in coordinates divided by `scale`
  * (about an edge length, so that they are well conditioned); false for
@@ -663,7 +652,7 @@ fitBentSurfaces(const std::vector<Vec3>& samples,
     bent[k].u_axis = normals[k].unitOrthogonal();
     bent[k].v_axis = normals[k].cross(bent[k].u_axis);
   }
-  const SurfaceDistance distance = [&bent](std::size_t k, const Vec3& s) { return bentDistance(bent[k], s); };
+  const SurfaceDistance distance = bentSurfacesDistance(bent);
   for (int round = 0; round < kBentRounds; ++round) {
     const float reach = round == 0 ? tol.reach : tol.rough;
     std::array<std::vector<Vec3>, 2> members;
@@ -707,7 +696,7 @@ bentPlanes(const std::vector<Vec3>& samples,
   std::vector<BentSurface> bent;
   if (!fitBentSurfaces(samples, p, faces_normals, offsets, tol, edge, bent))
     return false;
-  const SurfaceDistance distance = [&bent](std::size_t k, const Vec3& s) { return bentDistance(bent[k], s); };
+  const SurfaceDistance distance = bentSurfacesDistance(bent);
   if (!samplesConfirm(samples, 2, distance, tol.fine))
     return false;
   planes.bent = bent;
@@ -837,12 +826,14 @@ findFeaturePlanes(const NeuralMesh& mesh,
   planes.bent.clear();
   planes.rays.clear();
   planes.reach = kMaxSnap * edge;
-  if (!facesPlanes(mesh, v, faces, faces_normals, min_cosine, tol, samples, normals, offsets) &&
-      !samplesPlanes(samples, mesh.position(v), min_cosine, tol, v.idx, normals, offsets)) {
-    planes.bent.clear();
-    return bentPlanes(samples, mesh.position(v), faces_normals,
-                      facesOffsets(mesh, v, faces, faces_normals, tol, samples), min_cosine, tol, edge, planes);
-  }
+  // The planes the groups of faces outline, confirmed by the samples; else
+  // those the samples alone show; else two bent surfaces from the faces' planes.
+  const std::vector<float> faces_offsets = facesOffsets(mesh, v, faces, faces_normals, tol, samples);
+  normals = faces_normals;
+  offsets = faces_offsets;
+  if (!confirmPlanes(samples, min_cosine, tol, faces_normals, normals, offsets) &&
+      !samplesPlanes(samples, mesh.position(v), min_cosine, tol, v.idx, normals, offsets))
+    return bentPlanes(samples, mesh.position(v), faces_normals, faces_offsets, min_cosine, tol, edge, planes);
   planes.normals = normals;
   planes.offsets = offsets;
   if (normals.size() == 3) {
