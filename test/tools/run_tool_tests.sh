@@ -337,6 +337,19 @@ make_cloud)
   expect_clean_failure "$MAKE" -conf in/scans.conf out/e.pcd -noise -1
   expect_clean_failure "$MAKE" -conf in/missing.conf out/e.pcd
   expect_clean_failure "$MAKE" -conf in/scans.conf out/e.ply
+  # From a mesh: an octahedron, one closed surface.
+  printf 'ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\nelement face 8\nproperty list uchar int vertex_indices\nend_header\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n' > in/octahedron.ply
+  expect_success "$MAKE" -mesh in/octahedron.ply -points 6000 out/m1.pcd
+  expect_success "$MAKE" -mesh in/octahedron.ply -points 6000 out/m2.pcd -q
+  cmp -s out/m1.pcd out/m2.pcd || fail "-mesh: the same seed gave another cloud"
+  grep -a -q "^POINTS 6000$" out/m1.pcd || fail "-mesh: not 6000 points"
+  expect_success "$RECONSTRUCT" out/m1.pcd out/m1.ply -vertices 800
+  grep -q "components 1, boundary loops 0, genus 0," stdout.txt ||
+    fail "-mesh: the octahedron's cloud is not one closed surface: $(cat stdout.txt)"
+  rm -f out/*
+  printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > in/flat.ply
+  expect_clean_failure "$MAKE" -mesh in/flat.ply out/e.pcd
+  expect_clean_failure "$MAKE" -mesh in/octahedron.ply -conf in/scans.conf out/e.pcd
   ;;
 reconstruct_fail_missing_input)
   expect_clean_failure "$RECONSTRUCT" in/does_not_exist.pcd out/mesh.ply
