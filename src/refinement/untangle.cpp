@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace pcl {
 namespace sgc {
@@ -335,7 +336,8 @@ openedHoles(const NeuralMesh& mesh, const std::vector<char>& was_closed, std::si
   return holes;
 }
 
-/** A fan closing a hole: its new centre vertex and faces. */
+/** A fan closing a hole: its new centre vertex (invalid for a fan from one
+ * of the hole's corners) and faces. */
 struct Fill {
   VertexId centre;
   std::vector<FaceId> faces;
@@ -348,7 +350,7 @@ removeFill(NeuralMesh& mesh, const Fill& fill, std::vector<VertexId>& removed)
   for (const FaceId f : fill.faces)
     if (!mesh.isDeleted(f)) // a neighbouring hole's widening may have taken it
       mesh.deleteFace(f, &removed);
-  if (!mesh.isDeleted(fill.centre))
+  if (fill.centre.valid() && !mesh.isDeleted(fill.centre))
     mesh.deleteVertex(fill.centre, &removed);
 }
 
@@ -376,6 +378,76 @@ fillWithFan(NeuralMesh& mesh,
   }
   return true;
 }
+
+/** Closes the hole with the fan from its corner corner (the loop's first
+ * half-edge leaves corner 0): no new vertex, the other corners' diagonals.
+ * \return false, mesh unchanged, when a face is refused (a diagonal that is
+ * an edge of the mesh already). */
+bool
+fillFromCorner(NeuralMesh& mesh,
+               const std::vector<HalfedgeId>& loop,
+               std::size_t corner,
+               Fill& fill,
+               std::vector<VertexId>& removed)
+{
+  const std::size_t n = loop.size();
+  const VertexId apex = mesh.fromVertex(loop[corner]);
+  fill.centre = VertexId();
+  fill.faces.clear();
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const HalfedgeId h = loop[(corner + i) % n];
+    const FaceId f = mesh.addTriangle(mesh.fromVertex(h), mesh.toVertex(h), apex);
+    if (!f.valid()) {
+      removeFill(mesh, fill, removed);
+      return false;
+    }
+    fill.faces.push_back(f);
+  }
+  return true;
+}
+
+/** The hole's corners, sorted: what names a hole from one pass to the next. */
+std::vector<std::uint32_t>
+holeKey(const NeuralMesh& mesh, const std::vector<HalfedgeId>& loop)
+{
+  std::vector<std::uint32_t> key;
+  for (const HalfedgeId h : loop)
+    key.push_back(mesh.fromVertex(h).idx);
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+/** Attempts made on each hole so far (holeKey()): attempt 0 is the fan
+ * around a new centre vertex, attempt a > 0 the fan from corner a - 1. */
+using HoleAttempts = std::map<std::vector<std::uint32_t>, std::size_t>;
+
+/** The next untried fill of the hole (attempts: see HoleAttempts); only the
+ * centre fan unless corners. False when none is left or every one left is
+ * refused. */
+bool
+fillNext(NeuralMesh& mesh,
+         const std::vector<HalfedgeId>& loop,
+         bool corners,
+         std::size_t& attempt,
+         Fill& fill,
+         std::vector<VertexId>& removed)
+{
+  // A hole of three edges has no other triangulation than one face.
+  const std::size_t attempts = corners && loop.size() > 3 ? loop.size() + 1 : 1;
+  for (; attempt < attempts; ++attempt) {
+    const bool filled = attempt == 0 ? fillWithFan(mesh, loop, fill, removed)
+                                     : fillFromCorner(mesh, loop, attempt - 1, fill, removed);
+    if (filled) {
+      ++attempt;
+      return true;
+    }
+  }
+  return false;
+}
+
+/// A piece the untangling cut off, with under this share of the faces of the
+/// largest piece of its component, is small (removeCutLoosePieces()).
+constexpr double kLooseShare = 0.01;
 
 /** Mean length of the edges of the live faces (each interior edge twice). */
 float
@@ -461,25 +533,68 @@ widenHole(NeuralMesh& mesh,
   return ring.size();
 }
 
+/** Per vertex slot: whether the piece of the mesh it is in now has under
+ * kLooseShare of the faces of the largest piece of its component before
+ * (label: the components then); false for a vertex of no face. */
+std::vector<char>
+inSmallPieces(const NeuralMesh& mesh, const std::vector<std::uint32_t>& label)
+{
+  const std::vector<std::uint32_t> now = componentLabels(mesh);
+  std::vector<std::size_t> faces(now.size(), 0);
+  std::vector<std::uint32_t> was(now.size(), VertexId::kInvalid); // piece -> component before
+  for (std::uint32_t f = 0; f < mesh.faceCapacity(); ++f) {
+    if (mesh.isDeleted(FaceId(f)))
+      continue;
+    for (const VertexId v : mesh.faceVertices(FaceId(f)))
+      if (v.idx < label.size())
+        was[now[v.idx]] = label[v.idx];
+    ++faces[now[mesh.faceVertices(FaceId(f))[0].idx]];
+  }
+  std::vector<std::size_t> largest(label.size(), 0); // per component before: its largest piece
+  for (std::uint32_t i = 0; i < now.size(); ++i)
+    if (was[i] != VertexId::kInvalid)
+      largest[was[i]] = std::max(largest[was[i]], faces[i]);
+  std::vector<char> small(now.size(), 0);
+  for (std::uint32_t i = 0; i < now.size(); ++i) {
+    const VertexId v(i);
+    const std::uint32_t piece = now[i];
+    small[i] = !mesh.isDeleted(v) && !mesh.isIsolated(v) && was[piece] != VertexId::kInvalid &&
+               static_cast<double>(faces[piece]) <
+                   kLooseShare * static_cast<double>(largest[was[piece]]);
+  }
+  return small;
+}
+
 /** Closes again the holes the deletions opened in closed components
- * (was_closed: before them), each with a fan. A fan that intersects is
- * taken out; where it met only a knot of tiny faces next to it, its hole is
- * widened for the next pass. No vertex moves, so the mesh is left without
- * intersections (checked). \return the holes closed. */
+ * (label: the components before them; was_closed: per vertex slot, whether
+ * its component was closed), each with its next untried fan (fillNext();
+ * the fans from the corners only in a piece that is not small, since a small
+ * piece so closed is deleted as cut loose while, open, it covers samples). A
+ * fan that intersects is taken out; where a centre fan met only a knot of
+ * tiny faces next to it, its hole is widened for the next pass. No vertex
+ * moves, so the mesh is left without intersections (checked).
+ * \return the holes closed; tried: whether any fan was tried. */
 std::size_t
 refillOpenedHoles(NeuralMesh& mesh,
+                  const std::vector<std::uint32_t>& label,
                   const std::vector<char>& was_closed,
                   const UntangleOptions& options,
                   const Placement& place,
+                  HoleAttempts& attempts,
                   UntangleReport& report,
-                  std::vector<VertexId>& removed)
+                  std::vector<VertexId>& removed,
+                  bool& tried)
 {
   std::vector<Fill> fills;
-  for (const std::vector<HalfedgeId>& loop : openedHoles(mesh, was_closed, options.refill_edges)) {
+  const std::vector<std::vector<HalfedgeId>> holes = openedHoles(mesh, was_closed, options.refill_edges);
+  const std::vector<char> small = holes.empty() ? std::vector<char>() : inSmallPieces(mesh, label);
+  for (const std::vector<HalfedgeId>& loop : holes) {
     Fill fill;
-    if (fillWithFan(mesh, loop, fill, removed))
+    const bool corners = !small[mesh.fromVertex(loop.front()).idx];
+    if (fillNext(mesh, loop, corners, attempts[holeKey(mesh, loop)], fill, removed))
       fills.push_back(std::move(fill));
   }
+  tried = !fills.empty();
   if (fills.empty())
     return 0;
   FacePairs pairs = intersectingPairs(mesh, place, options.threads);
@@ -496,7 +611,7 @@ refillOpenedHoles(NeuralMesh& mesh,
     const auto gone = [&](FaceId f) { return mesh.isDeleted(f); };
     if (!meets)
       ++kept;
-    else if (std::none_of(fill.faces.begin(), fill.faces.end(), gone) &&
+    else if (fill.centre.valid() && std::none_of(fill.faces.begin(), fill.faces.end(), gone) &&
              meetsOnlyANearKnot(mesh, fill, pairs, knot_edge))
       report.deleted_faces += widenHole(mesh, fill, touched, removed);
     else
@@ -520,35 +635,16 @@ removeCutLoosePieces(NeuralMesh& mesh,
                      const std::vector<std::uint32_t>& label,
                      std::vector<VertexId>& removed)
 {
-  constexpr double kLooseShare = 0.01;
+  const std::vector<char> small = inSmallPieces(mesh, label);
   const std::vector<std::uint32_t> now = componentLabels(mesh);
-  std::vector<std::size_t> faces(now.size(), 0);
   std::vector<char> open(now.size(), 0);
-  std::vector<std::uint32_t> was(now.size(), VertexId::kInvalid); // piece -> component before
-  for (std::uint32_t f = 0; f < mesh.faceCapacity(); ++f) {
-    if (mesh.isDeleted(FaceId(f)))
-      continue;
-    for (const VertexId v : mesh.faceVertices(FaceId(f)))
-      if (v.idx < label.size())
-        was[now[v.idx]] = label[v.idx];
-    ++faces[now[mesh.faceVertices(FaceId(f))[0].idx]];
-  }
   for (std::uint32_t i = 0; i < now.size(); ++i)
     if (!mesh.isDeleted(VertexId(i)) && !mesh.isIsolated(VertexId(i)) &&
         mesh.isBoundary(VertexId(i)))
       open[now[i]] = 1;
-  std::vector<std::size_t> largest(label.size(), 0); // per component before: its largest piece
   for (std::uint32_t i = 0; i < now.size(); ++i)
-    if (was[i] != VertexId::kInvalid)
-      largest[was[i]] = std::max(largest[was[i]], faces[i]);
-  for (std::uint32_t i = 0; i < now.size(); ++i) {
-    const VertexId v(i);
-    const std::uint32_t piece = now[i];
-    if (!mesh.isDeleted(v) && !mesh.isIsolated(v) && !open[piece] &&
-        was[piece] != VertexId::kInvalid &&
-        static_cast<double>(faces[piece]) < kLooseShare * static_cast<double>(largest[was[piece]]))
-      mesh.deleteVertex(v, &removed);
-  }
+    if (small[i] && !open[now[i]])
+      mesh.deleteVertex(VertexId(i), &removed);
 }
 
 } // namespace
@@ -582,11 +678,11 @@ untangle(NeuralMesh& mesh,
     const std::vector<std::uint32_t> label = componentLabels(mesh);
     const std::vector<char> was_closed = inClosedComponents(mesh, label);
     report.deleted_faces += deleteUntilClean(mesh, pairs, options, place, removed);
-    for (unsigned pass = 0; pass < options.refill_passes; ++pass) {
-      const std::size_t closed =
-          refillOpenedHoles(mesh, was_closed, options, place, report, removed);
-      report.refilled_holes += closed;
-    }
+    HoleAttempts attempts;
+    bool tried = true;
+    for (unsigned pass = 0; pass < options.refill_passes && tried; ++pass)
+      report.refilled_holes +=
+          refillOpenedHoles(mesh, label, was_closed, options, place, attempts, report, removed, tried);
     removeCutLoosePieces(mesh, label, removed);
   }
   report.pairs_after = pairs.size();

@@ -38,14 +38,15 @@ struct UntangleOptions {
   unsigned relax_sweeps = 2;
   float relax_weight = 0.5f;
   /** \brief Holes of at most refill_edges edges that the deletions opened
-   * in a component that was closed are closed again, each with a fan of
-   * faces around a new vertex; a fan that intersects is taken out again, and
-   * where it met only faces next to it among which a knot of tiny faces (all
-   * edges under a tenth of the mean edge) its hole is widened by the faces
-   * around it for the next pass. Up to refill_passes passes (0 = the holes
-   * stay open). */
+   * in a component that was closed are closed again, first with a fan of
+   * faces around a new vertex, then, pass after pass, with the fan from each
+   * of the hole's corners in turn; a fan that intersects is taken out again,
+   * and where a centre fan met only faces next to it among which a knot of
+   * tiny faces (all edges under a tenth of the mean edge) its hole is widened
+   * by the faces around it for the next pass. Up to refill_passes passes
+   * (0 = the holes stay open); the passes end when no hole is left to try. */
   std::size_t refill_edges = 16;
-  unsigned refill_passes = 3;
+  unsigned refill_passes = 8;
   /** \brief Threads the intersection checks run on (0 = every core); the
    * result is the same for any number. */
   unsigned threads = 0;
