@@ -25,6 +25,9 @@ awk 'NR == 2 { n = $1 } NR > 2 && NR <= 2 + n { print $1, $2, $3 }' \
   "${data}/aimshape_fertility/fertility.off" > "${work}/fertility.xyz"
 "${make_shape}" double_torus 30000 8 "${work}/double_torus.xyz"
 "${make_shape}" lopsided_sphere 40000 1 "${work}/lopsided_sphere.xyz"
+"${make_shape}" torus 20000 1 "${work}/torus.xyz"
+"${make_shape}" thin_torus 20000 1 "${work}/thin_torus.xyz"
+"${make_shape}" sphere_with_handle 40000 1 "${work}/sphere_with_handle.xyz"
 
 # One reconstruction: prints "1" when the topology is the expected one, else "0 <what it got>".
 # Arguments: input, vertices, seed, expected "components genus loops".
@@ -67,7 +70,15 @@ row() {
 row "fertility (23,188 vertices of the AIM@SHAPE mesh), genus 4" "${work}/fertility.xyz" 20000 40 "1 4 0" ">= 38 of 40"
 row "fertility, genus 4" "${work}/fertility.xyz" 10000 40 "1 4 0" ">= 36 of 40"
 row "double torus (test sampler, 26,129 points), genus 2" "${work}/double_torus.xyz" 10000 30 "1 2 0" ">= 29 of 30"
-for v in 2000 10000 30000; do
-  row "sphere 20:1 between halves (40,000 points), genus 0" "${work}/lopsided_sphere.xyz" "${v}" 10 "1 0 0" "all"
-done
+# Arguments: label, input, "vertex counts", then as row() from seeds on.
+rows() {
+  local v
+  for v in $3; do row "$1" "$2" "${v}" "${@:4}"; done
+}
+rows "sphere 20:1 between halves (40,000 points), genus 0" "${work}/lopsided_sphere.xyz" "2000 10000 30000" 10 "1 0 0" "all"
+# Thin handles (issue 21): the vertex counts where the tube is 3, 4 and 6 mean edge lengths across.
+rows "torus R 1, tube radius 0.35 (20,000 points), genus 1" "${work}/torus.xyz" "300 520 1200" 10 "1 1 0" "all"
+rows "torus R 1, tube radius 0.1 (20,000 points), genus 1" "${work}/thin_torus.xyz" "1000 1800 4100" 10 "1 1 0" "all"
+rows "unit sphere with a handle of tube radius 0.1 (37,540 points), genus 1" "${work}/sphere_with_handle.xyz" \
+  "3500 6300 14100" 10 "1 1 0" "all"
 echo "Wrote ${out}" >&2

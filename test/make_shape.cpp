@@ -5,7 +5,8 @@
 /* Writes a procedural shape's samples (procedural_shapes.h, procedural_parts.h)
  * as x y z text, for bench/topology_seeds.sh and bench/creases.sh. Not installed.
  * Usage: pcl_sgc_make_shape SHAPE N SEED OUT.xyz
- *   SHAPE: double_torus | lopsided_sphere (20:1 between halves) | torus | sphere | cube |
+ *   SHAPE: double_torus | lopsided_sphere (20:1 between halves) | torus | thin_torus (tube
+ *          radius 0.1) | sphere_with_handle (tube radius 0.1) | sphere | cube |
  *          capped_cylinder | cylinder_through_plate | filleted_box */
 #include "procedural_parts.h"
 #include "procedural_shapes.h"
@@ -19,7 +20,8 @@ main(int argc, char** argv)
 {
   if (argc != 5) {
     std::fprintf(stderr,
-                 "Usage: %s double_torus|lopsided_sphere|torus|sphere|cube|capped_cylinder|"
+                 "Usage: %s double_torus|lopsided_sphere|torus|thin_torus|sphere_with_handle|sphere|cube|"
+                 "capped_cylinder|"
                  "cylinder_through_plate|filleted_box N SEED OUT.xyz\n",
                  argv[0]);
     return 1;
@@ -38,6 +40,10 @@ main(int argc, char** argv)
     points = t::sampleLopsidedSphere(n, 20.0, seed);
   else if (shape == "torus")
     points = t::sampleTorus(n, 1.0, 0.35, seed);
+  else if (shape == "thin_torus")
+    points = t::sampleTorus(n, 1.0, 0.1, seed);
+  else if (shape == "sphere_with_handle")
+    points = t::sampleSphereWithHandle(n, 0.1, seed);
   else if (shape == "sphere")
     points = t::sampleSphere(n, 1.0, Eigen::Vector3d::Zero(), seed);
   else if (shape == "cube")

@@ -406,6 +406,30 @@ sampleDoubleTorus(std::size_t n, std::uint64_t seed)
   return out;
 }
 
+const Eigen::Vector3d kHandleCentre(1.0, 0.0, 0.0);
+constexpr double kHandleRadius = 0.5;
+
+Points
+sampleSphereWithHandle(std::size_t n, double tube, std::uint64_t seed)
+{
+  const double sphere_area = 2.0 * kTwoPi;
+  const double torus_area = kTwoPi * kTwoPi * kHandleRadius * tube;
+  const auto torus_n = static_cast<std::size_t>(n * torus_area / (sphere_area + torus_area));
+  Points out;
+  for (const Eigen::Vector3d& p : sampleSphere(n - torus_n, 1.0, Eigen::Vector3d::Zero(), seed)) {
+    const Eigen::Vector3d q = p - kHandleCentre;
+    if (std::hypot(std::hypot(q.x(), q.z()) - kHandleRadius, q.y()) >= tube)
+      out.push_back(p);
+  }
+  // sampleTorus() is around the z axis; (x, y, z) -> (x, z, y) puts it around the y axis.
+  for (const Eigen::Vector3d& p : sampleTorus(torus_n, kHandleRadius, tube, seed + 1)) {
+    const Eigen::Vector3d q = kHandleCentre + Eigen::Vector3d(p.x(), p.z(), p.y());
+    if (q.norm() >= 1.0)
+      out.push_back(q);
+  }
+  return out;
+}
+
 Points
 sampleSpheresAndTorus(std::size_t n, std::uint64_t seed)
 {

@@ -68,6 +68,16 @@ sampleTorus(std::size_t n, double R, double r, std::uint64_t seed);
 Points
 sampleDoubleTorus(std::size_t n, std::uint64_t seed);
 
+/** \brief Points uniform by area on a closed genus-1 surface: the unit sphere at the origin
+ * with a thin handle, the part outside the ball of a torus whose centre circle (radius 0.5,
+ * in the x-z plane, centred at (1, 0, 0)) meets the sphere at x = 0.875, with tube radius
+ * `tube` (< 0.2). n points are drawn on the whole sphere and torus at one density; sphere
+ * points inside the tube and tube points inside the ball are dropped (n = 40,000 with tube
+ * 0.1 keeps 37,540). The handle's centre arc outside the ball is about 1.82 long; the gap
+ * between it and the sphere is 0.5 - tube. */
+Points
+sampleSphereWithHandle(std::size_t n, double tube, std::uint64_t seed);
+
 /** \brief Three separate objects side by side along x: spheres of radius 0.5 at
  * x = -1.8 and x = 0 (n/4 points each) and a torus (major 0.6, tube 0.2) at x = 1.9
  * (n/2 points). Expected topology: components of genus 0, 0 and 1. */

@@ -33,6 +33,7 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint64_t kTimingStride = 32; // one step in 32 is timed by phase
 constexpr double kErrorMemory = 1e-4;       // weight of one step in the running error
 constexpr std::size_t kMinVerticesForCutOut = 16; // a tiny network is never cut
+constexpr std::size_t kTinyNetwork = 64; // below this, collapses never outnumber splits
 constexpr double kUnsupportedCutShare = 0.1; // share of the target before support cut-outs
 constexpr double kAcrossSweepGrowth = 1.2;   // growth factor between two across-samples sweeps
 // Growth check: over every window of kStallWindowSplits splits the mesh must
@@ -426,8 +427,13 @@ Trainer::collapseWorst(Statistics& s)
   const double threshold = params_.min_resource * net_.counters.mean();
   // After a stall, at most half as many collapses as splits per round: where
   // most vertices starve collapses would otherwise undo every split.
-  const std::uint32_t max_collapses = cap_collapses_ ? std::max(1u, params_.splits_per_collapse / 2)
-                                                     : 2 * params_.splits_per_collapse;
+  // A tiny network, fewer collapses than splits: a coarse closed network
+  // over a thin ring starves where it spans the hole, and its collapses
+  // would undo every split until the stall guard gave topology learning up.
+  const std::uint32_t max_collapses =
+      cap_collapses_ ? std::max(1u, params_.splits_per_collapse / 2)
+      : net_.mesh.numVertices() < kTinyNetwork ? params_.splits_per_collapse - 1
+                                               : 2 * params_.splits_per_collapse;
   std::uint32_t collapses = 0;
   for (std::uint32_t i = 0; i < 2 * params_.splits_per_collapse && net_.mesh.numVertices() > 4; ++i) {
     const VertexId v = net_.counters.worst();
