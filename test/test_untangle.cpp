@@ -47,6 +47,20 @@ untangleIntersecting(NeuralMesh& mesh)
   return report;
 }
 
+/** Untangles mesh by deleting faces only (no pushing, no relaxing), as the
+ * last resort does; checks that it ends valid. */
+UntangleReport
+untangleByDeleting(NeuralMesh& mesh)
+{
+  UntangleOptions delete_only;
+  delete_only.push_rounds = 0;
+  delete_only.relax_rounds = 0;
+  std::vector<VertexId> removed;
+  const UntangleReport report = untangle(mesh, delete_only, {}, removed);
+  EXPECT_EQ(mesh.validate(), "");
+  return report;
+}
+
 /** Checks that mesh is one closed manifold surface of genus 0 without
  * self-intersections. */
 void
@@ -140,21 +154,71 @@ TEST(Untangle, DeletingLeavesAClosedSurfaceClosed)
     if (t[0] == 0 || t[1] == 0 || t[2] == 0)
       for (const std::uint32_t v : t)
         knotted.vertices[v] = centre - 1e-3 * (sphere.vertices[v] - centre);
-  UntangleOptions delete_only;
-  delete_only.push_rounds = 0;
-  delete_only.relax_rounds = 0;
   NeuralMesh mesh = toNeuralMesh(knotted);
   ASSERT_GT(pairsOf(mesh), 0u);
-  std::vector<VertexId> removed;
-  const UntangleReport report = untangle(mesh, delete_only, {}, removed);
+  const UntangleReport report = untangleByDeleting(mesh);
   EXPECT_GT(report.deleted_faces, 0u);
   EXPECT_GT(report.refilled_holes, 0u);
-  EXPECT_EQ(mesh.validate(), "");
   expectClosedSphere(toTriangleMesh(mesh));
 
   NeuralMesh with_defaults = toNeuralMesh(knotted);
   untangleIntersecting(with_defaults);
   expectClosedSphere(toTriangleMesh(with_defaults));
+}
+
+TEST(Untangle, AHoleWhoseCentreFanIntersectsIsClosedFromACorner)
+{
+  // Two faces of a closed icosphere, (a, c, b) and (c, a, d), meet along a
+  // ridge a-c; below it lie the quad's centre M (the mean of a, b, c, d) and,
+  // deeper, the valley diagonal b-d's middle V. A thin tetrahedron of tiny
+  // faces runs along the line through the ridge's middle R, M and V, from
+  // above R to between M and V: it cuts both faces (deleted, the larger of
+  // their pairs), so a fan around a new vertex at M meets it and so would
+  // the faces from corner a or c; the two faces from corner b or d (the
+  // valley) pass below it and close the sphere again.
+  const TriangleMesh sphere = icosphere(1);
+  const Triangle f1 = sphere.triangles[0];
+  const std::uint32_t a = f1[0], c = f1[1], b = f1[2];
+  std::uint32_t d = 0;
+  for (const Triangle& t : sphere.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == c && t[(k + 1) % 3] == a)
+        d = t[(k + 2) % 3];
+  const Eigen::Vector3d& pa = sphere.vertices[a];
+  const Eigen::Vector3d& pc = sphere.vertices[c];
+  const Eigen::Vector3d r = 0.5 * (pa + pc);
+  const Eigen::Vector3d v = 0.5 * (sphere.vertices[b] + sphere.vertices[d]);
+  const Eigen::Vector3d m = 0.5 * (r + v);
+  const Eigen::Vector3d up = r - v;
+  const Eigen::Vector3d top = r + 0.5 * up;
+  const Eigen::Vector3d bottom = m - 0.25 * up;
+  const Eigen::Vector3d side = up.normalized().cross((pc - pa).normalized());
+  const double w = 0.05 * up.norm();
+  TriangleMesh pierced = sphere;
+  const auto n = static_cast<std::uint32_t>(pierced.vertices.size());
+  pierced.vertices.push_back(top);
+  for (int k = 0; k < 3; ++k) {
+    const double angle = 2.0943951023931953 * k;
+    pierced.vertices.push_back(bottom + w * (std::cos(angle) * side +
+                                             std::sin(angle) * (pc - pa).normalized()));
+  }
+  pierced.triangles.push_back({n, n + 1, n + 2});
+  pierced.triangles.push_back({n, n + 2, n + 3});
+  pierced.triangles.push_back({n, n + 3, n + 1});
+  pierced.triangles.push_back({n + 1, n + 3, n + 2});
+  NeuralMesh mesh = toNeuralMesh(pierced);
+  ASSERT_GT(pairsOf(mesh), 0u);
+  const UntangleReport report = untangleByDeleting(mesh);
+  EXPECT_EQ(report.deleted_faces, 2u);
+  EXPECT_EQ(report.refilled_holes, 1u);
+  const TriangleMesh out = toTriangleMesh(mesh);
+  EXPECT_EQ(findSelfIntersections(out, 0).face_pairs, 0u);
+  EXPECT_EQ(out.triangles.size(), pierced.triangles.size());
+  const TopologyReport topology = computeTopology(out);
+  EXPECT_EQ(topology.components, 2u); // the sphere closed again, and the tetrahedron
+  EXPECT_EQ(topology.boundary_loops, 0u);
+  EXPECT_EQ(topology.euler_characteristic, 4);
+  EXPECT_EQ(topology.non_manifold_edges, 0u);
 }
 
 TEST(Untangle, FindsPairsThatOnlyTouchOnceRoundedToFloat)
