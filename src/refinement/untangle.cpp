@@ -533,13 +533,15 @@ widenHole(NeuralMesh& mesh,
   return ring.size();
 }
 
-/** Per vertex slot: whether the piece of the mesh it is in now has under
- * kLooseShare of the faces of the largest piece of its component before
- * (label: the components then); false for a vertex of no face. */
+/** Per vertex slot: whether the piece of the mesh it is in now (now: the
+ * components now) has under kLooseShare of the faces of the largest piece of
+ * its component before (label: the components then); false for a vertex of
+ * no face. */
 std::vector<char>
-inSmallPieces(const NeuralMesh& mesh, const std::vector<std::uint32_t>& label)
+inSmallPieces(const NeuralMesh& mesh,
+              const std::vector<std::uint32_t>& label,
+              const std::vector<std::uint32_t>& now)
 {
-  const std::vector<std::uint32_t> now = componentLabels(mesh);
   std::vector<std::size_t> faces(now.size(), 0);
   std::vector<std::uint32_t> was(now.size(), VertexId::kInvalid); // piece -> component before
   for (std::uint32_t f = 0; f < mesh.faceCapacity(); ++f) {
@@ -587,7 +589,8 @@ refillOpenedHoles(NeuralMesh& mesh,
 {
   std::vector<Fill> fills;
   const std::vector<std::vector<HalfedgeId>> holes = openedHoles(mesh, was_closed, options.refill_edges);
-  const std::vector<char> small = holes.empty() ? std::vector<char>() : inSmallPieces(mesh, label);
+  const std::vector<char> small =
+      holes.empty() ? std::vector<char>() : inSmallPieces(mesh, label, componentLabels(mesh));
   for (const std::vector<HalfedgeId>& loop : holes) {
     Fill fill;
     const bool corners = !small[mesh.fromVertex(loop.front()).idx];
@@ -635,15 +638,11 @@ removeCutLoosePieces(NeuralMesh& mesh,
                      const std::vector<std::uint32_t>& label,
                      std::vector<VertexId>& removed)
 {
-  const std::vector<char> small = inSmallPieces(mesh, label);
   const std::vector<std::uint32_t> now = componentLabels(mesh);
-  std::vector<char> open(now.size(), 0);
+  const std::vector<char> small = inSmallPieces(mesh, label, now);
+  const std::vector<char> closed = inClosedComponents(mesh, now);
   for (std::uint32_t i = 0; i < now.size(); ++i)
-    if (!mesh.isDeleted(VertexId(i)) && !mesh.isIsolated(VertexId(i)) &&
-        mesh.isBoundary(VertexId(i)))
-      open[now[i]] = 1;
-  for (std::uint32_t i = 0; i < now.size(); ++i)
-    if (small[i] && !open[now[i]])
+    if (small[i] && closed[i])
       mesh.deleteVertex(VertexId(i), &removed);
 }
 
