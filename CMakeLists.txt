@@ -84,6 +84,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/topology/coalescing.cpp
   src/topology/topology_learning.cpp
   src/topology/cleanup.cpp
+  src/topology/small_handles.cpp
   src/refinement/feature_planes.cpp
   src/refinement/discontinuity_vertices.cpp
   src/refinement/sharp_features.cpp

@@ -318,10 +318,11 @@ printMeasurements(const Measurements& m)
               static_cast<unsigned long long>(stats.flips),
               static_cast<unsigned long long>(stats.index_rebuilds));
   std::printf("topology         %llu cut-outs (%llu vertices removed), %llu coalescings, %llu "
-              "restarts%s\n",
+              "small handles removed, %llu restarts%s\n",
               static_cast<unsigned long long>(stats.cut_outs),
               static_cast<unsigned long long>(stats.cut_vertices),
               static_cast<unsigned long long>(stats.coalescings),
+              static_cast<unsigned long long>(stats.small_handles),
               static_cast<unsigned long long>(stats.restarts),
               stats.topology_abandoned ? ", abandoned (growth stalled)" : "");
   std::printf("per step (us)    lookup %.3f, adaption %.3f, counters %.3f, flips %.3f, split %.3f, "

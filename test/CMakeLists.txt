@@ -29,6 +29,7 @@ add_executable(pcl_sgc_tests
   procedural_shapes.cpp
   procedural_parts.cpp
   neural_mesh_io.cpp
+  mesh_truths.cpp
   mesh_operations.cpp
   test_parameters.cpp
   test_neural_mesh.cpp

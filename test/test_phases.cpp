@@ -10,12 +10,18 @@
 #include "mesh/predicates.h"
 #include "procedural_shapes.h"
 #include "spatial/sample_set.h"
+#include "mesh_truths.h"
+#include "neural_mesh_io.h"
 #include "topology/cleanup.h"
+#include "topology/small_handles.h"
 #include "topology/topology_learning.h"
 #include "util/random.h"
 
+#include <pcl_sgc/mesh_metrics.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -208,6 +214,113 @@ TEST(Network, AReusedSlotForgetsItsMemories)
   ASSERT_EQ(reused, v);
   EXPECT_FALSE(net.isRemembered(key));
   EXPECT_TRUE(net.isRemembered(net.memoryKey(reused)));
+}
+
+
+/** A torus around the z axis as a grid of `around` x `along` quads, each cut
+ * into two triangles: a tube `around` edges in circumference. */
+TriangleMesh
+gridTorus(std::uint32_t around, std::uint32_t along, double tube)
+{
+  TriangleMesh torus;
+  const double two_pi = 6.283185307179586;
+  for (std::uint32_t j = 0; j < along; ++j)
+    for (std::uint32_t i = 0; i < around; ++i) {
+      const double u = two_pi * j / along, v = two_pi * i / around;
+      const double r = 1.0 + tube * std::cos(v);
+      torus.vertices.emplace_back(r * std::cos(u), r * std::sin(u), tube * std::sin(v));
+    }
+  const auto id = [&](std::uint32_t i, std::uint32_t j) { return (j % along) * around + i % around; };
+  for (std::uint32_t j = 0; j < along; ++j)
+    for (std::uint32_t i = 0; i < around; ++i) {
+      torus.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      torus.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+    }
+  return torus;
+}
+
+/** The icosphere of 3 subdivisions with a tube of six faces inside it from
+ * face 0 to the nearest face two edges away: a closed surface of genus 1
+ * whose handle is a couple of edges long. */
+TriangleMesh
+sphereWithTinyHandle()
+{
+  TriangleMesh mesh = test::icosphere(3);
+  const Triangle f1 = mesh.triangles[0];
+  // f2 must share no corner with f1 and no corner of f2 may be a neighbour of one of f1's
+  // (the tube's sides would double edges of the sphere).
+  std::set<std::uint32_t> near_f1(f1.begin(), f1.end());
+  for (const Triangle& t : mesh.triangles)
+    for (const std::uint32_t u : t)
+      if (std::find(f1.begin(), f1.end(), u) != f1.end())
+        near_f1.insert(t.begin(), t.end());
+  const auto apart = [&](const Triangle& t) {
+    return std::none_of(t.begin(), t.end(), [&](std::uint32_t u) { return near_f1.count(u) > 0; });
+  };
+  std::size_t second = 0;
+  double nearest = 1e9;
+  for (std::size_t k = 1; k < mesh.triangles.size(); ++k) {
+    const Triangle& t = mesh.triangles[k];
+    const double d = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]] -
+                      mesh.vertices[f1[0]] - mesh.vertices[f1[1]] - mesh.vertices[f1[2]]).norm();
+    if (apart(t) && d < nearest) {
+      nearest = d;
+      second = k;
+    }
+  }
+  const Triangle f2 = mesh.triangles[second];
+  // Corner i of f1 joins the corner of f2 that keeps the tube's sides shortest.
+  int best_shift = 0;
+  double best_length = 1e9;
+  for (int shift = 0; shift < 3; ++shift) {
+    double length = 0.0;
+    for (int i = 0; i < 3; ++i)
+      length += (mesh.vertices[f1[i]] - mesh.vertices[f2[(3 + shift - i) % 3]]).norm();
+    if (length < best_length) {
+      best_length = length;
+      best_shift = shift;
+    }
+  }
+  const auto partner = [&](int i) { return f2[(3 + best_shift - i) % 3]; };
+  mesh.triangles.erase(mesh.triangles.begin() + static_cast<std::ptrdiff_t>(second));
+  mesh.triangles.erase(mesh.triangles.begin());
+  for (int i = 0; i < 3; ++i) {
+    // The side on edge f1[i] -> f1[i + 1], which the tube runs along as f1 did.
+    const std::uint32_t a = f1[i], b = f1[(i + 1) % 3];
+    mesh.triangles.push_back({a, b, partner((i + 1) % 3)});
+    mesh.triangles.push_back({a, partner((i + 1) % 3), partner(i)});
+  }
+  return mesh;
+}
+
+TEST(SmallHandles, ATinyTubeBetweenTwoNearbyFacesIsRemoved)
+{
+  const TriangleMesh handled = sphereWithTinyHandle();
+  test::expectClosedSurface(handled, 1);
+  Network net;
+  addTriangleMesh(net.mesh, handled, &net);
+  Statistics stats;
+  EXPECT_EQ(removeSmallHandles(net, SmallHandleOptions(), stats), 1u);
+  EXPECT_EQ(stats.small_handles, 1u);
+  EXPECT_EQ(net.mesh.validate(), "");
+  EXPECT_TRUE(net.counters.isConsistent());
+  EXPECT_EQ(net.counters.size(), net.mesh.numVertices());
+  test::expectClosedSurface(test::toTriangleMesh(net.mesh), 0);
+}
+
+TEST(SmallHandles, TubesSixAndEightEdgesAroundAreKept)
+{
+  // A thin handle of the shape (a tube 2-3 edge lengths across) is not held
+  // by any ball of up to max_radius edges: it reaches too far along the tube.
+  for (const std::uint32_t around : {6u, 8u}) {
+    Network net;
+    addTriangleMesh(net.mesh, gridTorus(around, 24, 0.2), &net);
+    Statistics stats;
+    EXPECT_EQ(removeSmallHandles(net, SmallHandleOptions(), stats), 0u) << around << " around";
+    const TopologyReport topology = computeTopology(test::toTriangleMesh(net.mesh));
+    EXPECT_EQ(topology.largest_genus, 1) << around << " around";
+    EXPECT_EQ(topology.boundary_loops, 0u) << around << " around";
+  }
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "mesh_truths.h"
 #include "neural_mesh_io.h"
 #include "procedural_shapes.h"
 #include "refinement/untangle.h"
@@ -59,21 +60,6 @@ untangleByDeleting(NeuralMesh& mesh)
   const UntangleReport report = untangle(mesh, delete_only, {}, removed);
   EXPECT_EQ(mesh.validate(), "");
   return report;
-}
-
-/** Checks that mesh is one closed manifold surface of genus 0 without
- * self-intersections. */
-void
-expectClosedSphere(const TriangleMesh& mesh)
-{
-  EXPECT_EQ(findSelfIntersections(mesh, 0).face_pairs, 0u);
-  const TopologyReport topology = computeTopology(mesh);
-  EXPECT_EQ(topology.components, 1u);
-  EXPECT_EQ(topology.boundary_loops, 0u);
-  EXPECT_EQ(topology.euler_characteristic, 2);
-  EXPECT_EQ(topology.non_manifold_edges, 0u);
-  EXPECT_EQ(topology.non_manifold_vertices, 0u);
-  EXPECT_TRUE(topology.oriented);
 }
 
 TEST(Untangle, LeavesAMeshWithoutIntersectionsUntouched)
@@ -135,7 +121,7 @@ TEST(Untangle, NoisySphereAtOneVertexPerSampleComesOutClean)
     const TriangleMesh mesh = runEngine(samples, p, &stats);
     EXPECT_GT(stats.untangled_pairs, 0u);
     EXPECT_EQ(stats.self_intersecting_pairs, 0u);
-    expectClosedSphere(mesh);
+    expectClosedSurface(mesh, 0);
   }
 }
 
@@ -159,11 +145,11 @@ TEST(Untangle, DeletingLeavesAClosedSurfaceClosed)
   const UntangleReport report = untangleByDeleting(mesh);
   EXPECT_GT(report.deleted_faces, 0u);
   EXPECT_GT(report.refilled_holes, 0u);
-  expectClosedSphere(toTriangleMesh(mesh));
+  expectClosedSurface(toTriangleMesh(mesh), 0);
 
   NeuralMesh with_defaults = toNeuralMesh(knotted);
   untangleIntersecting(with_defaults);
-  expectClosedSphere(toTriangleMesh(with_defaults));
+  expectClosedSurface(toTriangleMesh(with_defaults), 0);
 }
 
 TEST(Untangle, AHoleWhoseCentreFanIntersectsIsClosedFromACorner)

@@ -28,6 +28,7 @@ struct Statistics {
   std::uint64_t cut_vertices = 0; ///< vertices removed by cut-outs and curing
   std::uint64_t restarts = 0;     ///< times curing left no mesh, or growth stalled, and training restarted
   std::uint64_t coalescings = 0;  ///< boundary joins (corner, long side, triangular hole)
+  std::uint64_t small_handles = 0; ///< handles a few edges across removed after training
   std::uint64_t feature_vertices = 0; ///< vertex moves onto sharp creases and corners
   /** \brief True when growth stalled under topology learning (cut-outs and collapses
    * undoing the splits, as on very noisy scans) twice, once after a fresh start with

@@ -13,6 +13,7 @@
 #include "refinement/sharp_features.h"
 #include "topology/cleanup.h"
 #include "topology/cut_out.h"
+#include "topology/small_handles.h"
 #include "topology/topology_learning.h"
 #include "util/huge_pages.h"
 #include "util/morton.h"
@@ -114,6 +115,7 @@ Trainer::train(std::size_t target_vertices,
   if (grow(target_vertices, callback, stats) && settle(target_vertices, callback, stats)) {
     if (params_.topology_learning) {
       pruneUnsupported(net_, samples_, params_, stats);
+      removeSmallHandles(net_, SmallHandleOptions(), stats);
       closeRemainingHoles(net_, samples_, stats);
       removeShadowComponents(net_, stats);
       removeClosedFragments(net_, stats);

@@ -43,8 +43,10 @@ namespace sgc {
  *       each 20 % growth: reorderForLocality() [+]
  *       a stalled window: reactToStall() [+]     restart, or topology learning off
  *     settle() [+]: steps with decaying rates at a fixed mesh size
- *     [+] pruneUnsupported(), closeRemainingHoles(),
- *     removeShadowComponents(), removeClosedFragments()  topology/cleanup
+ *     [+] pruneUnsupported()                     topology/cleanup
+ *     [+] removeSmallHandles()                   topology/small_handles
+ *     [+] closeRemainingHoles(), removeShadowComponents(),
+ *     removeClosedFragments()                    topology/cleanup
  *     refine(): sharpenFeatures()                refinement/sharp_features
  *       LeastSquaresFit::run() [+]               refinement/least_squares_fit
  *       restoreDelaunay() [+]                    mesh/delaunay_flips
