@@ -23,3 +23,17 @@ vtk_module_autoinit(TARGETS pcl_sgc_render MODULES VTK::RenderingOpenGL2 VTK::In
 pcl_sgc_add_app(pcl_sgc_compare pcl_sgc_compare.cpp compare/child_process.cpp
   compare/normals.cpp compare/surface_distance.cpp)
 pcl_sgc_add_app(pcl_sgc_example_pipeline example_pipeline.cpp)
+# Optional: CGAL's advancing-front reconstruction as pcl_sgc_compare's "afront" method
+# (Debian: apt-get install libcgal-dev). After PCL's find, which makes VTK's MPI::MPI_C.
+# A library of its own, so that only its translation unit sees CGAL's headers and flags.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_library(pcl_sgc_compare_afront STATIC compare/advancing_front.cpp)
+  target_link_libraries(pcl_sgc_compare_afront PUBLIC pcl_sgc_apps_common PRIVATE CGAL::CGAL)
+  pcl_sgc_set_warnings(pcl_sgc_compare_afront)
+  target_link_libraries(pcl_sgc_compare PRIVATE pcl_sgc_compare_afront)
+  target_compile_definitions(pcl_sgc_compare PRIVATE PCL_SGC_HAVE_CGAL=1)
+  message(STATUS "CGAL ${CGAL_VERSION}: pcl_sgc_compare runs CGAL's advancing front (afront)")
+else()
+  message(STATUS "CGAL not found: pcl_sgc_compare without the advancing front (afront)")
+endif()

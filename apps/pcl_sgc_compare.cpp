@@ -3,12 +3,13 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file pcl_sgc_compare.cpp
- * Reconstructs one point cloud with three methods (four on an organized cloud) and compares
- * the results:
+ * Reconstructs one point cloud with three to five methods and compares the results:
  *  (a) Smart Growing Cells (pcl::SmartGrowingCells, default parameters or -vertices N),
  *  (b) PCL's greedy projection triangulation (pcl::GreedyProjectionTriangulation, "GP3"),
  *  (c) PCL's Poisson reconstruction (pcl::Poisson),
- *  (d) on an organized PCD (a depth image), pcl::OrganizedFastMesh ("ofm").
+ *  (d) on an organized PCD (a depth image), pcl::OrganizedFastMesh ("ofm"),
+ *  (e) when built with CGAL (PCL_SGC_HAVE_CGAL), CGAL's advancing-front surface
+ *      reconstruction ("afront", compare/advancing_front.h) at CGAL's defaults: no normals.
  *
  * Each method gets its best standard set-up. GP3 and Poisson need normals; SGC does not.
  * They are PCA normals (pcl::NormalEstimation, k nearest neighbours) oriented consistently
@@ -30,17 +31,17 @@
  *    other settings PCL's defaults (scale 1.1, manifold, triangles out).
  *
  * Each method runs in a child process (compare/child_process.h) that loads the input,
- * builds the mesh and writes it (DIR/sgc.ply, DIR/gp3.ply, DIR/poisson.ply, binary PLY), as
- * a user's program would: "total" is its whole wall time, "method" the time of the
+ * builds the mesh and writes it (DIR/NAME.ply, NAME: sgc, gp3, poisson, ofm, afront; binary
+ * PLY), as a user's program would: "total" is its whole wall time, "method" the time of the
  * reconstruction (normals included), "peak MB" the memory the method needed on top of the
  * loaded cloud. The parent then reloads each mesh and evaluates it against the input points
  * with pcl::sgc::evaluateMesh (what pcl_sgc_evaluate prints), and measures the distance
  * from the mesh's faces to the samples (compare/surface_distance.h).
  *
- * Output: one table on stdout (or one JSON object with -json); progress and errors go to
- * stderr. Exit codes: 0 every method succeeded, 1 bad command line, unreadable input
- * or output directory that cannot be created, 3 at least one method failed (its row says
- * why). */
+ * Output: one table on stdout (or one JSON object with -json), ending with sgc's whole-
+ * process time over each other method's; progress and errors go to stderr. Exit codes: 0
+ * every method succeeded, 1 bad command line, unreadable input or output directory that
+ * cannot be created, 3 at least one method failed (its row says why). */
 
 #include <pcl_sgc/mesh_metrics.h>
 #include <pcl_sgc/point_io.h>
@@ -57,6 +58,9 @@
 #include "common/command_line.h"
 #include "common/organized_fast_mesh.h"
 #include "compare/child_process.h"
+#ifdef PCL_SGC_HAVE_CGAL
+#include "compare/advancing_front.h"
+#endif
 #include "compare/normals.h"
 #include "compare/surface_distance.h"
 
@@ -71,6 +75,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -88,6 +93,11 @@ constexpr double kPoissonSamplesPerNode = 1.5;
 constexpr unsigned kPoissonMaxDepth = 14;
 constexpr double kFarSpacings = 2.0;
 constexpr int kExitMethodFailed = 3;
+#ifdef PCL_SGC_HAVE_CGAL
+constexpr bool kHaveAdvancingFront = true;
+#else
+constexpr bool kHaveAdvancingFront = false;
+#endif
 
 const apps::OptionTable&
 optionTable()
@@ -96,8 +106,8 @@ optionTable()
       {"-outdir",
        1,
        "DIR",
-       "where sgc.ply, gp3.ply and poisson.ply are written; created when\n"
-       "missing (default .)"},
+       "where sgc.ply, gp3.ply, poisson.ply (ofm.ply, afront.ply) are\n"
+       "written; created when missing (default .)"},
       {"-vertices", 1, "N", "SGC vertices to grow to; 0 = from the input size (default 0)"},
       {"-threads",
        1,
@@ -154,9 +164,14 @@ printHelp(const char* program)
       "Usage: %s INPUT [options]\n"
       "%s"
       "s is the mean nearest-neighbour distance of the input. Each method runs in its own\n"
-      "process, which loads the input, builds the mesh and writes it.\n",
+      "process, which loads the input, builds the mesh and writes it.\n"
+      "%s\n",
       program,
-      apps::helpRows(rows, 28).c_str());
+      apps::helpRows(rows, 28).c_str(),
+      kHaveAdvancingFront
+          ? "CGAL's advancing-front reconstruction (afront, CGAL's defaults) runs too."
+          : "CGAL's advancing front (afront) is unavailable: built without CGAL\n"
+            "(apt-get install libcgal-dev, then configure and build again).");
 }
 
 /** How GP3 and Poisson get their normals. */
@@ -230,7 +245,12 @@ parseOptions(int argc, char** argv, Options& options, std::string& error)
              options.target_vertices,
              error) &&
          readChecked(
-             line, "-threads", "0..1024", [](unsigned v) { return v <= 1024; }, options.threads, error) &&
+             line,
+             "-threads",
+             "0..1024",
+             [](unsigned v) { return v <= 1024; },
+             options.threads,
+             error) &&
          readChecked(line, "-normal_k", ">= 3", atLeast3, options.normals.k, error) &&
          readChecked(line, "-gp3_radius", "> 0", positive, options.gp3_radius, error) &&
          readChecked(line, "-gp3_mu", "> 0", positive, options.gp3_mu, error) &&
@@ -271,8 +291,9 @@ prepareOutputDirectory(const std::string& dir, std::string& error)
 
 /** Everything known about one method after its run and evaluation. */
 struct MethodResult {
-  std::string name;       ///< "sgc", "gp3", "poisson"
-  std::string parameters; ///< human-readable settings
+  std::string name;          ///< "sgc", "gp3", "poisson", "ofm", "afront"
+  std::string parameters;    ///< human-readable settings
+  bool uses_normals = false; ///< GP3 and Poisson: their normals' time is reported
   std::string parameters_json;
   std::string mesh_path;
   apps::ChildReport report;
@@ -463,6 +484,21 @@ largestGenus(const pcl::sgc::TopologyReport& topology)
   return topology.per_component.empty() ? 0 : topology.per_component.front().genus;
 }
 
+/** sgc's whole-process time over each other method's, for every pair that was evaluated. */
+std::vector<std::pair<std::string, double>>
+timeRatios(const std::vector<MethodResult>& results)
+{
+  std::vector<std::pair<std::string, double>> ratios;
+  const auto sgc = std::find_if(
+      results.begin(), results.end(), [](const MethodResult& r) { return r.name == "sgc"; });
+  if (sgc == results.end() || !sgc->evaluated)
+    return ratios;
+  for (const MethodResult& r : results)
+    if (&r != &*sgc && r.evaluated && r.report.total_seconds > 0.0)
+      ratios.emplace_back(r.name, sgc->report.total_seconds / r.report.total_seconds);
+  return ratios;
+}
+
 void
 printJson(const std::string& input_path,
           const Input& input,
@@ -470,7 +506,13 @@ printJson(const std::string& input_path,
 {
   std::ostringstream out;
   out << "{\"input\":" << jsonString(input_path) << ",\"points\":" << input.points
-      << ",\"mean_spacing\":" << jsonNumber(input.spacing) << ",\"methods\":[";
+      << ",\"mean_spacing\":" << jsonNumber(input.spacing)
+      << ",\"afront_available\":" << (kHaveAdvancingFront ? "true" : "false")
+      << ",\"sgc_time_ratios\":{";
+  const std::vector<std::pair<std::string, double>> ratios = timeRatios(results);
+  for (std::size_t i = 0; i < ratios.size(); ++i)
+    out << (i ? "," : "") << jsonString(ratios[i].first) << ":" << jsonNumber(ratios[i].second);
+  out << "},\"methods\":[";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const MethodResult& r = results[i];
     out << (i ? "," : "") << "{\"method\":" << jsonString(r.name)
@@ -558,7 +600,7 @@ printTable(const std::string& input_path,
   }
   std::string normal_times;
   for (const MethodResult& r : results)
-    if (r.evaluated && r.name != "sgc")
+    if (r.evaluated && r.uses_normals)
       normal_times += apps::format(
           "%s%s %.2f s", normal_times.empty() ? "" : ", ", r.name.c_str(), r.report.normal_seconds);
   std::printf(
@@ -575,6 +617,14 @@ printTable(const std::string& input_path,
       kFarSpacings);
   for (const MethodResult& r : results)
     std::printf("%-8s %s -> %s\n", r.name.c_str(), r.parameters.c_str(), r.mesh_path.c_str());
+  if (!kHaveAdvancingFront)
+    std::printf("afront   unavailable: built without CGAL\n");
+  std::string ratio_text;
+  for (const auto& [name, ratio] : timeRatios(results))
+    ratio_text +=
+        apps::format("%ssgc/%s %.2f", ratio_text.empty() ? "" : ", ", name.c_str(), ratio);
+  if (!ratio_text.empty())
+    std::printf("total time ratios: %s\n", ratio_text.c_str());
 }
 
 /** A method's result before its run: its name and where its mesh goes (DIR/NAME.ply). */
@@ -675,6 +725,7 @@ runGp3(const Options& options, const Input& input, const NormalSettings& normals
   const double mu = options.gp3_mu;
   const unsigned neighbours = options.gp3_max_neighbours;
   MethodResult r = namedResult("gp3", options.outdir);
+  r.uses_normals = true;
   r.parameters =
       normalsText(normals) + apps::format(", radius %g (%g s), mu %g, max neighbours %u, angles "
                                           "45/10/120 deg, consistent normals and vertex ordering",
@@ -721,6 +772,7 @@ runPoisson(const Options& options, const Input& input, const NormalSettings& nor
                                           : (input.points > kPoissonDeepCloud ? 9 : 8);
   const double samples_per_node = options.poisson_samples_per_node;
   MethodResult r = namedResult("poisson", options.outdir);
+  r.uses_normals = true;
   r.parameters = normalsText(normals) +
                  apps::format(", depth %d, samples per node %g", depth, samples_per_node);
   r.parameters_json = "{" + normalsJson(normals) + ",\"depth\":" + std::to_string(depth) +
@@ -786,6 +838,31 @@ runOrganizedFastMesh(const Options& options)
   return r;
 }
 
+#ifdef PCL_SGC_HAVE_CGAL
+/** (e) CGAL's advancing-front reconstruction at CGAL's defaults, on the points alone. */
+MethodResult
+runAdvancingFront(const Options& options)
+{
+  const apps::AdvancingFrontOptions afront;
+  MethodResult r = namedResult("afront", options.outdir);
+  r.parameters = apps::format("CGAL's defaults: radius ratio bound %g, beta %g rad, no normals",
+                              afront.radius_ratio_bound,
+                              afront.beta);
+  r.parameters_json = "{\"radius_ratio_bound\":" + jsonNumber(afront.radius_ratio_bound) +
+                      ",\"beta\":" + jsonNumber(afront.beta) + "}";
+  r.report = runMethod(options.input_path,
+                       r.mesh_path,
+                       [&](const Cloud::ConstPtr& cloud, pcl::PolygonMesh& mesh, double&) {
+                         std::string error;
+                         if (apps::advancingFrontMesh(*cloud, afront, mesh, error))
+                           return true;
+                         print_error("%s\n", error.c_str());
+                         return false;
+                       });
+  return r;
+}
+#endif
+
 /** Evaluates every method's mesh, in the parent, after every child has finished; true when
  * all of them succeeded. */
 bool
@@ -828,6 +905,9 @@ main(int argc, char** argv)
   results.push_back(runPoisson(options, input, normals));
   if (input.organized)
     results.push_back(runOrganizedFastMesh(options));
+#ifdef PCL_SGC_HAVE_CGAL
+  results.push_back(runAdvancingFront(options));
+#endif
   const bool all_ok = evaluateAll(input, options.threads, results);
   if (options.json)
     printJson(options.input_path, input, results);

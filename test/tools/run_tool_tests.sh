@@ -604,7 +604,8 @@ compare_sphere)
   mkdir -p meshes
   expect_success "$COMPARE" in/sphere.xyz -outdir meshes -vertices 500 -json
   check_json 'all(m["ok"] for m in d["methods"]) and [m["method"] for m in d["methods"]] ==
-["sgc", "gp3", "poisson"] and d["points"] == 3000' < stdout.txt ||
+["sgc", "gp3", "poisson"] + ["afront"] * d["afront_available"] and d["points"] == 3000 and
+sorted(d["sgc_time_ratios"]) == sorted(m["method"] for m in d["methods"][1:])' < stdout.txt ||
     fail "unexpected comparison: $(cat stdout.txt) $(cat stderr.txt)"
   # The whole process's time holds the method's; the faces' distance to the samples is
   # measured both ways (a face-spread point on the unit sphere's mesh is within a spacing).
@@ -617,6 +618,8 @@ and m["evaluation"]["distance"]["rms_samples_to_mesh"] > 0 for m in d["methods"]
   expect_success "$COMPARE" in/sphere.xyz -outdir meshes -vertices 500
   grep -q '^sgc ' stdout.txt && grep -q '^gp3 ' stdout.txt && grep -q '^poisson ' stdout.txt ||
     fail "table misses a method row: $(cat stdout.txt)"
+  grep -q '^total time ratios: sgc/gp3 [0-9.]*, sgc/poisson [0-9.]*' stdout.txt ||
+    fail "table misses the time ratios: $(cat stdout.txt)"
   # Failures: missing input, an output directory that cannot be created.
   expect_clean_failure "$COMPARE" in/does_not_exist.xyz -outdir out
   expect_clean_failure "$COMPARE" in/sphere.xyz -outdir in/sphere.xyz/meshes
@@ -705,7 +708,7 @@ d["methods"][2]["parameters"]["orientation"] == "sensor"' < stdout.txt ||
   done
   # An organized cloud gets PCL's OrganizedFastMesh as a fourth method: the 40 x 30 grid
   # as one disc of 2 x 39 x 29 triangles.
-  check_json 'len(d["methods"]) == 4 and d["methods"][3]["method"] == "ofm" and
+  check_json 'len(d["methods"]) == 4 + d["afront_available"] and d["methods"][3]["method"] == "ofm" and
 d["methods"][3]["ok"] and d["methods"][3]["faces"] == 2262 and
 d["methods"][3]["evaluation"]["topology"]["components"] == 1 and
 d["methods"][3]["evaluation"]["topology"]["boundary_loops"] == 1' < stdout.txt ||
@@ -713,6 +716,31 @@ d["methods"][3]["evaluation"]["topology"]["boundary_loops"] == 1' < stdout.txt |
   expect_success "$COMPARE" in/wall.pcd -outdir out -vertices 300 -json -orientation tree
   check_json 'd["methods"][2]["parameters"]["orientation"] == "tree"' < stdout.txt ||
     fail "-orientation tree was not used: $(cat stdout.txt)"
+  ;;
+compare_advancing_front)
+  # CGAL's advancing front ("afront") runs when the tool was built with CGAL; -h and the
+  # table say so either way. On the unit sphere's points it makes one closed sphere.
+  sphere_xyz 3000 > in/sphere.xyz
+  expect_success "$COMPARE" -h
+  if ! grep -q "advancing-front reconstruction (afront, CGAL's defaults) runs too" stdout.txt; then
+    grep -q "advancing front (afront) is unavailable: built without CGAL" stdout.txt ||
+      fail "-h says neither that afront runs nor that it is unavailable: $(cat stdout.txt)"
+    expect_success "$COMPARE" in/sphere.xyz -outdir out -vertices 300
+    grep -q '^afront   unavailable: built without CGAL' stdout.txt ||
+      fail "the table does not say that afront is unavailable: $(cat stdout.txt)"
+    echo "built without CGAL: skipped"
+    exit 77
+  fi
+  expect_success "$COMPARE" in/sphere.xyz -outdir out -vertices 300 -json
+  check_json '[(m["ok"], m["parameters"], m["vertices"], m["evaluation"]["topology"]["components"],
+  m["evaluation"]["topology"]["boundary_loops"], m["evaluation"]["topology"]["non_manifold_edges"],
+  m["evaluation"]["topology"]["per_component"][0]["genus"],
+  m["evaluation"]["self_intersections"]["face_pairs"])
+ for m in d["methods"] if m["method"] == "afront"] ==
+[(True, {"radius_ratio_bound": 5, "beta": 0.52}, 3000, 1, 0, 0, 0, 0)] and
+d["sgc_time_ratios"]["afront"] > 0' < stdout.txt ||
+    fail "afront did not make one closed sphere of the points: $(cat stdout.txt)"
+  expect_file out/afront.ply
   ;;
 render_xvfb)
   if ! command -v xvfb-run > /dev/null 2>&1; then

@@ -38,6 +38,7 @@ set(_pcl_sgc_tool_cases
   compare_outdir_created
   compare_method_parameters
   compare_consistent_normals
+  compare_advancing_front
   render_xvfb
   render_fail_bad_face_index
   render_no_display
@@ -69,6 +70,8 @@ foreach(_case IN LISTS _pcl_sgc_tool_cases)
       $<TARGET_FILE:pcl_sgc_render>)
   set_tests_properties(tools_${_case} PROPERTIES LABELS tools TIMEOUT 60)
 endforeach()
+# 77: built without CGAL.
+set_tests_properties(tools_compare_advancing_front PROPERTIES SKIP_RETURN_CODE 77)
 # 77: xvfb-run is not installed.
 set_tests_properties(tools_render_xvfb tools_render_fail_bad_face_index
   tools_render_fail_bad_face_index_formats tools_render_vertex_colors
