@@ -163,12 +163,23 @@ TEST(Topology, HandlesFourAndSixEdgeLengthsThickAreKept)
   // (tube 4, 6 and 4 mean edges across). Not yet reliable over engine seeds:
   // the torus is closed genus 1 in 9 and 10 of seeds 1-10, the sphere with
   // the handle in 8 of 10 (bench/topology_seeds.sh, from the text files);
-  // here, on the samples in double, of its seeds 1-5 seeds 1 and 3 leave one
-  // boundary loop.
+  // here, on the samples in double, of its seeds 1-5 seed 1 leaves one
+  // boundary loop (and seed 3 did before the hole filling's rim test: see
+  // AHoleWhoseSamplesLieDeepInsideItsRimIsFilled).
   const Points torus = test::sampleTorus(20000, 1.0, 0.35, 1);
   expectThinHandleKept(torus, 520, 1, 0.35, 4.0);
   expectThinHandleKept(torus, 1200, 1, 0.35, 6.0);
   expectThinHandleKept(test::sampleSphereWithHandle(40000, 0.1, 1), 6300, 2, 0.1, 4.0);
+}
+
+TEST(Topology, AHoleWhoseSamplesLieDeepInsideItsRimIsFilled)
+{
+  // The sphere with a handle at 6,300 vertices, seed 3: one small hole stayed
+  // open (fails at a8145a2): on the curved handle its corners' mean lies off
+  // the surface, farther from the samples than half the hole's radius. The
+  // sample nearest to that mean lies well inside the hole's rim, so the hole
+  // is filled now.
+  expectThinHandleKept(test::sampleSphereWithHandle(40000, 0.1, 1), 6300, 3, 0.1, 4.0);
 }
 
 TEST(Topology, SeparateObjectsBecomeSeparateComponents)

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pcl {
 namespace sgc {
@@ -34,6 +35,10 @@ constexpr std::size_t kFinalHoleEdges = 12; // largest sampled hole filled at th
 // the mesh's resolution: it is filled at the end whether or not samples
 // cover it (a gap between scans, not a feature the mesh could represent).
 constexpr std::size_t kUnresolvedHoleEdges = 4;
+// A sample at least kRimClearance radii inside a hole's rim and at most
+// kRimReach radii from its centre covers the hole (isSampledHole()).
+constexpr float kRimClearance = 0.5f;
+constexpr float kRimReach = 1.5f;
 constexpr double kShadowComponentShare = 0.1; // components below this share of the vertices are "small"
 constexpr float kShadowEdges = 2.0f;          // "hugging": within this many mean edge lengths
 constexpr double kFragmentShare = 0.01; // closed components below this share of the faces are fragments
@@ -96,10 +101,18 @@ isSampledHole(const NeuralMesh& mesh, const SampleSet& samples, const std::vecto
   // A hole no wider than the samples' spacing there is below the
   // sampling's resolution: the centre test cannot tell it from a gap.
   float d2 = 0.0f;
-  const float spacing =
-      samples.localSpacing(samples.searchIndex().nearest(centre, d2) / SampleSet::kBlock);
-  return loop.size() <= kUnresolvedHoleEdges ||
-         d2 <= std::max(0.25f * radius * radius, spacing * spacing);
+  const std::size_t nearest = samples.searchIndex().nearest(centre, d2);
+  const float spacing = samples.localSpacing(nearest / SampleSet::kBlock);
+  // On a curved surface the centre lies off it: the sample nearest to it then
+  // tells a covered hole by lying well inside the outline, away from its rim
+  // (over an opening it is a sample of the rim), and near the centre (not on
+  // another layer of the scene).
+  float rim2 = std::numeric_limits<float>::infinity();
+  for (const VertexId u : loop)
+    rim2 = std::min(rim2, (mesh.position(u) - samples[nearest].position).squaredNorm());
+  const float r2 = radius * radius;
+  return loop.size() <= kUnresolvedHoleEdges || d2 <= std::max(0.25f * r2, spacing * spacing) ||
+         (rim2 >= kRimClearance * kRimClearance * r2 && d2 <= kRimReach * kRimReach * r2);
 }
 
 void
