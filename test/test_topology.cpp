@@ -162,7 +162,7 @@ TEST(Topology, HandlesFourAndSixEdgeLengthsThickAreKept)
   // 1,200 vertices, the unit sphere with a handle of tube radius 0.1 at 6,300
   // (tube 4, 6 and 4 mean edges across). Not yet reliable over engine seeds:
   // the torus is closed genus 1 in 9 and 10 of seeds 1-10, the sphere with
-  // the handle in 8 of 10 (bench/topology_seeds.sh, from the text files);
+  // the handle in 9 of 10 (bench/topology_seeds.sh, from the text files);
   // here, on the samples in double, of its seeds 1-5 seed 1 leaves one
   // boundary loop (and seed 3 did before the hole filling's rim test: see
   // AHoleWhoseSamplesLieDeepInsideItsRimIsFilled).
