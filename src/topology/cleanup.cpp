@@ -85,8 +85,8 @@ holeLoop(const NeuralMesh& mesh, VertexId v)
 
 /** True when the hole `loop` has samples inside: the sample nearest to its
  * centre is much closer than its radius (over a real opening, or around a
- * tube's cross-section, about as far as the radius), or it is below the
- * sampling's resolution. */
+ * tube's cross-section, about as far as the radius), or lies well inside its
+ * rim, or the hole is below the sampling's resolution. */
 bool
 isSampledHole(const NeuralMesh& mesh, const SampleSet& samples, const std::vector<VertexId>& loop)
 {
