@@ -67,6 +67,7 @@ pcl_sgc_add_library(pcl_sgc pcl_sgc
   src/mesh/ring_cache.cpp
   src/mesh/triangle_components.cpp
   src/mesh/delaunay_flips.cpp
+  src/mesh/fan_fill.cpp
   src/mesh/self_intersections.cpp
   src/spatial/sample_index.cpp
   src/spatial/winner_index.cpp

@@ -4,6 +4,7 @@
  */
 #include "refinement/untangle.h"
 
+#include "mesh/fan_fill.h"
 #include "topology/cleanup.h"
 #include "topology/cut_out.h"
 #include "util/float_rounding.h"
@@ -334,49 +335,6 @@ openedHoles(const NeuralMesh& mesh, const std::vector<char>& was_closed, std::si
       holes.push_back(std::move(loop));
   }
   return holes;
-}
-
-/** A fan closing a hole: its new centre vertex (invalid for a fan from one
- * of the hole's corners) and faces. */
-struct Fill {
-  VertexId centre;
-  std::vector<FaceId> faces;
-};
-
-/** Takes fill out of the mesh again (the centre vertex goes to removed). */
-void
-removeFill(NeuralMesh& mesh, const Fill& fill, std::vector<VertexId>& removed)
-{
-  for (const FaceId f : fill.faces)
-    if (!mesh.isDeleted(f)) // a neighbouring hole's widening may have taken it
-      mesh.deleteFace(f, &removed);
-  if (fill.centre.valid() && !mesh.isDeleted(fill.centre))
-    mesh.deleteVertex(fill.centre, &removed);
-}
-
-/** Closes the hole with a fan of faces around a new vertex at the mean of its
- * corners (a hole of three edges has no other triangulation than the face
- * deleted there). \return false, mesh unchanged, when a face is refused. */
-bool
-fillWithFan(NeuralMesh& mesh,
-            const std::vector<HalfedgeId>& loop,
-            Fill& fill,
-            std::vector<VertexId>& removed)
-{
-  Vec3 centre = Vec3::Zero();
-  for (const HalfedgeId h : loop)
-    centre += mesh.position(mesh.fromVertex(h));
-  fill.centre = mesh.addVertex(centre / static_cast<float>(loop.size()));
-  fill.faces.clear();
-  for (const HalfedgeId h : loop) {
-    const FaceId f = mesh.addTriangle(mesh.fromVertex(h), mesh.toVertex(h), fill.centre);
-    if (!f.valid()) {
-      removeFill(mesh, fill, removed);
-      return false;
-    }
-    fill.faces.push_back(f);
-  }
-  return true;
 }
 
 /** Closes the hole with the fan from its corner corner (the loop's first

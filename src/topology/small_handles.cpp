@@ -4,6 +4,7 @@
  */
 #include "topology/small_handles.h"
 
+#include "mesh/fan_fill.h"
 #include "util/assert.h"
 
 #include <pcl/console/print.h>
@@ -123,14 +124,13 @@ bool
 isConnected(const NeuralMesh& mesh, const BallSearch& search, const Ball& ball, std::vector<FaceId>& queue)
 {
   queue.assign(1, ball.faces.front());
-  std::vector<FaceId> seen(1, ball.faces.front());
+  // Balls hold some dozens of faces and this runs only where the screen found
+  // a candidate: a linear search of the queue is cheap enough.
   for (std::size_t i = 0; i < queue.size(); ++i)
     for (const HalfedgeId h : halfedgesOf(mesh, queue[i])) {
       const FaceId g = mesh.face(NeuralMesh::opposite(h));
-      if (search.inBall(g) && std::find(seen.begin(), seen.end(), g) == seen.end()) {
-        seen.push_back(g);
+      if (search.inBall(g) && std::find(queue.begin(), queue.end(), g) == queue.end())
         queue.push_back(g);
-      }
     }
   return queue.size() == ball.faces.size();
 }
@@ -231,24 +231,20 @@ replaceBall(Network& net, const Ball& ball, const SmallHandleOptions& options, S
 {
   NeuralMesh& mesh = net.mesh;
   const double counter = meanCounter(net, ball.outline);
-  Vec3 centre = Vec3::Zero();
   float outline_length = 0.0f;
-  for (const HalfedgeId h : ball.outline) {
-    centre += mesh.position(mesh.fromVertex(h));
+  for (const HalfedgeId h : ball.outline)
     outline_length += std::sqrt(mesh.edgeLengthSquared(h));
-  }
-  centre /= static_cast<float>(ball.outline.size());
   const float mean_edge = outline_length / static_cast<float>(ball.outline.size());
   std::vector<VertexId> removed;
   for (const FaceId f : ball.faces)
     mesh.deleteFace(f, &removed);
-  const VertexId c = mesh.addVertex(centre);
+  Fill fan;
+  const bool filled = fillWithFan(mesh, ball.outline, fan, removed);
+  PCL_SGC_ASSERT(filled); // the new vertex's faces meet the mesh only along the outline
+  (void)filled;
+  const VertexId c = fan.centre;
+  const Vec3 centre = mesh.position(c);
   net.addVertex(c, counter);
-  for (const HalfedgeId h : ball.outline) {
-    const FaceId f = mesh.addTriangle(mesh.fromVertex(h), mesh.toVertex(h), c);
-    PCL_SGC_ASSERT(f.valid()); // c is new: its faces meet the mesh only along the outline
-    (void)f;
-  }
   const float split2 = options.split_spokes_over * options.split_spokes_over * mean_edge * mean_edge;
   for (const HalfedgeId h : ball.outline) {
     const VertexId u = mesh.fromVertex(h);
